@@ -1,0 +1,37 @@
+# motiongen: every target is self-sufficient on a fresh machine (creates .venv if missing).
+PYTHON ?= python3
+VENV := .venv
+PY := $(VENV)/bin/python
+STAMP := $(VENV)/.installed
+NODE_VALIDATOR := node_modules/gltf-validator/package.json
+
+.PHONY: demo test test-slow bench install clean
+
+$(STAMP): pyproject.toml
+	test -x $(PY) || $(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install -q --upgrade pip
+	# torch pinned: the CPU build on disk; an unpinned torch would pull a multi-GB CUDA build.
+	$(PY) -m pip install -q torch==2.13.0
+	$(PY) -m pip install -q -e '.[dev]'
+	touch $(STAMP)
+
+$(NODE_VALIDATOR): package.json
+	npm install --no-audit --no-fund --silent
+	touch $(NODE_VALIDATOR)
+
+install: $(STAMP)
+
+demo: $(STAMP)
+	$(VENV)/bin/motiongen demo --out demo-out
+
+test: $(STAMP) $(NODE_VALIDATOR)
+	$(PY) -m pytest
+
+test-slow: $(STAMP) $(NODE_VALIDATOR)
+	$(PY) -m pytest -m slow
+
+bench: $(STAMP)
+	for b in benchmarks/*.py; do echo "== $$b"; $(PY) $$b || exit 1; done
+
+clean:
+	rm -rf $(VENV) node_modules demo-out .pytest_cache

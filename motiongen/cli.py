@@ -1,0 +1,103 @@
+"""The ``motiongen`` command line: a click group whose subcommands load lazily.
+
+Each subcommand lives in ``motiongen/commands/<name>.py`` as a click command called ``command``;
+it is imported only when used, so ``motiongen export --help`` imports neither torch nor pxr.
+``MotiongenError`` becomes a one-line message and exit code 1 here, in one place; ``--debug``
+shows the traceback instead.
+"""
+
+from __future__ import annotations
+
+import importlib
+import sys
+
+import click
+
+from motiongen import __version__
+from motiongen.errors import MotiongenError
+
+# name -> one-line help (shown in `motiongen --help` without importing the command's module).
+COMMANDS: dict[str, str] = {
+    "demo": "Run the end-to-end demo on the shipped default model.",
+    "data": "Prepare training data from CMU mocap (prepare, download, info).",
+    "train": "Train a generator (wgan-gp or vrnn) on a prepared dataset.",
+    "sample": "Sample joint-position clips from a model; interpolate on the motion manifold.",
+    "ik": "Solve joint rotations from a joint-positions file (debugging).",
+    "convert": "Convert a mocap file (BVH, ASF/AMC) to USD, glTF or BVH.",
+    "export": "Generate motions and write them as USD, glTF or BVH assets.",
+    "run": "Run a batch job file (YAML or JSON).",
+    "schema": "Print the JSON Schema of job files or manifests.",
+    "eval": "Evaluate models against real CMU motion (FID, diversity, foot skating, ...).",
+    "preview": "Draw stick-figure previews of any motion source (PNG grid, GIF, MP4).",
+}
+
+
+class LazyGroup(click.Group):
+    def list_commands(self, ctx):
+        return sorted(COMMANDS)
+
+    def get_command(self, ctx, name):
+        if name not in COMMANDS:
+            return None
+        try:
+            module = importlib.import_module(f"motiongen.commands.{name}")
+        except ModuleNotFoundError as e:
+            if e.name == f"motiongen.commands.{name}":
+                return _unavailable(name)
+            raise
+        return module.command
+
+    def format_commands(self, ctx, formatter):
+        rows = [(name, COMMANDS[name]) for name in self.list_commands(ctx)]
+        with formatter.section("Commands"):
+            formatter.write_dl(rows)
+
+
+def _unavailable(name: str) -> click.Command:
+    @click.command(name=name, help=COMMANDS[name] + " (not available in this build)")
+    def stub():
+        raise MotiongenError(f"'motiongen {name}' is not available in this build")
+
+    return stub
+
+
+@click.group(cls=LazyGroup, context_settings={"help_option_names": ["-h", "--help"]})
+@click.version_option(__version__, prog_name="motiongen")
+@click.option("--debug", is_flag=True, help="Show full tracebacks for errors.")
+@click.pass_context
+def cli(ctx, debug):
+    """motiongen: believable human motion, generated, as ready-to-use assets.
+
+    \b
+    Quick start:
+      motiongen export --format usd          8 clips of 4 s from the shipped model
+      motiongen export --format glb --count 64 --seed 7 --out clips/
+      motiongen convert 02_03.bvh 02_03.usda  any mocap file to USD/glTF/BVH
+      motiongen run job.yaml                 a batch job (see `motiongen schema job`)
+    """
+    ctx.ensure_object(dict)
+    ctx.obj["debug"] = debug
+
+
+def main(argv=None):
+    """Console entry point: runs the group and turns MotiongenError into a one-line message."""
+    args = sys.argv[1:] if argv is None else list(argv)
+    debug = "--debug" in args
+    try:
+        cli.main(args=args, prog_name="motiongen", standalone_mode=False)
+    except click.exceptions.Abort:
+        click.echo("Aborted.", err=True)
+        sys.exit(130)
+    except click.ClickException as e:
+        e.show()
+        sys.exit(e.exit_code)
+    except MotiongenError as e:
+        if debug:
+            raise
+        click.echo(f"error: {e}", err=True)
+        sys.exit(1)
+    sys.exit(0)
+
+
+if __name__ == "__main__":
+    main()

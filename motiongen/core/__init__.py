@@ -1,0 +1,19 @@
+"""Core types and math (numpy only; no torch, no pxr).
+
+Conventions (DESIGN §2), stated once here and in :mod:`motiongen.core.rotations`:
+
+* axes: right-handed, +Y up, the character faces +Z at rest, +X is its left (glTF's convention);
+* units: meters, seconds, radians; inches/degrees only inside readers and writers;
+* quaternions: xyzw, unit, sign-continuous over time;
+* matrices: column vectors (``x' = R @ x``) in row-major numpy arrays;
+* joint order: parents before children, root at index 0;
+* rest pose: joint frames aligned with the world axes, offsets carry the geometry;
+* time: frame i is at ``t = i / fps``, duration ``num_frames / fps``.
+"""
+
+from motiongen.core import rotations
+from motiongen.core.kinematics import forward, forward_skeleton, global_transforms, positions
+from motiongen.core.motion import Motion, PositionBatch
+from motiongen.core.skeleton import Skeleton
+
+__all__ = ["Skeleton", "Motion", "PositionBatch", "rotations", "forward", "forward_skeleton", "global_transforms", "positions"]
