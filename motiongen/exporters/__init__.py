@@ -1,0 +1,201 @@
+"""Writers for motion assets: UsdSkel (.usda/.usdc/.usd/.usdz), glTF 2.0 (.gltf/.glb) and BVH.
+
+One module per format (:mod:`~motiongen.exporters.usd`, :mod:`~motiongen.exporters.gltf`,
+:mod:`~motiongen.exporters.bvh`) merged into one registry, :data:`FORMATS` (the trimesh ``exchange/``
+pattern). Importing this package imports neither pxr nor pygltflib nor torch: a format's module and
+its library are imported when that format is used, and a missing library raises
+:class:`~motiongen.errors.MissingDependencyError` with an install hint then, not before.
+
+Every writer works in three steps (DESIGN §7):
+
+1. **gather** the native document — a ``pxr.Usd.Stage`` in memory, a ``pygltflib.GLTF2``, or a
+   :class:`~motiongen.exporters.bvh.BVHDocument` — with one small function per spec object;
+2. call ``on_document(doc)``, which may edit the document in place or return a replacement;
+3. **write** atomically: a temporary file in the destination folder, then ``os.replace``; no partial
+   file is left on failure.
+
+Conventions of every asset: meters, +Y up, the character faces +Z; frame ``i`` is time code ``i``
+(USD) or ``i / fps`` seconds (glTF). A body mesh (:mod:`~motiongen.exporters.mesh`) makes the asset
+visible in any viewer; ``mesh=None`` writes the skeleton alone (glTF then has no skin: a skin needs a
+mesh, so the joints are plain animated nodes; BVH never has a mesh).
+
+Example::
+
+    from motiongen.exporters import export
+    export(motion, "out/walk.usdz", metadata={"seed": 7})
+"""
+
+from __future__ import annotations
+
+import importlib
+import importlib.util
+import os
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Callable
+
+from motiongen.errors import ExportError, MissingDependencyError
+
+
+@dataclass(frozen=True)
+class FormatSpec:
+    """One registered output format.
+
+    Attributes:
+        name: registry key (``"usd"``, ``"usdz"``, ``"gltf"``, ``"glb"``, ``"bvh"``).
+        extensions: lower-case file extensions with the dot; the first is the default.
+        module: dotted path of the writer module; it defines ``export(motion, path, **kw)``.
+        requires: importable names of the Python packages the writer needs.
+        install_hint: pip requirement to install them.
+        supports_mesh: whether the format can carry the skinned body mesh.
+        description: one line for ``--help`` and listings.
+    """
+
+    name: str
+    extensions: tuple[str, ...]
+    module: str
+    requires: tuple[str, ...]
+    install_hint: str
+    supports_mesh: bool
+    description: str
+
+    def missing(self) -> list[str]:
+        """The required packages that cannot be imported (without importing them)."""
+        return [pkg for pkg in self.requires if importlib.util.find_spec(pkg) is None]
+
+    def available(self) -> bool:
+        return not self.missing()
+
+    def load(self):
+        """Import the writer module; MissingDependencyError if a required package is absent."""
+        missing = self.missing()
+        if missing:
+            raise _missing_dependency(self, missing)
+        return importlib.import_module(self.module)
+
+
+FORMATS: dict[str, FormatSpec] = {
+    "usd": FormatSpec("usd", (".usda", ".usdc", ".usd"), "motiongen.exporters.usd", ("pxr", "trimesh"),
+                      "usd-core trimesh", True, "UsdSkel stage: ASCII .usda, binary crate .usdc/.usd"),
+    "usdz": FormatSpec("usdz", (".usdz",), "motiongen.exporters.usd", ("pxr", "trimesh"),
+                       "usd-core trimesh", True, "UsdSkel stage packaged as a .usdz archive (crate inside)"),
+    "gltf": FormatSpec("gltf", (".gltf",), "motiongen.exporters.gltf", ("pygltflib", "trimesh"),
+                       "pygltflib trimesh", True, "glTF 2.0 JSON with the binary buffer embedded (base64 data URI)"),
+    "glb": FormatSpec("glb", (".glb",), "motiongen.exporters.gltf", ("pygltflib", "trimesh"),
+                      "pygltflib trimesh", True, "glTF 2.0 binary container"),
+    "bvh": FormatSpec("bvh", (".bvh",), "motiongen.exporters.bvh", (), "", False,
+                      "Biovision hierarchy; centimeters by default (scale= meters per unit)"),
+}
+
+# pip names of the importable packages (for the install hint).
+_PIP_NAMES = {"pxr": "usd-core", "pygltflib": "pygltflib", "trimesh": "trimesh"}
+
+
+def _missing_dependency(spec: FormatSpec, missing: list[str]) -> MissingDependencyError:
+    pip = " ".join(_PIP_NAMES.get(m, m) for m in missing)
+    return MissingDependencyError(pip, f"writing {spec.name} files ({', '.join(spec.extensions)})")
+
+
+def formats() -> list[FormatSpec]:
+    """All registered formats, in registry order."""
+    return list(FORMATS.values())
+
+
+def known_extensions() -> list[str]:
+    return [ext for spec in FORMATS.values() for ext in spec.extensions]
+
+
+def format_for_path(path: str | os.PathLike) -> FormatSpec:
+    """The format that writes ``path``, from its extension (case-insensitive).
+
+    Raises ExportError listing the known extensions for an unknown or missing one.
+    """
+    ext = Path(path).suffix.lower()
+    for spec in FORMATS.values():
+        if ext in spec.extensions:
+            return spec
+    raise ExportError(
+        f"cannot tell the format of {os.fspath(path)!r} from its extension {ext or '(none)'!r}; "
+        f"known extensions: {', '.join(known_extensions())}"
+    )
+
+
+def get_format(name: str) -> FormatSpec:
+    """The FormatSpec registered as ``name`` (case-insensitive; a leading dot is ignored)."""
+    key = str(name).lower().lstrip(".")
+    if key in FORMATS:
+        return FORMATS[key]
+    for spec in FORMATS.values():  # an extension given as a format name: "usda", "usdc"
+        if "." + key in spec.extensions:
+            return spec
+    raise ExportError(f"unknown export format {name!r}; known formats: {', '.join(FORMATS)}")
+
+
+def export(
+    motion,
+    path: str | os.PathLike,
+    *,
+    format: str | None = None,
+    mesh: Any = "default",
+    overwrite: bool = False,
+    metadata: dict | None = None,
+    on_document: Callable[[Any], Any] | None = None,
+    **options,
+) -> Path:
+    """Write ``motion`` to ``path`` and return the Path written.
+
+    Args:
+        motion: a :class:`motiongen.core.Motion` (any skeleton; optional ``joint_translations``).
+        path: destination; its extension picks the format unless ``format`` is given (then the
+            extension must be one of that format's).
+        format: a registry name (see :func:`formats`).
+        mesh: ``"default"`` builds the simple skinned humanoid of
+            :func:`motiongen.exporters.mesh.body_mesh`; a :class:`~motiongen.exporters.mesh.BodyMesh`
+            is used as given (rest pose, world, meters); ``None`` writes the skeleton alone.
+            Ignored by BVH.
+        overwrite: replace an existing file; without it an existing file raises ExportError before
+            anything is written.
+        metadata: extra asset metadata (seed, checkpoint hash, source units, ...), merged over
+            ``motion.meta``; USD stores it in the layer's and SkelRoot's customData, glTF in
+            ``asset.extras``. BVH has no place for it.
+        on_document: ``callable(doc) -> doc or None``, called with the gathered native document
+            (``Usd.Stage`` / ``pygltflib.GLTF2`` / ``BVHDocument``) before writing; a returned
+            object replaces the document.
+        **options: format-specific options (BVH: ``scale`` meters per file unit).
+
+    Raises:
+        ExportError: unknown extension or format, existing file, unwritable folder, write failure.
+        MissingDependencyError: the format's Python package is not installed.
+    """
+    spec = get_format(format) if format is not None else format_for_path(path)
+    ext = Path(path).suffix.lower()
+    if ext not in spec.extensions:
+        raise ExportError(
+            f"{os.fspath(path)!r} has the extension {ext or '(none)'!r}, but the {spec.name} format writes "
+            f"{', '.join(spec.extensions)}"
+        )
+    missing = spec.missing()
+    if mesh is None or not spec.supports_mesh or not isinstance(mesh, str):
+        missing = [m for m in missing if m != "trimesh"]  # trimesh only builds the default mesh
+    if missing:
+        raise _missing_dependency(spec, missing)
+    if isinstance(mesh, str) and mesh != "default":
+        raise ExportError(f"mesh must be 'default', None or a BodyMesh, got {mesh!r}")
+    from motiongen.exporters._io import check_destination, check_motion
+
+    check_motion(motion)
+    check_destination(path, overwrite)
+    module = importlib.import_module(spec.module)
+    return module.export(motion, path, mesh=mesh, overwrite=overwrite, metadata=metadata,
+                         on_document=on_document, **options)
+
+
+def apply_hook(doc, on_document):
+    """Run the ``on_document`` hook: its return value replaces ``doc`` unless it is None."""
+    if on_document is None:
+        return doc
+    result = on_document(doc)
+    return doc if result is None else result
+
+
+__all__ = ["FormatSpec", "FORMATS", "formats", "format_for_path", "get_format", "known_extensions", "export"]

@@ -1,0 +1,199 @@
+"""A simple skinned humanoid body for any skeleton, so every asset is visible in any viewer.
+
+:func:`body_mesh` puts a capsule along every bone of the rest pose and a sphere on a head joint,
+built with trimesh, and smooth-skins it: a bone's vertices follow the bone's joint (the parent end,
+whose rotation moves the bone), blended with that joint's parent near the proximal end and with the
+bone's child near the distal end, so joints bend smoothly. At most two influences are non-zero per
+vertex (four slots are stored, the glTF/UsdSkel convention); weights sum to 1.
+
+The mesh is in the rest pose, world frame, meters (the skeleton's ``rest_positions()``, root at
+``offsets[0]``), faces counter-clockwise seen from outside, vertex normals unit length. It is the
+"bind pose" both writers store: USD ``geomBindTransform`` is the identity, glTF vertex positions are
+these.
+"""
+
+from __future__ import annotations
+
+import functools
+from dataclasses import dataclass
+
+import numpy as np
+
+from motiongen.core import rotations as R
+from motiongen.core.skeleton import Skeleton
+from motiongen.errors import MissingDependencyError, ValidationError
+
+#: fraction of a bone's length, at each end, over which weights blend into the neighbouring bone.
+BLEND_ZONE = 0.25
+
+
+def _ro(a, dtype) -> np.ndarray:
+    arr = np.ascontiguousarray(a, dtype=dtype)
+    arr.setflags(write=False)
+    return arr
+
+
+@dataclass(frozen=True, eq=False)
+class BodyMesh:
+    """A triangle mesh skinned to a skeleton.
+
+    Attributes:
+        vertices: (V, 3) float32 meters, world frame, rest pose.
+        normals: (V, 3) float32 unit vertex normals.
+        faces: (F, 3) int64 vertex indices, counter-clockwise seen from outside.
+        joint_indices: (V, 4) int64 joint indices (into the skeleton's joint order); unused slots 0.
+        joint_weights: (V, 4) float32, non-negative, each row sums to 1; unused slots 0.
+    """
+
+    vertices: np.ndarray
+    normals: np.ndarray
+    faces: np.ndarray
+    joint_indices: np.ndarray
+    joint_weights: np.ndarray
+
+    def __post_init__(self):
+        v = _ro(self.vertices, np.float32)
+        n = _ro(self.normals, np.float32)
+        f = _ro(self.faces, np.int64)
+        ji = _ro(self.joint_indices, np.int64)
+        jw = _ro(self.joint_weights, np.float32)
+        V = v.shape[0] if v.ndim == 2 else -1
+        if v.ndim != 2 or v.shape[1] != 3 or V == 0:
+            raise ValidationError(f"vertices must have shape (V, 3) with V > 0, got {v.shape}")
+        for name, arr, width in (("normals", n, 3), ("joint_indices", ji, 4), ("joint_weights", jw, 4)):
+            if arr.shape != (V, width):
+                raise ValidationError(f"{name} must have shape ({V}, {width}), got {arr.shape}")
+        if f.ndim != 2 or f.shape[1] != 3 or f.shape[0] == 0:
+            raise ValidationError(f"faces must have shape (F, 3) with F > 0, got {f.shape}")
+        if f.min() < 0 or f.max() >= V:
+            raise ValidationError(f"faces index vertices outside 0..{V - 1}")
+        if not (np.all(np.isfinite(v)) and np.all(np.isfinite(n)) and np.all(np.isfinite(jw))):
+            raise ValidationError("a BodyMesh must not contain NaN or inf")
+        if np.max(np.abs(np.linalg.norm(n, axis=1) - 1.0)) > 1e-3:
+            raise ValidationError("normals must be unit length")
+        if ji.min() < 0:
+            raise ValidationError("joint_indices must be non-negative")
+        if jw.min() < 0 or np.max(np.abs(jw.sum(axis=1) - 1.0)) > 1e-5:
+            raise ValidationError("joint_weights must be non-negative and sum to 1 per vertex")
+        for name, arr in (("vertices", v), ("normals", n), ("faces", f), ("joint_indices", ji), ("joint_weights", jw)):
+            object.__setattr__(self, name, arr)
+
+    @property
+    def num_vertices(self) -> int:
+        return self.vertices.shape[0]
+
+    def check_skeleton(self, skeleton: Skeleton) -> None:
+        """Raise ValidationError if a used joint index is outside ``skeleton``'s joints."""
+        used = self.joint_indices[self.joint_weights > 0]
+        if used.size and used.max() >= skeleton.num_joints:
+            raise ValidationError(
+                f"the mesh is skinned to joint {int(used.max())}, but the skeleton has {skeleton.num_joints} joints"
+            )
+
+    def extent(self) -> np.ndarray:
+        """(2, 3) float32 min and max corner of the vertices."""
+        return np.stack([self.vertices.min(axis=0), self.vertices.max(axis=0)])
+
+
+def body_mesh(skeleton: Skeleton, *, segments: int = 8) -> BodyMesh:
+    """The default humanoid body of ``skeleton`` (cached per skeleton and ``segments``).
+
+    Each bone (parent joint -> joint, skipped when shorter than 0.1% of the body size) is a capsule
+    of radius ``clip(0.2 * length, 0.015 * size, 0.05 * size)``, where ``size`` is the largest
+    extent of the rest pose; a leaf joint whose name contains "head" gets a sphere of radius
+    ``0.06 * size`` centred one radius beyond it along its bone. ``segments`` sets the capsules'
+    resolution (around and along). A skeleton without bones gets one sphere at the root.
+    """
+    if int(segments) < 3:
+        raise ValidationError(f"segments must be at least 3, got {segments}")
+    return _body_mesh_cached(skeleton, int(segments))
+
+
+@functools.lru_cache(maxsize=32)
+def _body_mesh_cached(skeleton: Skeleton, segments: int) -> BodyMesh:
+    try:
+        import trimesh
+    except ImportError:
+        raise MissingDependencyError("trimesh", "the default body mesh") from None
+
+    rest = skeleton.rest_positions()
+    parents = skeleton.parents
+    size = float(np.max(np.ptp(rest, axis=0))) if skeleton.num_joints > 1 else 0.0
+    if size < 1e-6:
+        size = 1.7  # a lone joint (or coincident joints): a human-sized marker
+    lengths = skeleton.bone_lengths()
+
+    parts: list[tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]] = []
+
+    for j in range(1, skeleton.num_joints):
+        p = int(parents[j])
+        length = float(lengths[j])
+        if length < 1e-3 * size:
+            continue
+        radius = float(np.clip(0.2 * length, 0.015 * size, 0.05 * size))
+        direction = skeleton.offsets[j] / length
+        part = trimesh.creation.capsule(height=length, radius=radius, count=[segments, segments])
+        _place(part, direction, (rest[p] + rest[j]) / 2.0)
+        verts = np.asarray(part.vertices)
+        t = np.clip((verts - rest[p]) @ direction / length, 0.0, 1.0)
+        grand = int(parents[p])
+        w_prox = 0.5 * np.clip(1.0 - t / BLEND_ZONE, 0.0, 1.0) if grand >= 0 else np.zeros_like(t)
+        w_dist = 0.5 * np.clip((t - (1.0 - BLEND_ZONE)) / BLEND_ZONE, 0.0, 1.0)
+        idx = np.zeros((len(verts), 4), np.int64)
+        w = np.zeros((len(verts), 4), np.float64)
+        idx[:, 0] = p
+        # the second slot holds whichever neighbour blends in (they never overlap: BLEND_ZONE <= 0.5)
+        idx[:, 1] = np.where(w_prox > 0, max(grand, 0), np.where(w_dist > 0, j, 0))
+        w[:, 1] = w_prox + w_dist
+        w[:, 0] = 1.0 - w[:, 1]
+        parts.append(_part_arrays(part, idx, w))
+
+    for j in range(skeleton.num_joints):
+        if "head" in skeleton.names[j].lower() and not skeleton.children(j):
+            radius = 0.06 * size
+            up = skeleton.offsets[j] / lengths[j] if j > 0 and lengths[j] > 1e-9 else np.array([0.0, 1.0, 0.0])
+            part = trimesh.creation.icosphere(subdivisions=2, radius=radius)
+            part.apply_translation(rest[j] + up * radius)
+            parts.append(_rigid(part, j))
+
+    if not parts:
+        part = trimesh.creation.icosphere(subdivisions=2, radius=0.05 * size)
+        part.apply_translation(rest[0])
+        parts.append(_rigid(part, 0))
+
+    vertices, normals, faces, idx, w = [], [], [], [], []
+    base = 0
+    for v, n, f, i, ww in parts:
+        vertices.append(v)
+        normals.append(n)
+        faces.append(f + base)
+        idx.append(i)
+        w.append(ww)
+        base += len(v)
+    w_all = np.concatenate(w).astype(np.float32)
+    w_all /= w_all.sum(axis=1, keepdims=True)
+    n_all = np.concatenate(normals)
+    n_all /= np.linalg.norm(n_all, axis=1, keepdims=True)
+    return BodyMesh(np.concatenate(vertices), n_all, np.concatenate(faces), np.concatenate(idx), w_all)
+
+
+def _place(part, direction: np.ndarray, center: np.ndarray) -> None:
+    """Rotate a +Z-aligned trimesh primitive onto ``direction`` and move its centre to ``center``."""
+    m = np.eye(4)
+    m[:3, :3] = R.to_matrix(R.between_vectors(np.array([0.0, 0.0, 1.0]), direction))
+    m[:3, 3] = center
+    part.apply_transform(m)
+
+
+def _part_arrays(part, idx, w):
+    normals = np.asarray(part.vertex_normals, dtype=np.float64)
+    return (np.asarray(part.vertices, np.float64), normals, np.asarray(part.faces, np.int64), idx, w)
+
+
+def _rigid(part, joint: int):
+    V = len(part.vertices)
+    idx = np.zeros((V, 4), np.int64)
+    idx[:, 0] = joint
+    w = np.zeros((V, 4))
+    w[:, 0] = 1.0
+    return _part_arrays(part, idx, w)

@@ -1,0 +1,319 @@
+"""BVH reader for any skeleton.
+
+* Any rotation order per joint: channels ``Zrotation Yrotation Xrotation`` mean
+  ``R = Rz @ Ry @ Rx`` (intrinsic, in the order written), see :mod:`motiongen.core.rotations`.
+* Position channels on any joint *replace* that joint's OFFSET for the frame (the root's give its
+  world position; other joints' go to ``Motion.joint_translations``).
+* ``End Site`` blocks are kept in ``meta["end_sites"]`` (joint name -> offset in meters) but are not
+  joints (they have no channels).
+* CRLF, tabs and arbitrary whitespace are accepted; errors carry file and line.
+* Units: ``scale`` meters per file unit. CMU conversions (recognised by their joint names) use the
+  CMU factor 0.056444; any other file defaults to centimeters (0.01), the unit most BVH exporters
+  write. The unit used is recorded in ``meta["scale_m_per_unit"]``.
+* The CMU conversions start with a synthetic T-pose frame; ``drop_tpose="auto"`` detects and drops
+  it (``meta["dropped_tpose"]``).
+* Frame rate: ``fps`` from the caller (or the trial index) wins over the header's ``Frame Time``,
+  which is sometimes wrong; ``meta["header_fps"]`` keeps the header's value.
+"""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import numpy as np
+
+from motiongen.core import rotations as R
+from motiongen.core.motion import Motion
+from motiongen.core.skeleton import Skeleton
+from motiongen.errors import MotionFormatError
+
+CMU_SCALE = 0.056444
+DEFAULT_BVH_SCALE = 0.01  # centimeters, for BVH files that are not recognised as CMU
+_CMU_BVH_MARKERS = {"LHipJoint", "RHipJoint", "LowerBack", "Spine1", "Neck1", "LeftFingerBase"}
+_CHANNELS = {"xposition", "yposition", "zposition", "xrotation", "yrotation", "zrotation"}
+_TOKEN = re.compile(r"\S+")
+
+
+def _tokens_with_lines(text: str, end: int):
+    """Yield (token, line) for the hierarchy part of the file (up to character ``end``)."""
+    line = 1
+    pos = 0
+    for m in _TOKEN.finditer(text, 0, end):
+        line += text.count("\n", pos, m.start())
+        pos = m.start()
+        yield m.group(0), line
+
+
+def read_bvh(path: str | Path, *, fps: float | None = None, scale: float | None = None, drop_tpose="auto",
+             data: bytes | str | None = None, name: str | None = None) -> Motion:
+    """Parse a BVH file -> Motion (meters, joint frames aligned with the world at rest).
+
+    Args:
+        path: the file (or just its name when ``data`` holds the content).
+        fps: the true frame rate if known (overrides the header).
+        scale: meters per file unit (default: CMU factor for CMU conversions, else centimeters).
+        drop_tpose: "auto" (drop a detected synthetic T-pose first frame), True (always drop frame 0)
+            or False (keep every frame).
+    """
+    if data is None:
+        try:
+            data = Path(path).read_bytes()
+        except OSError as e:
+            raise MotionFormatError(f"cannot read file: {e.strerror}", path) from None
+    if isinstance(data, bytes):
+        if b"\x00" in data[:4096]:
+            raise MotionFormatError("binary data where a BVH text file was expected", path)
+        text = data.decode("utf-8", errors="replace")
+    else:
+        text = data
+    m_motion = re.search(r"^\s*MOTION\s*$", text, re.MULTILINE)
+    if not re.match(r"\s*HIERARCHY\b", text):
+        raise MotionFormatError("expected 'HIERARCHY' at the start of a BVH file", path, 1)
+    if m_motion is None:
+        raise MotionFormatError("no MOTION section (truncated file?)", path, text.count("\n") + 1)
+    names: list[str] = []
+    parents: list[int] = []
+    offsets: list[np.ndarray] = []
+    channels: list[list[str]] = []
+    end_sites: dict[str, list[float]] = {}
+    toks = list(_tokens_with_lines(text, m_motion.start()))
+    i = 1  # after HIERARCHY
+    stack: list[int] = []  # joint indices; -2 marks an End Site block
+    pending: tuple[str, int, int] | None = None  # (kind, parent, line) awaiting '{'
+    last_line = toks[-1][1] if toks else 1
+
+    def need(k: int, what: str) -> tuple[str, int]:
+        if k >= len(toks):
+            raise MotionFormatError(f"unexpected end of hierarchy: expected {what}", path, last_line)
+        return toks[k]
+
+    def number(k: int, what: str) -> float:
+        tok, ln = need(k, what)
+        try:
+            v = float(tok)
+        except ValueError:
+            raise MotionFormatError(f"{what}: expected a number, found {tok!r}", path, ln) from None
+        if not np.isfinite(v):
+            raise MotionFormatError(f"{what}: values must be finite, found {tok!r}", path, ln)
+        return v
+
+    seen_root = False
+    while i < len(toks):
+        tok, ln = toks[i]
+        key = tok.upper()
+        if key in ("ROOT", "JOINT"):
+            if key == "ROOT":
+                if seen_root or stack:
+                    raise MotionFormatError("only one ROOT is supported, at the top of the hierarchy", path, ln)
+                seen_root = True
+            elif not stack or stack[-1] < 0:
+                raise MotionFormatError("JOINT outside a joint block", path, ln)
+            jname, _ = need(i + 1, "a joint name")
+            if jname in names:
+                raise MotionFormatError(f"joint name {jname!r} is used twice", path, ln)
+            names.append(jname)
+            parents.append(stack[-1] if stack else -1)
+            offsets.append(np.zeros(3))
+            channels.append([])
+            pending = ("joint", len(names) - 1, ln)
+            i += 2
+        elif key == "END":
+            site, _ = need(i + 1, "'Site'")
+            if site.upper() != "SITE":
+                raise MotionFormatError(f"expected 'End Site', found 'End {site}'", path, ln)
+            if not stack or stack[-1] < 0:
+                raise MotionFormatError("End Site outside a joint block", path, ln)
+            pending = ("end", stack[-1], ln)
+            i += 2
+        elif tok == "{":
+            if pending is None:
+                raise MotionFormatError("'{' without a joint or End Site before it", path, ln)
+            stack.append(pending[1] if pending[0] == "joint" else -2 - pending[1])
+            pending = None
+            i += 1
+        elif tok == "}":
+            if not stack:
+                raise MotionFormatError("unbalanced '}'", path, ln)
+            stack.pop()
+            i += 1
+        elif key == "OFFSET":
+            if not stack:
+                raise MotionFormatError("OFFSET outside a joint block", path, ln)
+            vals = np.array([number(i + k, "OFFSET") for k in (1, 2, 3)])
+            if stack[-1] >= 0:
+                offsets[stack[-1]] = vals
+            else:
+                end_sites[names[-2 - stack[-1]]] = vals.tolist()
+            i += 4
+        elif key == "CHANNELS":
+            if not stack or stack[-1] < 0:
+                raise MotionFormatError("CHANNELS outside a joint block", path, ln)
+            ctok, cln = need(i + 1, "a channel count")
+            if not ctok.isdigit():
+                raise MotionFormatError(f"expected a channel count, found {ctok!r}", path, cln)
+            n = int(ctok)
+            if n > 64:
+                raise MotionFormatError(f"implausible channel count {n}", path, cln)
+            chans = []
+            for k in range(n):
+                c, cl = need(i + 2 + k, f"{n} channel names")
+                if c.lower() not in _CHANNELS:
+                    raise MotionFormatError(f"unknown channel {c!r}; expected X/Y/Z position/rotation (wrong channel count?)", path, cl)
+                chans.append(c.lower())
+            if len(set(chans)) != len(chans):
+                raise MotionFormatError(f"repeated channel in {' '.join(chans)}", path, ln)
+            channels[stack[-1]] = chans
+            i += 2 + n
+        else:
+            raise MotionFormatError(f"unexpected token {tok!r} in the hierarchy", path, ln)
+    if stack or pending is not None:
+        raise MotionFormatError("hierarchy ends with an unclosed block (missing '}')", path, last_line)
+    if not names:
+        raise MotionFormatError("the hierarchy has no joints", path, 1)
+    # MOTION section.
+    body = text[m_motion.end():]
+    base_line = text.count("\n", 0, m_motion.end()) + 1
+    body_lines = body.split("\n")
+    k = 0
+    while k < len(body_lines) and not body_lines[k].strip():
+        k += 1
+
+    def header(kw: str) -> str:
+        nonlocal k
+        if k >= len(body_lines):
+            raise MotionFormatError(f"expected '{kw}' after MOTION (truncated file?)", path, base_line + k)
+        s = body_lines[k].strip()
+        if not s.lower().startswith(kw.lower()):
+            raise MotionFormatError(f"expected '{kw}', found {s[:40]!r}", path, base_line + k)
+        k += 1
+        return s[len(kw):].strip()
+
+    frames_txt = header("Frames:")
+    try:
+        declared = int(frames_txt)
+    except ValueError:
+        raise MotionFormatError(f"Frames: expected an integer, found {frames_txt!r}", path, base_line + k - 1) from None
+    if declared < 0:
+        raise MotionFormatError(f"Frames: must not be negative, found {declared}", path, base_line + k - 1)
+    ft_txt = header("Frame Time:")
+    try:
+        frame_time = float(ft_txt)
+    except ValueError:
+        raise MotionFormatError(f"Frame Time: expected a number, found {ft_txt!r}", path, base_line + k - 1) from None
+    if not np.isfinite(frame_time) or frame_time <= 0:
+        raise MotionFormatError(f"Frame Time: must be positive, found {ft_txt!r}", path, base_line + k - 1)
+    data_lines = [ln for ln in body_lines[k:]]
+    while data_lines and not data_lines[-1].strip():
+        data_lines.pop()
+    width = sum(len(c) for c in channels)
+    if declared == 0 or not data_lines:
+        raise MotionFormatError("the motion has no frames", path, base_line + k)
+    if len(data_lines) < declared:
+        raise MotionFormatError(f"header declares {declared} frames but the file has {len(data_lines)} (truncated file?)",
+                                path, base_line + k + len(data_lines) - 1)
+    if len(data_lines) > declared:
+        extra = data_lines[declared:]
+        if any(s.strip() for s in extra):
+            raise MotionFormatError(f"header declares {declared} frames but the file has more lines", path, base_line + k + declared)
+        data_lines = data_lines[:declared]
+    flat_text = " ".join(data_lines)
+    try:
+        flat = np.array(flat_text.split(), dtype=np.float64)
+    except ValueError:
+        for r, s in enumerate(data_lines):
+            for t in s.split():
+                try:
+                    float(t)
+                except ValueError:
+                    raise MotionFormatError(f"expected a number, found {t!r}", path, base_line + k + r) from None
+        raise
+    if flat.size != declared * width:
+        for r, s in enumerate(data_lines):
+            n = len(s.split())
+            if n != width:
+                raise MotionFormatError(f"frame {r} has {n} values; the hierarchy declares {width} channels", path, base_line + k + r)
+    table = flat.reshape(declared, width)
+    if not np.all(np.isfinite(table)):
+        r = int(np.argwhere(~np.isfinite(table))[0][0])
+        raise MotionFormatError("values must be finite (found NaN or inf)", path, base_line + k + r)
+    names_set = set(names)
+    is_cmu = _CMU_BVH_MARKERS <= names_set
+    if scale is None:
+        scale = CMU_SCALE if is_cmu else DEFAULT_BVH_SCALE
+    scale = float(scale)
+    header_fps = 1.0 / frame_time
+    rounded = round(header_fps)
+    if abs(header_fps - rounded) < 1e-3 * max(1.0, rounded):
+        header_fps = float(rounded)
+    T = declared
+    J = len(names)
+    rot = R.identity((T, J))
+    root_pos = np.tile(offsets[0] * scale, (T, 1))
+    translations = None
+    col = 0
+    for j, chans in enumerate(channels):
+        rot_axes = ""
+        rot_cols = []
+        pos_cols = {}
+        for c in chans:
+            if c.endswith("rotation"):
+                rot_axes += c[0].upper()
+                rot_cols.append(col)
+            else:
+                pos_cols["xyz".index(c[0])] = col
+            col += 1
+        if rot_axes:
+            rot[:, j] = R.from_euler(np.deg2rad(table[:, rot_cols]), rot_axes, intrinsic=True)
+        if pos_cols:
+            if j == 0:
+                for axis, c in pos_cols.items():
+                    root_pos[:, axis] = table[:, c] * scale
+            else:
+                if translations is None:
+                    translations = np.tile(np.asarray(offsets) * scale, (T, 1, 1))
+                for axis, c in pos_cols.items():
+                    translations[:, j, axis] = table[:, c] * scale
+    dropped = False
+    if drop_tpose is True or (drop_tpose == "auto" and _looks_like_tpose(table, channels)):
+        if T < 2:
+            raise MotionFormatError("the motion has only its T-pose frame", path, base_line + k)
+        rot, root_pos = rot[1:], root_pos[1:]
+        translations = None if translations is None else translations[1:]
+        dropped = True
+    rot = R.make_continuous(rot, axis=0)
+    skel = Skeleton(tuple(names), np.array(parents), np.asarray(offsets) * scale)
+    meta = {
+        "source": str(path), "format": "bvh", "scale_m_per_unit": scale, "header_fps": header_fps,
+        "fps_source": "caller" if fps is not None else "header", "dropped_tpose": dropped,
+        "end_sites": {n: (np.asarray(v) * scale).tolist() for n, v in end_sites.items()}, "cmu": is_cmu,
+    }
+    return Motion(skel, header_fps if fps is None else float(fps), rot, root_pos, name or Path(str(path)).stem, meta, translations)
+
+
+def _looks_like_tpose(table: np.ndarray, channels: list[list[str]]) -> bool:
+    """True when frame 0 is the synthetic T-pose of the CMU conversions.
+
+    That frame has whole-degree rotation values (a hand-made pose: 0 except a few like ±21, ±16, ±8),
+    a zero root rotation, and differs visibly from frame 1, while real capture has fractional values.
+    """
+    if table.shape[0] < 2:
+        return False
+    rot_cols = []
+    root_rot_cols = []
+    col = 0
+    for j, chans in enumerate(channels):
+        for c in chans:
+            if c.endswith("rotation"):
+                rot_cols.append(col)
+                if j == 0:
+                    root_rot_cols.append(col)
+            col += 1
+    if not rot_cols:
+        return False
+    f0 = table[0, rot_cols]
+    integral = np.all(np.abs(f0 - np.round(f0)) < 1e-6)
+    root_zero = np.all(table[0, root_rot_cols] == 0.0)
+    differs = np.max(np.abs(table[0, rot_cols] - table[1, rot_cols])) > 1.0
+    frame1_integral = np.all(np.abs(table[1, rot_cols] - np.round(table[1, rot_cols])) < 1e-6)
+    return bool(integral and root_zero and differs and not frame1_integral)
