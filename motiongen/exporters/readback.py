@@ -1,0 +1,271 @@
+"""Read written assets back through their own libraries, for tests and previews.
+
+Each reader returns a :class:`ReadBack`: joint names, key times (seconds) and world joint positions
+(T, J, 3) in meters, computed by the format's own machinery, independently of the writer:
+
+* USD: ``UsdSkel.Cache`` -> ``SkeletonQuery.ComputeJointWorldTransforms`` at every time code of the
+  ``AnimQuery``; positions in the stage's units scaled to meters with ``metersPerUnit``.
+* glTF: pygltflib parses the file; forward kinematics of the node TRS data at every sampler key
+  (our own FK from node data, not the writer's arrays).
+* BVH: :meth:`motiongen.exporters.bvh.BVHDocument.parse` and FK of the channels.
+
+Importing this module imports no optional library; each reader imports its own.
+"""
+
+from __future__ import annotations
+
+import base64
+import os
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from motiongen.core import rotations as R
+
+
+@dataclass(frozen=True)
+class ReadBack:
+    """What an asset says about its joints.
+
+    Attributes:
+        names: (J,) joint names in the file's joint order.
+        times: (T,) seconds of the keys / time codes.
+        positions: (T, J, 3) world joint positions, meters.
+        fps: frames per second stated by the file (USD ``timeCodesPerSecond``, BVH ``1/Frame Time``,
+            glTF ``asset.extras["fps"]`` or the key spacing).
+    """
+
+    names: tuple[str, ...]
+    times: np.ndarray
+    positions: np.ndarray
+    fps: float
+
+
+# --------------------------------------------------------------------------------------------------
+# USD
+
+
+def read_usd(path: str | os.PathLike) -> ReadBack:
+    """Joint world positions of the first Skeleton in a USD file (any of .usda/.usdc/.usd/.usdz)."""
+    from pxr import Usd, UsdGeom, UsdSkel
+
+    stage = Usd.Stage.Open(str(path))
+    if stage is None:
+        raise ValueError(f"USD could not open {path}")
+    skel_prim = next((p for p in stage.Traverse() if p.IsA(UsdSkel.Skeleton)), None)
+    if skel_prim is None:
+        raise ValueError(f"{path} has no Skeleton prim")
+    root = UsdSkel.Root.Find(skel_prim)
+    cache = UsdSkel.Cache()
+    cache.Populate(root, Usd.PrimDefaultPredicate)
+    query = cache.GetSkelQuery(UsdSkel.Skeleton(skel_prim))
+    anim = query.GetAnimQuery()
+    codes = list(anim.GetJointTransformTimeSamples()) if anim else []
+    if not codes:
+        codes = [Usd.TimeCode.Default()]
+    xf = UsdGeom.XformCache()
+    out = []
+    for code in codes:
+        xf.SetTime(Usd.TimeCode(code) if not isinstance(code, Usd.TimeCode) else code)
+        m = np.array(query.ComputeJointWorldTransforms(xf), dtype=np.float64)  # row-vector: t in row 3
+        out.append(m[:, 3, :3])
+    positions = np.stack(out) * UsdGeom.GetStageMetersPerUnit(stage)
+    skel = UsdSkel.Skeleton(skel_prim)
+    names = skel.GetJointNamesAttr().Get()
+    if not names:
+        names = [str(t).rsplit("/", 1)[-1] for t in query.GetJointOrder()]
+    tcps = stage.GetTimeCodesPerSecond()
+    times = np.array([0.0 if isinstance(c, Usd.TimeCode) else float(c) for c in codes]) / tcps
+    return ReadBack(tuple(str(n) for n in names), times, positions, float(tcps))
+
+
+def usd_joint_world_positions(path: str | os.PathLike) -> np.ndarray:
+    """(T, J, 3) world joint positions (meters) at every time code of the file's SkelAnimation."""
+    return read_usd(path).positions
+
+
+def usd_skinned_points(path: str | os.PathLike, time_code: float) -> np.ndarray:
+    """(V, 3) world positions of the skinned body mesh at ``time_code``, skinned by UsdSkel itself."""
+    from pxr import Usd, UsdGeom, UsdSkel
+
+    stage = Usd.Stage.Open(str(path))
+    skel_prim = next(p for p in stage.Traverse() if p.IsA(UsdSkel.Skeleton))
+    root = UsdSkel.Root.Find(skel_prim)
+    cache = UsdSkel.Cache()
+    cache.Populate(root, Usd.PrimDefaultPredicate)
+    query = cache.GetSkelQuery(UsdSkel.Skeleton(skel_prim))
+    xf = UsdGeom.XformCache(time_code)
+    skinning = query.ComputeSkinningTransforms(time_code)
+    for binding in cache.ComputeSkelBindings(root, Usd.PrimDefaultPredicate):
+        for sq in binding.GetSkinningTargets():
+            mesh = UsdGeom.Mesh(sq.GetPrim())
+            points = mesh.GetPointsAttr().Get(time_code)
+            sq.ComputeSkinnedPoints(skinning, points, time_code)
+            world = np.array(points, dtype=np.float64)
+            m = np.array(xf.GetLocalToWorldTransform(skel_prim))  # skinned points are in skeleton space
+            return world @ m[:3, :3] + m[3, :3]
+    raise ValueError(f"{path} has no skinned mesh")
+
+
+# --------------------------------------------------------------------------------------------------
+# glTF
+
+_COMPONENTS = {5120: np.int8, 5121: np.uint8, 5122: np.int16, 5123: np.uint16, 5125: np.uint32, 5126: np.float32}
+_WIDTH = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4, "MAT2": 4, "MAT3": 9, "MAT4": 16}
+
+
+def _gltf_load(path):
+    import pygltflib
+
+    return pygltflib.GLTF2.load(str(path))
+
+
+def _buffer_bytes(gltf, index: int, path: Path) -> bytes:
+    buf = gltf.buffers[index]
+    if buf.uri is None:
+        blob = gltf.binary_blob()
+        if blob is None:
+            raise ValueError(f"{path}: buffer {index} has no uri and the file has no binary chunk")
+        return blob
+    if buf.uri.startswith("data:"):
+        return base64.b64decode(buf.uri.split(",", 1)[1])
+    return (path.parent / buf.uri).read_bytes()
+
+
+def gltf_accessor(gltf, index: int, path: str | os.PathLike = ".") -> np.ndarray:
+    """The data of accessor ``index`` as (count, width) (MAT4: (count, 16), column-major as stored)."""
+    acc = gltf.accessors[index]
+    width = _WIDTH[acc.type]
+    dtype = np.dtype(_COMPONENTS[acc.componentType])
+    if acc.bufferView is None:
+        return np.zeros((acc.count, width), dtype)
+    view = gltf.bufferViews[acc.bufferView]
+    data = _buffer_bytes(gltf, view.buffer, Path(path))
+    start = (view.byteOffset or 0) + (acc.byteOffset or 0)
+    stride = view.byteStride or dtype.itemsize * width
+    rows = np.lib.stride_tricks.as_strided(
+        np.frombuffer(data, np.uint8, offset=start), shape=(acc.count, dtype.itemsize * width), strides=(stride, 1))
+    return np.frombuffer(rows.copy().tobytes(), dtype).reshape(acc.count, width)
+
+
+def read_gltf(path: str | os.PathLike) -> ReadBack:
+    """Joint world positions at every key of the first animation, by FK of the node TRS data.
+
+    The joints are ``skins[0].joints`` when there is a skin, else every node without a mesh (in node
+    order). Channels are evaluated at the union of their key times (LINEAR: component-wise
+    interpolation, rotations renormalised; STEP: previous key). Nodes without a channel keep their
+    static TRS (or ``matrix``).
+    """
+    path = Path(path)
+    gltf = _gltf_load(path)
+    N = len(gltf.nodes)
+    parent = np.full(N, -1)
+    for i, node in enumerate(gltf.nodes):
+        for c in node.children or []:
+            parent[c] = i
+    joints = list(gltf.skins[0].joints) if gltf.skins else [i for i, n in enumerate(gltf.nodes) if n.mesh is None]
+
+    anim = gltf.animations[0] if gltf.animations else None
+    channels = []
+    key_times: list[np.ndarray] = []
+    if anim is not None:
+        for ch in anim.channels:
+            sampler = anim.samplers[ch.sampler]
+            times = gltf_accessor(gltf, sampler.input, path)[:, 0].astype(np.float64)
+            values = gltf_accessor(gltf, sampler.output, path).astype(np.float64)
+            if sampler.interpolation == "CUBICSPLINE":
+                raise ValueError("CUBICSPLINE samplers are not supported by this read-back")
+            channels.append((ch.target.node, ch.target.path, times, values, sampler.interpolation or "LINEAR"))
+            key_times.append(times)
+    times = np.unique(np.concatenate(key_times)) if key_times else np.zeros(1)
+    K = len(times)
+
+    trs = {}
+    for i, node in enumerate(gltf.nodes):
+        if node.matrix is not None and list(node.matrix) != [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]:
+            trs[i] = np.broadcast_to(np.array(node.matrix, np.float64).reshape(4, 4).T, (K, 4, 4)).copy()
+            continue
+        trs[i] = [
+            np.tile(np.array(node.translation if node.translation is not None else [0, 0, 0], np.float64), (K, 1)),
+            np.tile(np.array(node.rotation if node.rotation is not None else [0, 0, 0, 1], np.float64), (K, 1)),
+            np.tile(np.array(node.scale if node.scale is not None else [1, 1, 1], np.float64), (K, 1)),
+        ]
+    slot = {"translation": 0, "rotation": 1, "scale": 2}
+    for node, prop, t, v, interp in channels:
+        if prop not in slot:
+            continue
+        trs[node][slot[prop]] = _sample(t, v, times, interp, rotation=prop == "rotation")
+
+    local = np.empty((N, K, 4, 4))
+    for i in range(N):
+        if isinstance(trs[i], np.ndarray):
+            local[i] = trs[i]
+            continue
+        t, q, s = trs[i]
+        m = np.zeros((K, 4, 4))
+        m[:, :3, :3] = R.to_matrix(q / np.linalg.norm(q, axis=-1, keepdims=True)) * s[:, None, :]
+        m[:, :3, 3] = t
+        m[:, 3, 3] = 1.0
+        local[i] = m
+    world = np.empty_like(local)
+    done = np.zeros(N, bool)
+
+    def resolve(i: int) -> np.ndarray:
+        if not done[i]:
+            world[i] = local[i] if parent[i] < 0 else resolve(parent[i]) @ local[i]
+            done[i] = True
+        return world[i]
+
+    positions = np.stack([resolve(j)[:, :3, 3] for j in joints], axis=1)
+    extras = gltf.asset.extras or {}
+    fps = float(extras.get("fps", 0.0)) or (1.0 / float(np.median(np.diff(times))) if K > 1 else 0.0)
+    names = tuple(gltf.nodes[j].name or f"node{j}" for j in joints)
+    return ReadBack(names, times, positions, fps)
+
+
+def _sample(t: np.ndarray, v: np.ndarray, times: np.ndarray, interp: str, rotation: bool) -> np.ndarray:
+    if len(t) == len(times) and np.array_equal(t, times):
+        out = v.copy()
+    elif interp == "STEP":
+        out = v[np.clip(np.searchsorted(t, times, side="right") - 1, 0, len(t) - 1)]
+    else:
+        out = np.stack([np.interp(times, t, v[:, k]) for k in range(v.shape[1])], axis=1)
+    if rotation:
+        out /= np.linalg.norm(out, axis=-1, keepdims=True)
+    return out
+
+
+def gltf_joint_world_positions(path: str | os.PathLike) -> np.ndarray:
+    """(T, J, 3) world joint positions (meters) at every animation key, FK of the glTF node data."""
+    return read_gltf(path).positions
+
+
+# --------------------------------------------------------------------------------------------------
+# BVH
+
+
+def read_bvh(path: str | os.PathLike, scale: float | None = None) -> ReadBack:
+    """Joint world positions of a BVH file written in ``scale`` meters per unit (default: the
+    writer's centimeters), through the minimal parser in :mod:`motiongen.exporters.bvh`."""
+    from motiongen.exporters.bvh import DEFAULT_SCALE, BVHDocument, document_world_positions
+
+    doc = BVHDocument.parse(Path(path).read_text(), scale=DEFAULT_SCALE if scale is None else scale, path=str(path))
+    positions = document_world_positions(doc)
+    times = np.arange(doc.frames.shape[0]) * doc.frame_time
+    return ReadBack(tuple(j.name for j in doc.joints), times, positions, 1.0 / doc.frame_time)
+
+
+def bvh_joint_world_positions(path: str | os.PathLike, scale: float | None = None) -> np.ndarray:
+    """(T, J, 3) world joint positions (meters) of a BVH file, joints in file order."""
+    return read_bvh(path, scale).positions
+
+
+READERS = {"usd": read_usd, "usdz": read_usd, "gltf": read_gltf, "glb": read_gltf, "bvh": read_bvh}
+
+
+def read_asset(path: str | os.PathLike) -> ReadBack:
+    """Read any asset the exporters write, by extension."""
+    from motiongen.exporters import format_for_path
+
+    return READERS[format_for_path(path).name](path)
