@@ -1,9 +1,12 @@
 """BVH writer, the counterpart of the BVH reader (``motiongen.mocap.bvh``).
 
-Units: the file is written in **centimeters** by default (``scale = 0.01`` meters per file unit, the
-unit most BVH tools and data sets — MotionBuilder, LAFAN1, Mixamo conversions — use); pass
-``scale=`` to choose another (``1.0`` for meters, ``0.056444`` for CMU's units). The reader takes
-the same ``scale`` argument to read a file back in meters. Angles are degrees.
+Units: ``scale`` is meters per file unit. By default (``scale=None``) the file is written in
+**centimeters** (0.01, the unit most BVH tools and data sets — MotionBuilder, LAFAN1, Mixamo
+conversions — use and the reader's default for non-CMU files), except for skeletons with the CMU
+conversion's joint names (which the reader recognises and reads in CMU units, 0.056444 m): those are
+written in CMU units, so that every file we write reads back in meters with the reader's defaults.
+Pass ``scale=`` to choose (``1.0`` for meters) and give the reader the same ``scale``. Angles are
+degrees.
 
 Layout:
 
@@ -12,8 +15,9 @@ Layout:
   has ``CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation``; every other joint
   ``CHANNELS 3 Zrotation Yrotation Xrotation``, or 6 channels with positions first when the Motion's
   ``joint_translations`` move it away from its rest offset in some frame. Each leaf gets an
-  ``End Site`` along its bone (half the bone's length, at least 5 cm), since a BVH joint has no length
-  of its own.
+  ``End Site``: the one the reader kept in ``motion.meta["end_sites"]`` (meters) when there is one,
+  else along its bone (half the bone's length, at least 5 cm), since a BVH joint has no length of
+  its own.
 * ``MOTION``: ``Frames: T``, ``Frame Time: 1/fps`` seconds, one line per frame. The root's position
   channels hold its world position (absolute, not added to OFFSET); position channels of other
   joints hold their translation in the parent frame. Rotations are intrinsic ZYX Euler angles,
@@ -44,6 +48,10 @@ from motiongen.exporters import _io
 
 #: default length unit of written files: meters per file unit (centimeters).
 DEFAULT_SCALE = 0.01
+#: CMU's BVH unit (the reader's factor for files it recognises as CMU conversions).
+CMU_SCALE = 0.056444
+# joint names by which the BVH reader recognises a CMU conversion (motiongen.mocap.bvh)
+CMU_MARKERS = frozenset({"LHipJoint", "RHipJoint", "LowerBack", "Spine1", "Neck1", "LeftFingerBase"})
 ROOT_CHANNELS = ("Xposition", "Yposition", "Zposition", "Zrotation", "Yrotation", "Xrotation")
 ROTATION_CHANNELS = ("Zrotation", "Yrotation", "Xrotation")
 _NAME_OK = re.compile(r"^\S+$")
@@ -234,9 +242,10 @@ def export(
     overwrite: bool = False,
     metadata: dict | None = None,
     on_document: Callable[[Any], Any] | None = None,
-    scale: float = DEFAULT_SCALE,
+    scale: float | None = None,
 ) -> Path:
-    """Write ``motion`` as BVH (``scale`` meters per file unit; ``mesh``/``metadata`` are ignored)."""
+    """Write ``motion`` as BVH (``scale`` meters per file unit, None: :func:`default_scale`;
+    ``mesh`` and ``metadata`` are ignored)."""
     from motiongen.exporters import apply_hook
 
     _io.check_motion(motion)
@@ -253,14 +262,20 @@ def export(
 # gather
 
 
-def gather_document(motion: Motion, *, scale: float = DEFAULT_SCALE) -> BVHDocument:
-    """The BVHDocument of ``motion`` in file units of ``scale`` meters."""
-    scale = float(scale)
+def default_scale(skeleton: Skeleton) -> float:
+    """Meters per file unit written when no ``scale`` is given: CMU units for skeletons the reader
+    recognises as CMU conversions (by joint names), else centimeters."""
+    return CMU_SCALE if CMU_MARKERS <= set(gather_names(skeleton)) else DEFAULT_SCALE
+
+
+def gather_document(motion: Motion, *, scale: float | None = None) -> BVHDocument:
+    """The BVHDocument of ``motion`` in file units of ``scale`` meters (None: :func:`default_scale`)."""
+    scale = default_scale(motion.skeleton) if scale is None else float(scale)
     if not np.isfinite(scale) or scale <= 0:
         raise ExportError(f"scale (meters per BVH unit) must be a positive number, got {scale}")
     skeleton = motion.skeleton
     moving = translated_joints(motion)
-    joints = gather_hierarchy(skeleton, moving, scale)
+    joints = gather_hierarchy(skeleton, moving, scale, end_sites=motion.meta.get("end_sites"))
     frames = gather_frames(motion, joints, scale)
     return BVHDocument(joints, 1.0 / motion.fps, frames, scale)
 
@@ -276,9 +291,14 @@ def translated_joints(motion: Motion, tol: float = 1e-9) -> np.ndarray:
     return out
 
 
-def gather_hierarchy(skeleton: Skeleton, translated: np.ndarray, scale: float) -> list[BVHJoint]:
-    """Joints with offsets in file units, channels and End Sites (leaves)."""
+def gather_hierarchy(skeleton: Skeleton, translated: np.ndarray, scale: float,
+                     end_sites: dict | None = None) -> list[BVHJoint]:
+    """Joints with offsets in file units, channels and End Sites (leaves).
+
+    ``end_sites`` maps joint names to End Site offsets in meters (the reader's ``meta["end_sites"]``).
+    """
     names = gather_names(skeleton)
+    end_sites = end_sites if isinstance(end_sites, dict) else {}
     joints = []
     for j in range(skeleton.num_joints):
         if j == 0:
@@ -287,7 +307,7 @@ def gather_hierarchy(skeleton: Skeleton, translated: np.ndarray, scale: float) -
             channels = list(ROOT_CHANNELS)
         else:
             channels = list(ROTATION_CHANNELS)
-        end = gather_end_site(skeleton, j, scale) if not skeleton.children(j) else None
+        end = gather_end_site(skeleton, j, scale, end_sites.get(skeleton.names[j])) if not skeleton.children(j) else None
         joints.append(BVHJoint(names[j], int(skeleton.parents[j]), skeleton.offsets[j] / scale, channels, end))
     return joints
 
@@ -304,8 +324,16 @@ def gather_names(skeleton: Skeleton) -> list[str]:
     return out
 
 
-def gather_end_site(skeleton: Skeleton, j: int, scale: float) -> np.ndarray:
-    """End Site offset of leaf ``j``: along its bone, half the bone's length but at least 5 cm."""
+def gather_end_site(skeleton: Skeleton, j: int, scale: float, known=None) -> np.ndarray:
+    """End Site offset of leaf ``j`` in file units: ``known`` (meters) when given and valid, else
+    along its bone, half the bone's length but at least 5 cm."""
+    if known is not None:
+        try:
+            v = np.asarray(known, dtype=np.float64).reshape(3)
+            if np.all(np.isfinite(v)):
+                return v / scale
+        except (TypeError, ValueError):
+            pass
     offset = skeleton.offsets[j]
     length = float(np.linalg.norm(offset)) if j > 0 else 0.0
     direction = offset / length if length > 1e-9 else np.array([0.0, 1.0, 0.0])

@@ -197,3 +197,30 @@ def _rigid(part, joint: int):
     w = np.zeros((V, 4))
     w[:, 0] = 1.0
     return _part_arrays(part, idx, w)
+
+
+def skinned_vertices(body: BodyMesh, skeleton: Skeleton, global_rotations, global_positions) -> np.ndarray:
+    """Linear blend skinning of ``body`` by joint world transforms: (..., V, 3) meters, float64.
+
+    Args:
+        body: the mesh, in the rest pose of ``skeleton`` (joint frames aligned with the world).
+        skeleton: its skeleton (for the rest positions, i.e. the bind transforms).
+        global_rotations: (..., J, 4) xyzw world rotations of the joints.
+        global_positions: (..., J, 3) world positions of the joints, meters.
+
+    A vertex ``v`` follows each influencing joint ``j`` as ``R_j (v - rest_j) + p_j``, blended by
+    its weights: the meaning of the skinning both writers store, used by the tests and previews.
+    """
+    rest = skeleton.rest_positions()
+    rot = R.to_matrix(np.asarray(global_rotations, np.float64))  # (..., J, 3, 3)
+    pos = np.asarray(global_positions, np.float64)
+    v = body.vertices.astype(np.float64)
+    out = np.zeros(pos.shape[:-2] + v.shape)
+    for k in range(4):
+        j = body.joint_indices[:, k]
+        w = body.joint_weights[:, k].astype(np.float64)[:, None]
+        if not np.any(w):
+            continue
+        local = v - rest[j]  # (V, 3)
+        out += w * (np.einsum("...vab,vb->...va", rot[..., j, :, :], local) + pos[..., j, :])
+    return out

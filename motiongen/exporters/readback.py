@@ -159,13 +159,56 @@ def read_gltf(path: str | os.PathLike) -> ReadBack:
     """
     path = Path(path)
     gltf = _gltf_load(path)
+    times, world = _gltf_world(gltf, path)
+    joints = _gltf_joints(gltf)
+    positions = world[joints][:, :, :3, 3].transpose(1, 0, 2)
+    extras = gltf.asset.extras or {}
+    K = len(times)
+    fps = float(extras.get("fps", 0.0)) or (1.0 / float(np.median(np.diff(times))) if K > 1 else 0.0)
+    names = tuple(gltf.nodes[j].name or f"node{j}" for j in joints)
+    return ReadBack(names, times, positions, fps)
+
+
+def gltf_skinned_points(path: str | os.PathLike, key: int) -> np.ndarray:
+    """(V, 3) world positions of the skinned mesh of ``skins[0]`` at animation key ``key``.
+
+    Linear blend skinning as the glTF spec defines it: ``sum_k w_k * (world(joint_k) @ IBM_k) @ v``,
+    with the inverse bind matrices read from the file (column-major) and the joints' world matrices
+    from node FK; the mesh node's own transform is ignored, as the spec requires.
+    """
+    path = Path(path)
+    gltf = _gltf_load(path)
+    if not gltf.skins:
+        raise ValueError(f"{path} has no skin")
+    _, world = _gltf_world(gltf, path)
+    skin_index = 0
+    node = next(n for n in gltf.nodes if n.skin == skin_index and n.mesh is not None)
+    prim = gltf.meshes[node.mesh].primitives[0]
+    skin = gltf.skins[skin_index]
+    ibm = gltf_accessor(gltf, skin.inverseBindMatrices, path).astype(np.float64).reshape(-1, 4, 4).transpose(0, 2, 1)
+    joint_world = world[list(skin.joints), key]  # (J, 4, 4)
+    skinning = joint_world @ ibm
+    v = gltf_accessor(gltf, prim.attributes.POSITION, path).astype(np.float64)
+    ji = gltf_accessor(gltf, prim.attributes.JOINTS_0, path).astype(np.int64)
+    jw = gltf_accessor(gltf, prim.attributes.WEIGHTS_0, path).astype(np.float64)
+    vh = np.concatenate([v, np.ones((len(v), 1))], axis=1)
+    out = np.zeros((len(v), 4))
+    for k in range(4):
+        out += jw[:, k:k + 1] * np.einsum("vab,vb->va", skinning[ji[:, k]], vh)
+    return out[:, :3]
+
+
+def _gltf_joints(gltf) -> list[int]:
+    return list(gltf.skins[0].joints) if gltf.skins else [i for i, n in enumerate(gltf.nodes) if n.mesh is None]
+
+
+def _gltf_world(gltf, path: Path) -> tuple[np.ndarray, np.ndarray]:
+    """(key times (K,), world matrices (N, K, 4, 4) of every node, column-vector convention)."""
     N = len(gltf.nodes)
     parent = np.full(N, -1)
     for i, node in enumerate(gltf.nodes):
         for c in node.children or []:
             parent[c] = i
-    joints = list(gltf.skins[0].joints) if gltf.skins else [i for i, n in enumerate(gltf.nodes) if n.mesh is None]
-
     anim = gltf.animations[0] if gltf.animations else None
     channels = []
     key_times: list[np.ndarray] = []
@@ -193,9 +236,8 @@ def read_gltf(path: str | os.PathLike) -> ReadBack:
         ]
     slot = {"translation": 0, "rotation": 1, "scale": 2}
     for node, prop, t, v, interp in channels:
-        if prop not in slot:
-            continue
-        trs[node][slot[prop]] = _sample(t, v, times, interp, rotation=prop == "rotation")
+        if prop in slot and not isinstance(trs[node], np.ndarray):
+            trs[node][slot[prop]] = _sample(t, v, times, interp, rotation=prop == "rotation")
 
     local = np.empty((N, K, 4, 4))
     for i in range(N):
@@ -217,11 +259,9 @@ def read_gltf(path: str | os.PathLike) -> ReadBack:
             done[i] = True
         return world[i]
 
-    positions = np.stack([resolve(j)[:, :3, 3] for j in joints], axis=1)
-    extras = gltf.asset.extras or {}
-    fps = float(extras.get("fps", 0.0)) or (1.0 / float(np.median(np.diff(times))) if K > 1 else 0.0)
-    names = tuple(gltf.nodes[j].name or f"node{j}" for j in joints)
-    return ReadBack(names, times, positions, fps)
+    for i in range(N):
+        resolve(i)
+    return times, world
 
 
 def _sample(t: np.ndarray, v: np.ndarray, times: np.ndarray, interp: str, rotation: bool) -> np.ndarray:
@@ -246,11 +286,15 @@ def gltf_joint_world_positions(path: str | os.PathLike) -> np.ndarray:
 
 
 def read_bvh(path: str | os.PathLike, scale: float | None = None) -> ReadBack:
-    """Joint world positions of a BVH file written in ``scale`` meters per unit (default: the
-    writer's centimeters), through the minimal parser in :mod:`motiongen.exporters.bvh`."""
-    from motiongen.exporters.bvh import DEFAULT_SCALE, BVHDocument, document_world_positions
+    """Joint world positions of a BVH file written in ``scale`` meters per unit (default: like the
+    writer and the reader — CMU units for CMU joint names, else centimeters), through the minimal
+    parser in :mod:`motiongen.exporters.bvh`."""
+    from motiongen.exporters.bvh import CMU_MARKERS, CMU_SCALE, DEFAULT_SCALE, BVHDocument, document_world_positions
 
-    doc = BVHDocument.parse(Path(path).read_text(), scale=DEFAULT_SCALE if scale is None else scale, path=str(path))
+    doc = BVHDocument.parse(Path(path).read_text(), path=str(path))
+    if scale is None:
+        scale = CMU_SCALE if CMU_MARKERS <= {j.name for j in doc.joints} else DEFAULT_SCALE
+    doc.scale = float(scale)
     positions = document_world_positions(doc)
     times = np.arange(doc.frames.shape[0]) * doc.frame_time
     return ReadBack(tuple(j.name for j in doc.joints), times, positions, 1.0 / doc.frame_time)
