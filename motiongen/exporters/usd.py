@@ -116,7 +116,8 @@ def gather_stage_metadata(stage: "Usd.Stage", motion: Motion, meta: dict) -> Non
 
 def gather_skel_root(stage: "Usd.Stage", motion: Motion, meta: dict) -> "UsdSkel.Root":
     """The SkelRoot (the stage's defaultPrim), named after the motion, with the metadata."""
-    name = Tf.MakeValidIdentifier(motion.name) if motion.name else "Character"
+    name = motion.name.strip() or "Character"
+    name = Tf.MakeValidIdentifier("_" + name if name[:1].isdigit() else name)
     root = UsdSkel.Root.Define(stage, Sdf.Path.absoluteRootPath.AppendChild(name))
     prim = root.GetPrim()
     UsdSkel.BindingAPI.Apply(prim)
@@ -129,13 +130,14 @@ def gather_skel_root(stage: "Usd.Stage", motion: Motion, meta: dict) -> "UsdSkel
 def joint_tokens(skeleton: Skeleton) -> list[str]:
     """UsdSkel joint paths, e.g. ``"Hips/LeftUpLeg/LeftLeg"``, in the skeleton's (topological) order.
 
-    Each name becomes a valid identifier (``Tf.MakeValidIdentifier``; the originals go to
-    ``jointNames``), made unique among its siblings with a ``_<n>`` suffix.
+    Each name becomes a valid identifier (``Tf.MakeValidIdentifier``, with a ``_`` put before a
+    leading digit so that it is kept; the originals go to ``jointNames``), made unique among its
+    siblings with a ``_<n>`` suffix.
     """
     tokens: list[str] = []
     used: set[str] = set()
     for j, name in enumerate(skeleton.names):
-        ident = Tf.MakeValidIdentifier(name)
+        ident = Tf.MakeValidIdentifier("_" + name if name[:1].isdigit() else name)
         p = int(skeleton.parents[j])
         prefix = "" if p < 0 else tokens[p] + "/"
         candidate, n = prefix + ident, 1

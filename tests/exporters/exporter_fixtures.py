@@ -2,6 +2,11 @@
 
 from __future__ import annotations
 
+import json
+import shutil
+import subprocess
+from pathlib import Path
+
 import numpy as np
 
 from motiongen.core import Motion, Skeleton
@@ -104,3 +109,65 @@ def random_motion(skeleton: Skeleton, frames: int = 12, fps: float = 30.0, seed:
         tr = skeleton.offsets[None] + rng.normal(scale=0.03, size=(frames, J, 3))
     return Motion(skeleton, fps, q, root, name=name, meta={"seed": seed, "source_units": "meters"},
                   joint_translations=tr)
+
+
+REPO = Path(__file__).resolve().parents[2]
+GLTF_VALIDATOR = REPO / "node_modules" / "gltf-validator"
+
+
+# --------------------------------------------------------------------------------------------------
+# Khronos glTF-Validator (node)
+
+_NODE_SCRIPT = r"""
+const v = require(process.argv[1]);
+const fs = require('fs');
+const paths = JSON.parse(fs.readFileSync(0, 'utf8'));
+(async () => {
+  const out = {};
+  for (const p of paths) {
+    const r = await v.validateBytes(new Uint8Array(fs.readFileSync(p)), {maxIssues: 100});
+    out[p] = {errors: r.issues.numErrors, warnings: r.issues.numWarnings,
+              messages: r.issues.messages.filter(m => m.severity <= 1).map(m => `${m.code} ${m.pointer || ''}: ${m.message}`)};
+  }
+  process.stdout.write(JSON.stringify(out));
+})().catch(e => { console.error(String(e)); process.exit(2); });
+"""
+
+
+def gltf_validator_missing() -> str | None:
+    if shutil.which("node") is None:
+        return "node is not installed (needed for the Khronos glTF-Validator)"
+    if not (GLTF_VALIDATOR / "package.json").exists():
+        return f"the Khronos glTF-Validator is not installed at {GLTF_VALIDATOR} (run `npm install`)"
+    return None
+
+
+def validate_gltf(paths: list[Path]) -> dict[str, dict]:
+    """Khronos validator reports {path: {errors, warnings, messages}} for the files (one node run)."""
+    paths = [str(p) for p in paths]
+    proc = subprocess.run(["node", "-e", _NODE_SCRIPT, str(GLTF_VALIDATOR)], input=json.dumps(paths),
+                          capture_output=True, text=True, timeout=300)
+    if proc.returncode != 0:
+        raise RuntimeError(f"glTF validator failed: {proc.stderr}")
+    return json.loads(proc.stdout)
+
+
+# --------------------------------------------------------------------------------------------------
+# OpenUSD validation framework (what usdchecker runs)
+
+USD_VALIDATOR_KEYWORDS = {"UsdCoreValidators", "UsdGeomValidators", "UsdSkelValidators", "UsdUtilsValidators",
+                          "UsdzValidators"}
+
+
+def validate_usd(path: Path) -> list[str]:
+    """Errors and warnings of the core, UsdGeom, UsdSkel, UsdUtils and usdz validators."""
+    from pxr import Usd, UsdValidation
+
+    registry = UsdValidation.ValidationRegistry()
+    names = [md.name for md in registry.GetAllValidatorMetadata() if USD_VALIDATOR_KEYWORDS & set(md.GetKeywords())]
+    assert len(names) >= 10, f"expected the standard validators, found {names}"
+    validators = registry.GetOrLoadValidatorsByName(names)
+    stage = Usd.Stage.Open(str(path))
+    errors = UsdValidation.ValidationContext(validators).Validate(stage)
+    bad = (UsdValidation.ValidationErrorType.Error, UsdValidation.ValidationErrorType.Warn)
+    return [f"{e.GetName()}: {e.GetMessage()}" for e in errors if e.GetType() in bad]
