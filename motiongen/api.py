@@ -1,0 +1,86 @@
+"""The Python API for pipeline scripts: ``generate``, ``export`` and ``run``.
+
+    import motiongen
+    motions = motiongen.generate(count=4, seconds=4, seed=0)            # list[Motion], 23 joints
+    motiongen.export(motions[0], "walk.glb")                            # format from the extension
+    summary = motiongen.run("job.yaml")                                  # or a dict / Job
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+from motiongen.core.motion import Motion
+
+
+def generate(model: str = "default", *, count: int = 8, seconds: float = 4.0, seed: int = 0, clean_feet: bool = True,
+             refine: bool = False, chunk_size: int = 16) -> list[Motion]:
+    """Sample ``count`` clips and solve IK -> Motions on the 23-joint export skeleton (30 fps).
+
+    Clip i uses seed ``seed + i`` and equals the clip ``motiongen export`` writes for the same model,
+    seed and chunk size. IK residuals are in each Motion's ``meta["ik"]``.
+    """
+    import numpy as np
+
+    from motiongen.errors import ValidationError
+    from motiongen.ik import IKConfig, solve
+    from motiongen.pipeline.run import _export_skeleton, _generator, model_label, sample_clips
+
+    if count < 1:
+        raise ValidationError(f"count must be at least 1, got {count}")
+    gen = _generator(model)
+    skel = _export_skeleton()
+    label = model_label(model)
+    cfg = IKConfig(refine=refine, clean_feet=clean_feet)
+    motions = []
+    for start in range(0, count, chunk_size):
+        seeds = [seed + i for i in range(start, min(start + chunk_size, count))]
+        batch = sample_clips(gen, seeds, seconds)
+        for k, s in enumerate(seeds):
+            res = solve(batch.positions[k], skel, batch.fps, cfg)
+            meta = dict(res.motion.meta)
+            meta.update({"generator": batch.generator, "seed": s, "checkpoint_sha256": batch.meta.get("checkpoint_sha256", ""),
+                         "ik": {"max_position_error_m": float(np.max(res.position_error_m)),
+                                "mean_position_error_m": float(np.mean(res.position_error_m))}})
+            motions.append(res.motion.replace(name=f"{label}_{s}_{start + k:04d}", meta=meta))
+    return motions
+
+
+def export(motions: Motion | list[Motion], path: str | Path, format: str | None = None, *, mesh: Any = "default",
+           overwrite: bool = False, metadata: dict | None = None) -> list[Path]:
+    """Write one Motion to ``path``, or several into the folder ``path`` (``<name>.<ext>`` each).
+
+    ``format`` defaults to the extension of ``path`` (one motion) or ``usda`` (several).
+    """
+    from motiongen.exporters import export as export_motion
+    from motiongen.schemas.job import FORMAT_EXTENSIONS
+
+    path = Path(path)
+    if isinstance(motions, Motion):
+        export_motion(motions, path, format=format, mesh=mesh, overwrite=overwrite, metadata=metadata or {})
+        return [path]
+    fmt = format or "usda"
+    ext = FORMAT_EXTENSIONS.get(fmt, "." + fmt)
+    path.mkdir(parents=True, exist_ok=True)
+    written = []
+    for m in motions:
+        p = path / f"{m.name}{ext}"
+        export_motion(m, p, format={"usda": "usd", "usdc": "usd"}.get(fmt, fmt), mesh=mesh, overwrite=overwrite, metadata=metadata or {})
+        written.append(p)
+    return written
+
+
+def run(job, *, out: str | Path | None = None, shard: str | None = None, workers: int = 1, executor: str = "local",
+        progress: bool = False):
+    """Run a job (path to YAML/JSON, a dict, or a ``Job``) -> RunSummary."""
+    from motiongen.pipeline.run import load_job, parse_shard, run_job
+    from motiongen.schemas.job import Job
+
+    base = "."
+    if isinstance(job, (str, Path)):
+        base = Path(job).parent
+        job = load_job(job)
+    elif isinstance(job, dict):
+        job = Job.model_validate(job)
+    return run_job(job, base_dir=base, out=out, shard=parse_shard(shard), workers=workers, executor=executor, progress=progress)

@@ -1,0 +1,70 @@
+"""``motiongen export``: generate motions with the shipped model and write them as assets."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import click
+
+from motiongen.schemas.job import FORMATS
+
+
+@click.command(name="export")
+@click.option("--format", "formats", type=click.Choice(FORMATS, case_sensitive=False), multiple=True, default=("usda",),
+              show_default=True, help="Asset format; repeat for several (usd = .usd crate/ascii by USD's default, usda, usdc, usdz, gltf, glb, bvh).")
+@click.option("--model", default="default", show_default=True, help="'vrnn', 'wgan-gp', 'default' (the shipped default) or a checkpoint path.")
+@click.option("--count", default=8, show_default=True, type=click.IntRange(1, 1_000_000), help="Number of clips.")
+@click.option("--seconds", default=4.0, show_default=True, type=click.FloatRange(0, 600, min_open=True), help="Length of each clip.")
+@click.option("--seed", default=0, show_default=True, type=click.IntRange(0), help="Seed of clip 0; clip i uses seed + i.")
+@click.option("--out", default="motiongen-out", show_default=True, type=click.Path(file_okay=False, path_type=Path), help="Output folder.")
+@click.option("--name", default="{model}_{seed}_{index:04d}", show_default=True, help="File name template (fields: model, seed, index, group, format).")
+@click.option("--fps", default=30.0, show_default=True, type=click.FloatRange(0, 240, min_open=True), help="Frame rate of the assets.")
+@click.option("--mesh/--no-mesh", default=True, show_default=True, help="Include the skinned body mesh.")
+@click.option("--clean-feet/--no-clean-feet", default=True, show_default=True, help="Pin feet during ground contacts (removes foot skating).")
+@click.option("--refine/--no-refine", default=False, show_default=True, help="Run the IK optimisation stage after the closed form.")
+@click.option("--overwrite", is_flag=True, help="Redo assets even if the folder already holds complete ones.")
+@click.option("--workers", default=1, show_default=True, type=click.IntRange(1, 256), help="Local worker processes.")
+@click.option("--shard", default=None, metavar="I/N", help="Run only shard I of N (for farm schedulers).")
+@click.option("--executor", type=click.Choice(["local", "ray"]), default="local", show_default=True, help="Where chunks run.")
+@click.option("--ray-address", default=None, help="Address of an existing Ray cluster (with --executor ray).")
+@click.option("--preview", type=click.Path(dir_okay=False, path_type=Path), default=None, help="Also write a PNG filmstrip grid of the clips.")
+@click.option("--quiet", is_flag=True, help="No progress bar.")
+def command(formats, model, count, seconds, seed, out, name, fps, mesh, clean_feet, refine, overwrite, workers, shard,
+            executor, ray_address, preview, quiet):
+    """Generate COUNT clips and write them as USD, glTF or BVH assets, with a manifest.
+
+    \b
+    The flow is sample -> IK -> export; every asset is validated-format output that
+    usdview, Blender, game engines and three.js open directly. A rerun skips assets that are
+    already complete (verified against manifest.json), so an interrupted batch resumes.
+
+    \b
+    Examples:
+      motiongen export --format usd
+      motiongen export --format glb --format usdz --count 64 --seconds 6 --seed 100 --out clips/
+      motiongen export --format bvh --model wgan-gp --no-clean-feet
+      motiongen export --format glb --count 2000 --shard 3/8     # one of 8 farm tasks
+    """
+    from motiongen.pipeline.run import parse_shard, run_job
+    from motiongen.schemas.job import AssetGroup, IKOptions, Job
+
+    group = AssetGroup(model=model, count=count, seconds=seconds, seed=seed, formats=[f.lower() for f in formats], name=name,
+                       fps=fps, mesh=mesh, ik=IKOptions(refine=refine, clean_feet=clean_feet))
+    job = Job(output=str(out), assets=[group])
+    if overwrite:
+        from motiongen.pipeline.manifest import manifest_name
+
+        for p in Path(out).glob("manifest*.json"):
+            p.unlink()
+    summary = run_job(job, out=out, shard=parse_shard(shard), workers=workers, executor=executor, ray_address=ray_address,
+                      progress=not quiet)
+    click.echo(summary.table())
+    if preview is not None:
+        _preview(summary, preview)
+
+
+def _preview(summary, path: Path):
+    from motiongen.eval.preview import preview_assets
+
+    preview_assets([summary.out_dir / r.path for r in summary.written], path)
+    click.echo(f"preview: {path}")

@@ -1,0 +1,173 @@
+"""The run manifest (``manifest.json``), output-folder safety, the folder lock and temp-file cleanup."""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import tempfile
+from pathlib import Path
+
+from motiongen import __version__
+from motiongen.errors import JobError, MotiongenError
+from motiongen.schemas.job import AssetRecord, Manifest
+
+MANIFEST_NAME = "manifest.json"
+LOCK_NAME = ".motiongen.lock"
+# Temp files of motiongen writers start with this prefix, so cleanup never touches other files.
+TEMP_PREFIX = ".motiongen-tmp-"
+
+
+def sha256_file(path: str | Path) -> str:
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+def manifest_name(shard: tuple[int, int] | None) -> str:
+    return MANIFEST_NAME if shard is None else f"manifest-shard-{shard[0]}-of-{shard[1]}.json"
+
+
+def safe_relative_path(out_dir: Path, rel: str, *, field: str) -> Path:
+    """``out_dir / rel`` after checking it cannot escape ``out_dir`` (``..``, absolute paths, symlinks)."""
+    if "\x00" in rel:
+        raise JobError(f"{field}: path contains a NUL character")
+    p = Path(rel)
+    if p.is_absolute() or rel.startswith(("/", "\\")) or (len(rel) > 1 and rel[1] == ":"):
+        raise JobError(f"{field}: asset path {rel!r} is absolute; it must be relative to the output folder")
+    if any(part == ".." for part in p.parts):
+        raise JobError(f"{field}: asset path {rel!r} contains '..' and could escape the output folder")
+    if not p.parts or p.name in ("", "."):
+        raise JobError(f"{field}: asset path {rel!r} is empty")
+    target = out_dir / p
+    root = out_dir.resolve()
+    # Resolve symlinks of the parts that exist: a link inside the folder must not point outside it.
+    resolved = target.resolve()
+    if resolved != root and root not in resolved.parents:
+        raise JobError(f"{field}: asset path {rel!r} resolves to {resolved}, outside the output folder {root} (symlink?)")
+    return target
+
+
+def load_records(out_dir: Path) -> dict[str, AssetRecord]:
+    """Every asset record of every manifest in the folder (plain and per-shard), by path."""
+    records: dict[str, AssetRecord] = {}
+    for mf in sorted(out_dir.glob("manifest*.json")):
+        try:
+            m = Manifest.model_validate_json(mf.read_text())
+        except Exception:
+            continue  # an unreadable manifest only means those assets are redone
+        for r in m.assets:
+            records[r.path] = r
+    return records
+
+
+def is_complete(out_dir: Path, record: AssetRecord | None) -> bool:
+    """True when the asset file exists and its SHA-256 matches the manifest."""
+    if record is None:
+        return False
+    p = out_dir / record.path
+    try:
+        return p.is_file() and p.stat().st_size == record.bytes and sha256_file(p) == record.sha256
+    except OSError:
+        return False
+
+
+def write_manifest(out_dir: Path, records: list[AssetRecord], job_sha256: str, shard: tuple[int, int] | None, order) -> Path:
+    """Write the manifest atomically, records sorted by ``order`` (so runs give identical files)."""
+    m = Manifest(motiongen_version=__version__, job_sha256=job_sha256,
+                 shard=None if shard is None else f"{shard[0]}/{shard[1]}", assets=sorted(records, key=order))
+    path = out_dir / manifest_name(shard)
+    atomic_write_text(path, json.dumps(m.model_dump(mode="json"), indent=1, sort_keys=False) + "\n")
+    return path
+
+
+def atomic_write_text(path: Path, text: str):
+    fd, tmp = tempfile.mkstemp(prefix=TEMP_PREFIX, dir=path.parent)
+    try:
+        with os.fdopen(fd, "w") as f:
+            f.write(text)
+            f.flush()
+            os.fsync(f.fileno())
+        os.chmod(tmp, 0o644)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+def clean_temp_files(out_dir: Path) -> int:
+    """Remove temp files that a killed run left behind (only motiongen's own, by prefix)."""
+    n = 0
+    for p in out_dir.rglob(TEMP_PREFIX + "*"):
+        try:
+            p.unlink()
+            n += 1
+        except OSError:
+            pass
+    for p in out_dir.rglob(".*.tmp"):
+        # The exporters' temp-file pattern (".<name>.<random>.tmp").
+        try:
+            p.unlink()
+            n += 1
+        except OSError:
+            pass
+    return n
+
+
+class LockError(MotiongenError):
+    """Another motiongen run holds the output folder."""
+
+
+class FolderLock:
+    """An exclusive lock on an output folder (``.motiongen.lock`` holding the owner's pid).
+
+    Two runs pointed at the same folder would race on the manifest, so the second one stops with a
+    clear message. A lock whose process is gone (a killed run) is taken over.
+    """
+
+    def __init__(self, out_dir: Path):
+        self.path = out_dir / LOCK_NAME
+        self.held = False
+
+    def __enter__(self):
+        for _ in range(2):
+            try:
+                fd = os.open(self.path, os.O_CREAT | os.O_EXCL | os.O_WRONLY, 0o644)
+            except FileExistsError:
+                try:
+                    pid = int(self.path.read_text().strip() or "0")
+                except (OSError, ValueError):
+                    pid = 0
+                if pid and _alive(pid) and pid != os.getpid():
+                    raise LockError(f"{self.path.parent} is in use by another motiongen run (pid {pid}); wait for it or use another --out") from None
+                try:
+                    self.path.unlink()  # stale: its process is gone
+                except FileNotFoundError:
+                    pass
+                continue
+            with os.fdopen(fd, "w") as f:
+                f.write(str(os.getpid()))
+            self.held = True
+            return self
+        raise LockError(f"could not take the lock {self.path}")
+
+    def __exit__(self, *exc):
+        if self.held:
+            try:
+                self.path.unlink()
+            except FileNotFoundError:
+                pass
+            self.held = False
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True

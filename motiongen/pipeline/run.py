@@ -1,0 +1,487 @@
+"""Running a job: plan -> (sample -> IK -> export) per chunk -> manifest, resumable and shardable.
+
+Determinism contract: clips are processed in fixed *chunks* of ``job.chunk_size`` consecutive clips
+of a group, and a chunk's result depends only on the job and the weights, never on which process,
+shard or Ray worker computes it. So a job run whole, in N shards, with local workers or on Ray
+writes byte-identical assets. Memory is bounded by the chunk size, however large the batch.
+
+Resume: an asset listed in a manifest of the output folder whose file verifies (size and SHA-256)
+is never redone or rewritten; a chunk with every asset complete is skipped.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import signal
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable
+
+from motiongen.errors import HookError, JobError, MotiongenError
+from motiongen.pipeline import manifest as mf
+from motiongen.pipeline.hooks import document_callback, load_hooks, run_stage
+from motiongen.schemas.job import FORMAT_EXTENSIONS, AssetGroup, AssetRecord, IKResiduals, Job
+
+DEFAULT_MODEL = "vrnn"
+
+
+@dataclass(frozen=True)
+class PlannedAsset:
+    path: str  # relative, '/'-separated
+    format: str
+
+
+@dataclass(frozen=True)
+class Chunk:
+    ordinal: int  # position in the whole job (shards take ordinal % N == I)
+    group_index: int
+    start: int  # first clip index in the group
+    indices: tuple[int, ...]
+    seeds: tuple[int, ...]
+    assets: tuple[tuple[PlannedAsset, ...], ...]  # per clip, per format
+
+
+@dataclass
+class RunSummary:
+    out_dir: Path
+    written: list[AssetRecord] = field(default_factory=list)
+    skipped: int = 0
+    failed: list[str] = field(default_factory=list)
+    seconds: float = 0.0
+    manifest: Path | None = None
+    interrupted: bool = False
+
+    @property
+    def records(self) -> list[AssetRecord]:
+        return self.written
+
+    def table(self) -> str:
+        """A human summary: files, frames, IK residuals, time."""
+        rows = [("format", "files", "frames", "IK max err (mm)", "IK mean err (mm)", "MB")]
+        by_fmt: dict[str, list[AssetRecord]] = {}
+        for r in self.written:
+            by_fmt.setdefault(r.format, []).append(r)
+        for fmt, recs in sorted(by_fmt.items()):
+            rows.append((fmt, str(len(recs)), str(sum(r.frames for r in recs)),
+                         f"{max(r.ik.max_position_error_m for r in recs) * 1000:.2f}",
+                         f"{sum(r.ik.mean_position_error_m for r in recs) / len(recs) * 1000:.2f}",
+                         f"{sum(r.bytes for r in recs) / 1e6:.2f}"))
+        widths = [max(len(r[i]) for r in rows) for i in range(len(rows[0]))]
+        lines = ["  ".join(c.ljust(w) for c, w in zip(r, widths)) for r in rows]
+        lines.append(f"written {len(self.written)}, already complete {self.skipped}, failed {len(self.failed)}, "
+                     f"{self.seconds:.1f} s -> {self.out_dir}")
+        if self.interrupted:
+            lines.append("interrupted by a signal: finished the asset in flight; rerun the same command to resume")
+        return "\n".join(lines)
+
+
+def job_sha256(job: Job) -> str:
+    return hashlib.sha256(json.dumps(job.model_dump(mode="json"), sort_keys=True).encode()).hexdigest()
+
+
+def model_label(model: str) -> str:
+    """A file-name-safe label for a model reference (a checkpoint path becomes its stem)."""
+    name = DEFAULT_MODEL if model == "default" else model
+    if "/" in name or name.endswith(".pt"):
+        name = Path(name).stem
+    return "".join(c if c.isalnum() or c in "-_." else "_" for c in name)
+
+
+def plan(job: Job, out_dir: Path) -> list[Chunk]:
+    """All chunks of the job, in a fixed order; checks every asset path stays inside ``out_dir``."""
+    chunks = []
+    seen_paths: dict[str, str] = {}
+    ordinal = 0
+    for gi, group in enumerate(job.assets):
+        seeds = group.clip_seeds()
+        label = model_label(group.model)
+        for start in range(0, group.count, job.chunk_size):
+            idx = tuple(range(start, min(start + job.chunk_size, group.count)))
+            per_clip = []
+            for i in idx:
+                files = []
+                for fmt in group.formats:
+                    field_name = f"assets[{gi}].name"
+                    try:
+                        stem = group.name.format(model=label, seed=seeds[i], index=i, group=group.group, format=fmt)
+                    except (KeyError, ValueError, IndexError, AttributeError) as e:
+                        raise JobError(f"{field_name}: cannot fill the template {group.name!r}: {e}") from None
+                    rel = stem + FORMAT_EXTENSIONS[fmt]
+                    mf.safe_relative_path(out_dir, rel, field=field_name)
+                    rel = Path(rel).as_posix()
+                    if rel in seen_paths:
+                        raise JobError(f"{field_name}: two assets would both be written to {rel!r} "
+                                       f"({seen_paths[rel]} and group {group.group} clip {i}); put {{index}} or {{seed}} in the name")
+                    seen_paths[rel] = f"group {group.group} clip {i}"
+                    files.append(PlannedAsset(rel, fmt))
+                per_clip.append(tuple(files))
+            chunks.append(Chunk(ordinal, gi, start, idx, tuple(seeds[i] for i in idx), tuple(per_clip)))
+            ordinal += 1
+    return chunks
+
+
+def select_shard(chunks: list[Chunk], shard: tuple[int, int] | None) -> list[Chunk]:
+    if shard is None:
+        return chunks
+    i, n = shard
+    if not (n >= 1 and 0 <= i < n):
+        raise JobError(f"--shard {i}/{n}: expected I/N with 0 <= I < N")
+    return [c for c in chunks if c.ordinal % n == i]
+
+
+def parse_shard(text: str | None) -> tuple[int, int] | None:
+    if text is None:
+        return None
+    try:
+        i, n = (int(x) for x in text.split("/"))
+    except ValueError:
+        raise JobError(f"--shard {text!r}: expected I/N, e.g. 0/4") from None
+    if not (n >= 1 and 0 <= i < n):
+        raise JobError(f"--shard {text}: expected I/N with 0 <= I < N")
+    return i, n
+
+
+# --------------------------------------------------------------------------------------------------
+# Work on one chunk (runs in this process, a worker process or a Ray task).
+
+_MODEL_CACHE: dict[str, Any] = {}
+
+
+def _generator(model: str):
+    from motiongen.models import load as load_model
+
+    key = DEFAULT_MODEL if model == "default" else model
+    if key not in _MODEL_CACHE:
+        _MODEL_CACHE[key] = load_model(key)
+    return _MODEL_CACHE[key]
+
+
+def _export_skeleton():
+    from motiongen.mocap.canonical import default_export_skeleton
+
+    if "__export_skeleton__" not in _MODEL_CACHE:
+        _MODEL_CACHE["__export_skeleton__"] = default_export_skeleton()
+    return _MODEL_CACHE["__export_skeleton__"]
+
+
+def _mesh_for(skeleton):
+    from motiongen.exporters.mesh import build_body_mesh
+
+    key = ("__mesh__", skeleton.names, skeleton.offsets.tobytes())
+    if key not in _MODEL_CACHE:
+        _MODEL_CACHE[key] = build_body_mesh(skeleton)
+    return _MODEL_CACHE[key]
+
+
+def process_chunk(job: Job, chunk: Chunk, out_dir: str, skip: frozenset[str], hooks=None) -> tuple[list[AssetRecord], list[str]]:
+    """Sample, solve and write one chunk; returns the records of the assets written and failures."""
+    import numpy as np
+
+    from motiongen.core.motion import PositionBatch
+    from motiongen.exporters import export as export_motion
+    from motiongen.ik import IKConfig, solve
+    from motiongen.mocap.resample import resample
+
+    out = Path(out_dir)
+    if hooks is None:
+        hooks = load_hooks(job.hooks)
+    group: AssetGroup = job.assets[chunk.group_index]
+    gen = _generator(group.model)
+    batch = sample_clips(gen, list(chunk.seeds), group.seconds)
+    ckpt_sha = str(batch.meta.get("checkpoint_sha256", ""))
+    label = model_label(group.model)
+    records: list[AssetRecord] = []
+    failures: list[str] = []
+
+    def guarded(stage_fn, asset_name):
+        try:
+            return stage_fn()
+        except HookError as e:
+            if job.on_error == "warn":
+                failures.append(f"{asset_name}: {e}")
+                return None
+            raise
+
+    batch = guarded(lambda: run_stage(hooks, "after_sample", batch, asset=f"chunk {chunk.ordinal}"), f"chunk {chunk.ordinal}")
+    if batch is None:
+        return records, failures
+    if not isinstance(batch, PositionBatch):
+        raise HookError(f"after_sample hooks must return a PositionBatch, got {type(batch).__name__}")
+    skel = _export_skeleton()
+    cfg = IKConfig(refine=group.ik.refine, clean_feet=group.ik.clean_feet)
+    for k, clip_index in enumerate(chunk.indices):
+        planned = chunk.assets[k]
+        todo = [a for a in planned if a.path not in skip]
+        if not todo:
+            continue
+        asset_name = f"{group.group}[{clip_index}]"
+        result = solve(batch.positions[k], skel, batch.fps, cfg)
+        motion = result.motion.replace(name=f"{label}_{chunk.seeds[k]}_{clip_index:04d}")
+        meta = dict(motion.meta)
+        meta.update({"generator": batch.generator, "seed": int(chunk.seeds[k]), "checkpoint_sha256": ckpt_sha})
+        motion = motion.replace(meta=meta)
+        stats = getattr(result, "stats", {}) or {}
+        residuals = IKResiduals(
+            max_position_error_m=float(np.max(result.position_error_m)),
+            mean_position_error_m=float(np.mean(result.position_error_m)),
+            max_bone_length_error_m=float(np.max(result.bone_length_error_m)),
+            foot_skating_before=stats.get("foot_skating_before"),
+            foot_skating_after=stats.get("foot_skating_after"),
+        )
+        motion = guarded(lambda: run_stage(hooks, "after_ik", motion, asset=asset_name), asset_name)
+        if motion is None:
+            continue
+        motion = guarded(lambda: run_stage(hooks, "before_export", motion, asset=asset_name), asset_name)
+        if motion is None:
+            continue
+        if abs(motion.fps - group.fps) > 1e-9:
+            motion = resample(motion, group.fps)
+        mesh = _mesh_for(motion.skeleton) if group.mesh else None
+        for asset in todo:
+            path = out / asset.path
+            path.parent.mkdir(parents=True, exist_ok=True)
+            metadata = {"generator": batch.generator, "seed": int(chunk.seeds[k]), "checkpoint_sha256": ckpt_sha,
+                        "model": label, "clip_index": int(clip_index)}
+            try:
+                export_motion(motion, path, format=_exporter_format(asset.format), mesh=mesh, overwrite=True,
+                              metadata=metadata, on_document=document_callback(hooks, asset.path))
+            except HookError as e:
+                if job.on_error == "warn":
+                    failures.append(f"{asset.path}: {e}")
+                    continue
+                raise
+            rec = AssetRecord(path=asset.path, format=asset.format, group=group.group, index=int(clip_index),
+                              seed=int(chunk.seeds[k]), model=label, checkpoint_sha256=ckpt_sha, frames=motion.num_frames,
+                              fps=motion.fps, ik=residuals, sha256=mf.sha256_file(path), bytes=path.stat().st_size)
+            rec_dict = guarded(lambda: run_stage(hooks, "after_export", rec.model_dump(mode="json"), asset=asset.path), asset.path)
+            if rec_dict is not None:
+                extra = {k2: v for k2, v in rec_dict.items() if k2 not in rec.model_fields}
+                extra.update(rec_dict.get("extra", {}))
+                rec = rec.model_copy(update={"extra": extra})
+            records.append(rec)
+            if _STOP["requested"]:
+                return records, failures
+    return records, failures
+
+
+def _exporter_format(fmt: str) -> str:
+    """Job format names -> exporter registry names (usd/usda/usdc share the USD writer)."""
+    return {"usda": "usd", "usdc": "usd"}.get(fmt, fmt)
+
+
+def sample_clips(gen, seeds: list[int], seconds: float):
+    """Sample one clip per seed; uses the generator's batched per-seed API when it has one."""
+    import numpy as np
+
+    from motiongen.core.motion import PositionBatch
+
+    if hasattr(gen, "sample_seeds"):
+        return gen.sample_seeds(seeds, seconds)
+    parts = [gen.sample(1, seconds, seed=int(s)) for s in seeds]
+    first = parts[0]
+    return PositionBatch(np.concatenate([p.positions for p in parts]), first.skeleton, first.fps, np.array(seeds),
+                         first.generator, first.meta)
+
+
+# --------------------------------------------------------------------------------------------------
+# Signals: SIGTERM finishes the asset in flight, writes the manifest and exits cleanly.
+
+_STOP = {"requested": False}
+
+
+def _request_stop(signum, frame):
+    _STOP["requested"] = True
+
+
+def _worker_init():
+    signal.signal(signal.SIGTERM, _request_stop)
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+def _worker_chunk(args):
+    job_json, chunk, out_dir, skip = args
+    job = Job.model_validate_json(job_json)
+    return chunk.ordinal, process_chunk(job, chunk, out_dir, skip)
+
+
+def run_job(job: Job, *, base_dir: str | Path = ".", out: str | Path | None = None, shard: tuple[int, int] | None = None,
+            workers: int = 1, executor: str = "local", ray_address: str | None = None, progress: bool = True,
+            on_progress: Callable[[int, int], None] | None = None) -> RunSummary:
+    """Run a validated job; see the module docstring for determinism and resume."""
+    t0 = time.perf_counter()
+    out_dir = Path(out) if out is not None else Path(base_dir) / job.output
+    hooks = load_hooks(job.hooks)  # import + signature check before any work
+    try:
+        out_dir.mkdir(parents=True, exist_ok=True)
+    except OSError as e:
+        raise JobError(f"output: cannot create the output folder {out_dir}: {e.strerror}") from None
+    if not os.access(out_dir, os.W_OK):
+        raise JobError(f"output: the output folder {out_dir} is not writable")
+    chunks = select_shard(plan(job, out_dir), shard)
+    summary = RunSummary(out_dir)
+    jsha = job_sha256(job)
+    group_order = {g.group: i for i, g in enumerate(job.assets)}
+    fmt_order = {f: i for i, f in enumerate(FORMAT_EXTENSIONS)}
+
+    def order(r: AssetRecord):
+        return (group_order.get(r.group, 1 << 30), r.index, fmt_order.get(r.format, 99), r.path)
+
+    with mf.FolderLock(out_dir):
+        mf.clean_temp_files(out_dir)
+        existing = mf.load_records(out_dir)
+        planned_paths = {a.path for c in chunks for clip in c.assets for a in clip}
+        complete = {p for p in planned_paths if mf.is_complete(out_dir, existing.get(p))}
+        # This run's manifest keeps the complete records of its own assets.
+        kept = {p: existing[p] for p in complete}
+        summary.skipped = len(complete)
+        todo = [c for c in chunks if any(a.path not in complete for clip in c.assets for a in clip)]
+        total_assets = sum(len(clip) for c in todo for clip in c.assets)
+        done_assets = 0
+        bar = None
+        if progress:
+            from tqdm import tqdm
+
+            bar = tqdm(total=total_assets, unit="asset", desc="export", leave=True)
+        previous = {sig: signal.getsignal(sig) for sig in (signal.SIGTERM,)}
+        signal.signal(signal.SIGTERM, _request_stop)
+        _STOP["requested"] = False
+
+        def absorb(records, failures):
+            nonlocal done_assets
+            for r in records:
+                kept[r.path] = r
+            summary.written.extend(records)
+            summary.failed.extend(failures)
+            summary.manifest = mf.write_manifest(out_dir, list(kept.values()), jsha, shard, order)
+            done_assets += len(records) + len(failures)
+            if bar is not None:
+                bar.update(len(records) + len(failures))
+            if on_progress is not None:
+                on_progress(done_assets, total_assets)
+
+        try:
+            skip = frozenset(complete)
+            if executor == "ray":
+                _run_ray(job, todo, out_dir, skip, absorb, ray_address)
+            elif workers > 1 and len(todo) > 1:
+                _run_processes(job, todo, out_dir, skip, absorb, workers)
+            else:
+                for c in todo:
+                    if _STOP["requested"]:
+                        break
+                    absorb(*process_chunk(job, c, str(out_dir), skip, hooks))
+            if summary.manifest is None:
+                summary.manifest = mf.write_manifest(out_dir, list(kept.values()), jsha, shard, order)
+        finally:
+            if bar is not None:
+                bar.close()
+            for sig, handler in previous.items():
+                signal.signal(sig, handler)
+            summary.interrupted = _STOP["requested"]
+    summary.seconds = time.perf_counter() - t0
+    return summary
+
+
+def _run_processes(job: Job, todo: list[Chunk], out_dir: Path, skip, absorb, workers: int):
+    import multiprocessing as mp
+    from concurrent.futures import ProcessPoolExecutor
+
+    ctx = mp.get_context("spawn")  # torch and fork do not mix
+    job_json = job.model_dump_json()
+    with ProcessPoolExecutor(max_workers=workers, mp_context=ctx, initializer=_worker_init) as pool:
+        pending = {pool.submit(_worker_chunk, (job_json, c, str(out_dir), skip)) for c in todo}
+        try:
+            from concurrent.futures import FIRST_COMPLETED, wait
+
+            while pending:
+                done, pending = wait(pending, timeout=0.5, return_when=FIRST_COMPLETED)
+                for fut in done:
+                    _, (records, failures) = fut.result()
+                    absorb(records, failures)
+                if _STOP["requested"]:
+                    for fut in pending:
+                        fut.cancel()
+                    for fut in pending:
+                        if not fut.cancelled():
+                            try:
+                                _, (records, failures) = fut.result()
+                                absorb(records, failures)
+                            except Exception:
+                                pass
+                    break
+        except BaseException:
+            for fut in pending:
+                fut.cancel()
+            raise
+
+
+def _run_ray(job: Job, todo: list[Chunk], out_dir: Path, skip, absorb, address: str | None):
+    try:
+        import ray
+    except ImportError:
+        from motiongen.errors import MissingDependencyError
+
+        raise MissingDependencyError("ray", "--executor ray", extra="ray") from None
+    started_here = False
+    if not ray.is_initialized():
+        ray.init(address=address, include_dashboard=False, log_to_driver=False)
+        started_here = True
+    try:
+        remote_chunk = ray.remote(_worker_chunk)
+        job_json = job.model_dump_json()
+        refs = [remote_chunk.remote((job_json, c, str(out_dir), skip)) for c in todo]
+        while refs:
+            ready, refs = ray.wait(refs, num_returns=1)
+            _, (records, failures) = ray.get(ready[0])
+            absorb(records, failures)
+            if _STOP["requested"]:
+                for r in refs:
+                    ray.cancel(r)
+                break
+    finally:
+        if started_here:
+            ray.shutdown()
+
+
+def load_job(path: str | Path) -> Job:
+    """Read and validate a YAML or JSON job file; errors name the file and the field path."""
+    from pydantic import ValidationError as PydanticValidationError
+
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except OSError as e:
+        raise JobError(f"{path}: cannot read the job file: {e.strerror}") from None
+    except UnicodeDecodeError:
+        raise JobError(f"{path}: not a UTF-8 text file") from None
+    try:
+        if path.suffix.lower() == ".json":
+            data = json.loads(text)
+        else:
+            import yaml
+
+            data = yaml.safe_load(text)
+    except Exception as e:
+        raise JobError(f"{path}: not valid {'JSON' if path.suffix.lower() == '.json' else 'YAML'}: {e}") from None
+    if not isinstance(data, dict):
+        raise JobError(f"{path}: a job file must be a mapping with an 'assets' list, got {type(data).__name__}")
+    try:
+        return Job.model_validate(data)
+    except PydanticValidationError as e:
+        raise JobError(f"{path}: invalid job:\n" + format_validation_error(e)) from None
+
+
+def format_validation_error(e) -> str:
+    lines = []
+    for err in e.errors():
+        loc = ".".join(str(x) if not isinstance(x, int) else f"[{x}]" for x in err["loc"]).replace(".[", "[")
+        msg = err["msg"]
+        if err["type"] == "extra_forbidden":
+            msg = "unknown key (not allowed)"
+        got = err.get("input")
+        got_text = "" if err["type"] in ("missing", "extra_forbidden") else f" (got {str(got)[:60]!r})"
+        lines.append(f"  {loc or '(top level)'}: {msg}{got_text}")
+    return "\n".join(lines)

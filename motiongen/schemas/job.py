@@ -1,0 +1,157 @@
+"""Job files and manifests: pydantic models (``extra="forbid"``), the source of their JSON Schemas.
+
+The generated schemas are checked in as ``motiongen/schemas/job.schema.json`` and
+``manifest.schema.json``; ``motiongen schema job`` prints them and a test fails when they drift
+(regenerate with ``python -m motiongen.schemas``).
+"""
+
+from __future__ import annotations
+
+import string
+from typing import Any, Literal
+
+from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
+
+JOB_VERSION = 1
+MANIFEST_VERSION = 1
+FORMATS = ("usd", "usda", "usdc", "usdz", "gltf", "glb", "bvh")
+# Format name -> file extension it writes.
+FORMAT_EXTENSIONS = {"usd": ".usd", "usda": ".usda", "usdc": ".usdc", "usdz": ".usdz", "gltf": ".gltf", "glb": ".glb", "bvh": ".bvh"}
+HOOK_STAGES = ("after_sample", "after_ik", "before_export", "on_document", "after_export")
+NAME_FIELDS = {"model", "seed", "index", "group", "format"}
+MAX_COUNT = 1_000_000
+MAX_SECONDS = 600.0
+MAX_TEXT = 512
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class HookSpec(_Strict):
+    """A hook: ``module:function`` (or a ``motiongen.hooks`` entry-point name) with keyword arguments.
+
+    Hooks run the code they name, with your permissions: only use job files you trust.
+    """
+
+    hook: str = Field(min_length=1, max_length=MAX_TEXT, description="'package.module:function' or an entry-point name in the 'motiongen.hooks' group")
+    kwargs: dict[str, Any] = Field(default_factory=dict, description="keyword arguments passed to the hook")
+    timeout_s: float | None = Field(default=None, gt=0, le=3600, description="fail the hook if it runs longer than this")
+
+
+class Hooks(_Strict):
+    after_sample: list[HookSpec] = Field(default_factory=list, description="f(batch: PositionBatch, **kwargs) -> PositionBatch")
+    after_ik: list[HookSpec] = Field(default_factory=list, description="f(motion: Motion, **kwargs) -> Motion, per clip")
+    before_export: list[HookSpec] = Field(default_factory=list, description="f(motion: Motion, **kwargs) -> Motion, per clip")
+    on_document: list[HookSpec] = Field(default_factory=list, description="f(document, **kwargs) -> document (Usd.Stage, pygltflib.GLTF2 or BVH text)")
+    after_export: list[HookSpec] = Field(default_factory=list, description="f(asset: dict, **kwargs) -> dict, the manifest record")
+
+
+class IKOptions(_Strict):
+    refine: bool = Field(default=False, description="run the optimisation stage after the closed form")
+    clean_feet: bool = Field(default=True, description="detect foot contacts and pin the feet while in contact")
+    skeleton: Literal["mean"] = Field(default="mean", description="export skeleton proportions")
+
+
+def _check_template(template: str) -> str:
+    try:
+        fields = [f for _, f, _, _ in string.Formatter().parse(template) if f is not None]
+    except ValueError as e:
+        raise ValueError(f"not a valid name template: {e}") from None
+    for f in fields:
+        base = f.split(".")[0].split("[")[0]
+        if base not in NAME_FIELDS:
+            raise ValueError(f"unknown field {{{f}}} in the name template; use {sorted(NAME_FIELDS)}")
+    if "\x00" in template:
+        raise ValueError("name template must not contain NUL")
+    return template
+
+
+class AssetGroup(_Strict):
+    """``count`` clips from one model, each written in every format of ``formats``."""
+
+    group: str = Field(default="clips", min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_.-]+$", description="group label, usable in names as {group}")
+    model: str = Field(default="default", min_length=1, max_length=MAX_TEXT, description="'wgan-gp', 'vrnn', 'default' or a checkpoint path")
+    count: int = Field(default=8, ge=1, le=MAX_COUNT, description="number of clips")
+    seconds: float = Field(default=4.0, gt=0, le=MAX_SECONDS, description="clip length in seconds")
+    seed: int = Field(default=0, ge=0, lt=2**63, description="seed of clip 0; clip i uses seed + i unless 'seeds' is given")
+    seeds: list[int] | None = Field(default=None, description="explicit seed per clip (length = count)")
+    formats: list[Literal["usd", "usda", "usdc", "usdz", "gltf", "glb", "bvh"]] = Field(default_factory=lambda: ["usda"], min_length=1)
+    name: str = Field(default="{model}_{seed}_{index:04d}", min_length=1, max_length=MAX_TEXT, description="file name template without extension; fields: model, seed, index, group, format; may contain '/' for subfolders inside the output folder")
+    fps: float = Field(default=30.0, gt=0, le=240, description="frame rate of the written assets")
+    mesh: bool = Field(default=True, description="include the skinned body mesh")
+    ik: IKOptions = Field(default_factory=IKOptions)
+
+    @field_validator("name")
+    @classmethod
+    def _name(cls, v: str) -> str:
+        return _check_template(v)
+
+    @field_validator("seeds")
+    @classmethod
+    def _seeds(cls, v):
+        if v is not None and any(s < 0 or s >= 2**63 for s in v):
+            raise ValueError("seeds must be in [0, 2**63)")
+        return v
+
+    @model_validator(mode="after")
+    def _seeds_match_count(self):
+        if self.seeds is not None and len(self.seeds) != self.count:
+            raise ValueError(f"'seeds' has {len(self.seeds)} entries but count is {self.count}")
+        if len(set(self.formats)) != len(self.formats):
+            raise ValueError("formats must not repeat")
+        return self
+
+    def clip_seeds(self) -> list[int]:
+        return list(self.seeds) if self.seeds is not None else [self.seed + i for i in range(self.count)]
+
+
+class Job(_Strict):
+    """A batch of assets: ``motiongen run job.yaml``."""
+
+    version: Literal[1] = Field(default=1, description="job file format version")
+    output: str = Field(default="motiongen-out", min_length=1, max_length=MAX_TEXT, description="output folder (relative paths are relative to the job file)")
+    assets: list[AssetGroup] = Field(min_length=1, description="asset groups")
+    hooks: Hooks = Field(default_factory=Hooks)
+    on_error: Literal["abort", "warn"] = Field(default="abort", description="what a failing hook does: abort the run, or warn and skip the asset")
+    chunk_size: int = Field(default=16, ge=1, le=4096, description="clips sampled, solved and written together (bounds memory; part of the determinism contract)")
+
+    @model_validator(mode="after")
+    def _unique_groups(self):
+        names = [g.group for g in self.assets]
+        dupes = sorted({n for n in names if names.count(n) > 1})
+        if dupes:
+            raise ValueError(f"group names must be unique; repeated: {dupes}")
+        return self
+
+
+class IKResiduals(_Strict):
+    max_position_error_m: float
+    mean_position_error_m: float
+    max_bone_length_error_m: float
+    foot_skating_before: float | None = None
+    foot_skating_after: float | None = None
+
+
+class AssetRecord(_Strict):
+    path: str = Field(description="relative to the output folder, '/'-separated")
+    format: str
+    group: str
+    index: int
+    seed: int
+    model: str
+    checkpoint_sha256: str
+    frames: int
+    fps: float
+    ik: IKResiduals
+    sha256: str
+    bytes: int
+    extra: dict[str, Any] = Field(default_factory=dict, description="what after_export hooks added")
+
+
+class Manifest(_Strict):
+    version: Literal[1] = 1
+    motiongen_version: str
+    job_sha256: str
+    shard: str | None = Field(default=None, description="'I/N' when this manifest covers one shard")
+    assets: list[AssetRecord]
