@@ -1,0 +1,128 @@
+"""``motiongen convert IN OUT``: any mocap file (BVH, ASF/AMC) to USD, glTF or BVH."""
+
+from __future__ import annotations
+
+import importlib
+from pathlib import Path
+
+import click
+
+from motiongen.errors import MotiongenError
+
+
+@click.command(name="convert")
+@click.argument("source", metavar="IN", type=click.Path(exists=True, dir_okay=False, path_type=Path))
+@click.argument("dest", metavar="OUT", type=click.Path(dir_okay=False, path_type=Path))
+@click.option("--fps", type=click.FloatRange(0, 1000, min_open=True), default=None,
+              help="Frame rate of the written asset (resampled with slerp); default: the source's.")
+@click.option("--source-fps", type=click.FloatRange(0, 1000, min_open=True), default=None,
+              help="True capture rate of IN when its header is wrong or absent (AMC default 120).")
+@click.option("--start", type=click.IntRange(0), default=0, show_default=True,
+              help="First source frame to keep (0-based, after a dropped CMU T-pose frame).")
+@click.option("--end", type=click.IntRange(1), default=None,
+              help="One past the last source frame to keep (exclusive, like a Python slice); default: all.")
+@click.option("--scale", type=click.FloatRange(0, None, min_open=True), default=None,
+              help="Meters per unit of IN. Default: CMU files (ASF units, the CMU BVH conversion) are "
+                   "recognised and scaled by 0.056444; other BVH files are read as centimeters.")
+@click.option("--asf", type=click.Path(exists=True, dir_okay=False, path_type=Path), default=None,
+              help="Skeleton file of an AMC motion (default: the sibling <subject>.asf).")
+@click.option("--format", "fmt", default=None, help="Output format (usd, usdz, gltf, glb, bvh); default: from OUT's extension.")
+@click.option("--bvh-scale", type=click.FloatRange(0, None, min_open=True), default=None,
+              help="Meters per unit of a BVH OUT (default: centimeters, CMU units for CMU skeletons).")
+@click.option("--canonical", is_flag=True,
+              help="Retarget a CMU motion onto the 23-joint export skeleton by IK (needs motiongen.ik).")
+@click.option("--no-mesh", is_flag=True, help="Write the skeleton without the skinned body mesh.")
+@click.option("--overwrite", is_flag=True, help="Replace OUT if it exists.")
+def command(source, dest, fps, source_fps, start, end, scale, asf, fmt, bvh_scale, canonical, no_mesh, overwrite):
+    """Convert the mocap file IN (.bvh, or .amc with its .asf) to OUT (.usda/.usdc/.usd/.usdz,
+    .gltf/.glb or .bvh).
+
+    \b
+    Frames are cut (--start/--end, in source frames) before resampling (--fps).
+    The asset is in meters, +Y up, with the source's joint names and hierarchy
+    (or the 23-joint export skeleton with --canonical).
+
+    \b
+    Examples:
+      motiongen convert 02_03.bvh 02_03.usda
+      motiongen convert 02_03.amc walk.glb --fps 30 --start 120 --end 600
+      motiongen convert take.bvh take.usdz --scale 0.01 --no-mesh
+    """
+    from motiongen.exporters import export, format_for_path, get_format
+
+    spec = get_format(fmt) if fmt else format_for_path(dest)  # fail on a bad OUT before reading IN
+    if not overwrite and dest.exists():
+        raise MotiongenError(f"{dest} already exists; pass --overwrite to replace it")
+    if end is not None and end <= start:
+        raise click.BadParameter(f"--end ({end}) must be greater than --start ({start})", param_hint="--end")
+
+    motion = _load(source, fps=source_fps, scale=scale, asf=asf)
+    n = motion.num_frames
+    stop = n if end is None else end
+    if start >= n or stop > n:
+        raise MotiongenError(f"frames {start}:{stop} are outside {source.name}, which has {n} frames (0:{n})")
+    if start > 0 or stop < n:
+        motion = motion.slice(start, stop)
+    if fps is not None and abs(fps - motion.fps) > 1e-9:
+        motion = _resample(motion, fps)
+    if canonical:
+        motion = _canonical(motion)
+
+    options = {}
+    if spec.name == "bvh":
+        options["scale"] = bvh_scale
+    elif bvh_scale is not None:
+        raise click.BadParameter("--bvh-scale applies only to BVH output", param_hint="--bvh-scale")
+    metadata = {
+        "source_file": str(source),
+        "source_units": f"{motion.meta.get('scale_m_per_unit', scale or 1.0):g} m per unit",
+        "source_frames": f"{start}:{stop}",
+    }
+    path = export(motion, dest, format=spec.name, mesh=None if no_mesh else "default", overwrite=overwrite,
+                  metadata=metadata, **options)
+    click.echo(f"wrote {path} ({spec.name}): {motion.num_frames} frames at {motion.fps:g} fps, "
+               f"{motion.skeleton.num_joints} joints")
+
+
+def _load(source: Path, *, fps, scale, asf):
+    try:
+        from motiongen.mocap import load
+    except ImportError as e:  # pragma: no cover - the readers ship with motiongen
+        raise MotiongenError(f"reading mocap files needs motiongen.mocap ({e})") from None
+    return load(source, fps=fps, asf=asf, scale=scale)
+
+
+def _resample(motion, fps: float):
+    try:
+        from motiongen.mocap.resample import resample
+    except ImportError:
+        raise MotiongenError(
+            f"--fps {fps:g} differs from the source's {motion.fps:g} fps and resampling (motiongen.mocap.resample) "
+            "is not available in this build; leave --fps out to keep the source rate"
+        ) from None
+    return resample(motion, fps)
+
+
+def _canonical(motion):
+    """The motion on the 23-joint export skeleton: IK on the export joints' FK positions."""
+    solve = None
+    try:
+        ik = importlib.import_module("motiongen.ik")
+        solve = getattr(ik, "solve", None)
+    except ImportError:
+        pass
+    if solve is None:
+        raise MotiongenError("--canonical requires motiongen.ik (inverse kinematics), which is not available in this build")
+    from motiongen.core import positions
+    from motiongen.mocap.canonical import ASF_TO_BVH, EXPORT_JOINTS, export_skeleton_from, is_cmu_skeleton
+
+    if not is_cmu_skeleton(motion.skeleton):
+        raise MotiongenError("--canonical needs a CMU skeleton (ASF bone names or the CMU BVH names)")
+    names = [ASF_TO_BVH.get(n, n) for n in motion.skeleton.names]
+    targets = positions(motion)[:, [names.index(n) for n in EXPORT_JOINTS]]
+    skeleton = export_skeleton_from(motion.skeleton)
+    config_cls = getattr(ik, "IKConfig", None)
+    result = solve(targets, skeleton, motion.fps, config_cls()) if config_cls else solve(targets, skeleton, motion.fps)
+    meta = dict(motion.meta)
+    meta["canonical"] = True
+    return result.motion.replace(name=motion.name, meta=meta)

@@ -1,0 +1,124 @@
+"""``motiongen convert``: real CMU excerpts to every format, frame ranges, resampling, errors."""
+
+from __future__ import annotations
+
+import importlib
+
+import numpy as np
+import pytest
+
+from motiongen.cli import main
+from motiongen.core import positions
+from motiongen.exporters import FORMATS
+from motiongen.exporters.readback import read_asset
+
+mocap = pytest.importorskip("motiongen.mocap")
+
+EXTENSIONS = [ext for spec in FORMATS.values() for ext in spec.extensions]
+
+
+def run(args, capsys):
+    """Run the console entry point; returns (exit code, stdout, stderr)."""
+    with pytest.raises(SystemExit) as e:
+        main(["convert", *map(str, args)])
+    out, err = capsys.readouterr()
+    return e.value.code, out, err
+
+
+@pytest.fixture
+def bvh(cmu_dir):
+    return cmu_dir / "bvh" / "02" / "02_03.bvh"
+
+
+@pytest.fixture
+def amc(cmu_dir):
+    return cmu_dir / "asfamc" / "49" / "49_05.amc"
+
+
+@pytest.mark.parametrize("ext", EXTENSIONS)
+def test_convert_bvh_to_every_format(tmp_path, capsys, bvh, ext):
+    out = tmp_path / f"02_03{ext}"
+    code, stdout, err = run([bvh, out, "--end", "10"], capsys)
+    assert code == 0, err
+    assert "10 frames at 120 fps, 31 joints" in stdout
+    expected = positions(mocap.load(bvh).slice(0, 10))
+    rb = read_asset(out)
+    order = [rb.names.index(n) for n in mocap.load(bvh).skeleton.names]
+    assert np.abs(rb.positions[:, order] - expected).max() < 1e-4
+
+
+def test_convert_amc_finds_its_asf(tmp_path, capsys, amc):
+    out = tmp_path / "49_05.glb"
+    code, stdout, err = run([amc, out, "--start", "5", "--end", "17"], capsys)
+    assert code == 0, err
+    expected = positions(mocap.load(amc).slice(5, 17))
+    rb = read_asset(out)
+    assert rb.positions.shape == expected.shape
+    assert np.abs(rb.positions - expected).max() < 1e-4
+
+
+def test_resampling_to_30_fps(tmp_path, capsys, bvh):
+    out = tmp_path / "30.usda"
+    code, stdout, err = run([bvh, out, "--fps", "30"], capsys)
+    assert code == 0, err
+    src = mocap.load(bvh)
+    expected = positions(mocap.resample(src, 30))
+    rb = read_asset(out)
+    assert rb.fps == 30.0 and rb.positions.shape[0] == expected.shape[0]
+    assert np.abs(rb.positions - expected).max() < 1e-4
+
+
+def test_metadata_and_no_mesh(tmp_path, capsys, bvh):
+    from pxr import Usd, UsdGeom
+
+    out = tmp_path / "bare.usda"
+    assert run([bvh, out, "--no-mesh", "--end", "3"], capsys)[0] == 0
+    stage = Usd.Stage.Open(str(out))
+    assert not [p for p in stage.Traverse() if p.IsA(UsdGeom.Mesh)]
+    data = stage.GetRootLayer().customLayerData["motiongen"]
+    assert data["source_file"] == str(bvh) and data["source_units"] == "0.056444 m per unit"
+    assert data["source_frames"] == "0:3"
+
+
+def test_bvh_output_units(tmp_path, capsys, bvh):
+    out = tmp_path / "m.bvh"
+    assert run([bvh, out, "--end", "4", "--bvh-scale", "1"], capsys)[0] == 0
+    back = mocap.read_bvh(out, scale=1.0, drop_tpose=False)
+    assert np.abs(positions(back) - positions(mocap.load(bvh).slice(0, 4))).max() < 1e-4
+
+
+def test_overwrite(tmp_path, capsys, bvh):
+    out = tmp_path / "a.glb"
+    assert run([bvh, out, "--end", "2"], capsys)[0] == 0
+    before = out.read_bytes()
+    code, _, err = run([bvh, out, "--end", "3"], capsys)
+    assert code == 1 and "already exists" in err and "--overwrite" in err
+    assert out.read_bytes() == before
+    assert run([bvh, out, "--end", "3", "--overwrite"], capsys)[0] == 0
+    assert out.read_bytes() != before
+
+
+def test_errors_are_one_line(tmp_path, capsys, bvh):
+    code, _, err = run([bvh, tmp_path / "a.fbx"], capsys)
+    assert code == 1 and ".usda" in err and ".glb" in err and err.count("\n") == 1
+    code, _, err = run([bvh, tmp_path / "a.usda", "--start", "100"], capsys)
+    assert code == 1 and "outside" in err and "60 frames" in err
+    code, _, err = run([bvh, tmp_path / "a.usda", "--start", "5", "--end", "5"], capsys)
+    assert code != 0 and "--end" in err
+    bad = tmp_path / "bad.bvh"
+    bad.write_text("HIERARCHY\nROOT Hips\n{\n")
+    code, _, err = run([bad, tmp_path / "b.usda"], capsys)
+    assert code == 1 and "bad.bvh" in err
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["bad.bvh"]
+
+
+def test_canonical(tmp_path, capsys, bvh):
+    ik = importlib.util.find_spec("motiongen.ik")
+    has_solve = ik is not None and hasattr(importlib.import_module("motiongen.ik"), "solve")
+    code, stdout, err = run([bvh, tmp_path / "c.glb", "--canonical", "--end", "6"], capsys)
+    if not has_solve:
+        assert code == 1 and "requires motiongen.ik" in err
+        return
+    assert code == 0, err
+    rb = read_asset(tmp_path / "c.glb")
+    assert rb.positions.shape == (6, 23, 3)
