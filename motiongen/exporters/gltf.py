@@ -271,9 +271,13 @@ def gltf_bytes(gltf: "GLTF2", *, binary: bool) -> bytes:
         if blob is not None and gltf.buffers and gltf.buffers[0].uri is None:
             gltf.buffers[0].byteLength = len(blob)
         return b"".join(gltf.save_to_bytes())
-    doc = gltf
-    if blob is not None and gltf.buffers and gltf.buffers[0].uri is None:
-        doc = GLTF2.from_json(gltf.to_json())  # leave the caller's document unchanged
-        doc.buffers[0].uri = "data:application/octet-stream;base64," + base64.b64encode(blob).decode("ascii")
-        doc.buffers[0].byteLength = len(blob)
-    return doc.gltf_to_json().encode("utf-8")
+    if blob is None or not gltf.buffers or gltf.buffers[0].uri is not None:
+        return gltf.gltf_to_json().encode("utf-8")
+    buf = gltf.buffers[0]
+    saved = (buf.uri, buf.byteLength)
+    buf.uri = "data:application/octet-stream;base64," + base64.b64encode(blob).decode("ascii")
+    buf.byteLength = len(blob)
+    try:
+        return gltf.gltf_to_json().encode("utf-8")
+    finally:  # leave the caller's document as it was (blob attached, no URI)
+        buf.uri, buf.byteLength = saved

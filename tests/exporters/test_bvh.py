@@ -116,3 +116,17 @@ def test_minimal_parser_agrees_with_the_reader(tmp_path, skeletons):
     theirs = _read(path)
     assert ours.names == theirs.skeleton.names
     assert np.abs(ours.positions - positions(theirs)).max() < 1e-9
+
+
+def test_breadth_first_skeleton_is_written_depth_first(tmp_path):
+    """BVH nests joints, so a skeleton whose order is not depth-first has its channels reordered."""
+    from motiongen.core import Skeleton
+
+    sk = Skeleton(("hips", "legL", "legR", "footL", "footR"), np.array([-1, 0, 0, 1, 2]),
+                  np.array([[0, 1, 0], [0.1, -0.1, 0], [-0.1, -0.1, 0], [0, -0.8, 0], [0, -0.8, 0]], float))
+    motion = random_motion(sk, frames=6, seed=1)
+    path = export(motion, tmp_path / "bf.bvh")
+    back = _read(path)
+    assert back.skeleton.names == ("hips", "legL", "footL", "legR", "footR")
+    order = [back.skeleton.names.index(n) for n in sk.names]
+    assert np.abs(positions(back)[:, order] - positions(motion)).max() < 1e-4
