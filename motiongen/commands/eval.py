@@ -1,0 +1,60 @@
+"""``motiongen eval``: the evaluation table (and ``eval train-extractor``)."""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+import click
+
+
+@click.group(name="eval", invoke_without_command=True)
+@click.option("--models", "models", multiple=True, default=("wgan-gp", "vrnn"), show_default=True,
+              help="Models to evaluate (names or checkpoint paths); repeat the option.")
+@click.option("--data", type=click.Path(dir_okay=False, path_type=Path), default=Path("data/cmu30.npz"), show_default=True,
+              help="Prepared dataset (motiongen data prepare) with the real train/test windows.")
+@click.option("--n", default=1000, show_default=True, type=click.IntRange(10), help="Clips per model per repeat.")
+@click.option("--repeats", default=10, show_default=True, type=click.IntRange(1), help="Repeats for the 95 % intervals.")
+@click.option("--seed", default=0, show_default=True, help="Seed of the first repeat.")
+@click.option("--out", type=click.Path(dir_okay=False, path_type=Path), default=None, help="Write the table (Markdown) here.")
+@click.pass_context
+def command(ctx, models, data, n, repeats, seed, out):
+    """Measure generated motion against real CMU motion: FID, KID, precision/recall, diversity, APD,
+    foot skating/penetration/floating, bone-length std, IK residual, memorisation, hand-crafted FID.
+
+    \b
+    Example:
+      motiongen eval --data data/cmu30.npz --n 1000 --repeats 10 --out EVALUATION.md
+    """
+    if ctx.invoked_subcommand is not None:
+        return
+    if not data.is_file():
+        raise click.ClickException(f"{data} not found; create it with: motiongen data prepare --source CMU_FOLDER_OR_ZIP --out {data}")
+    from motiongen.eval.evaluate import evaluate, table_markdown
+
+    t0 = time.perf_counter()
+    rows, info = evaluate(list(models), data, n=n, repeats=repeats, seed=seed)
+    table = table_markdown(rows)
+    wall = time.perf_counter() - t0
+    cmd = f"motiongen eval --data {data} --n {n} --repeats {repeats} --seed {seed}" + "".join(f" --models {m}" for m in models)
+    text = (f"{table}\n\n_{cmd}_ — {info['test_windows']} real test windows (hop 15), {info['train_windows']} training windows, "
+            f"extractor sha256 {info['extractor_sha256'][:12]}, {wall:.0f} s.\n")
+    click.echo(text)
+    if out is not None:
+        from motiongen.eval.report import write_table
+
+        write_table(out, text)
+        click.echo(f"wrote {out}")
+
+
+@command.command("train-extractor")
+@click.option("--data", required=True, type=click.Path(exists=True, dir_okay=False, path_type=Path), help="Prepared dataset with tags.")
+@click.option("--out", type=click.Path(dir_okay=False, path_type=Path), default=Path("motiongen/weights/extractor.pt"), show_default=True)
+@click.option("--epochs", default=60, show_default=True)
+@click.option("--seed", default=0, show_default=True)
+def train_extractor_cmd(data, out, epochs, seed):
+    """Train the evaluation feature extractor (a tag classifier over 4-s windows)."""
+    from motiongen.eval.extractor import ExtractorConfig, train_extractor
+
+    last = train_extractor(data, out, ExtractorConfig(epochs=epochs, seed=seed))
+    click.echo(f"wrote {out}: {last}")

@@ -1,0 +1,210 @@
+"""Motion-quality metrics on feature-joint positions (numpy only).
+
+All functions take positions ``(N, T, 19, 3)`` meters, world frame, +Y up, at ``fps`` frames per
+second (the feature joints of :data:`motiongen.mocap.canonical.FEATURE_JOINTS`), or feature vectors
+``(N, D)`` for the distribution metrics.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from motiongen.errors import ValidationError
+from motiongen.mocap.canonical import FEATURE_JOINTS, default_feature_skeleton
+
+FOOT_JOINTS = tuple(FEATURE_JOINTS.index(n) for n in ("LeftFoot", "LeftToeBase", "RightFoot", "RightToeBase"))
+SKATE_HEIGHT_M = 0.05
+SKATE_SPEED_MS = 0.5
+
+
+# ------------------------------------------------------------------------------------------------
+# Physical plausibility
+
+
+def foot_skating_ratio(positions: np.ndarray, fps: float, *, height_m: float = SKATE_HEIGHT_M, speed_ms: float = SKATE_SPEED_MS) -> float:
+    """Share of (foot joint, frame) pairs in contact (below ``height_m``) that slide faster than ``speed_ms``.
+
+    The ratio is over frames where a foot is near the floor; 0 when no foot ever is. A foot that
+    slides along the floor for the whole clip gives 1.
+    """
+    p = np.asarray(positions, dtype=np.float64)
+    feet = p[:, :, FOOT_JOINTS]  # (N, T, 4, 3)
+    vel = np.linalg.norm(np.diff(feet[..., [0, 2]], axis=1), axis=-1) * fps  # (N, T-1, 4) horizontal m/s
+    low = (feet[:, 1:, :, 1] < height_m) & (feet[:, :-1, :, 1] < height_m)
+    n = int(low.sum())
+    if n == 0:
+        return 0.0
+    return float(((vel > speed_ms) & low).sum() / n)
+
+
+def foot_penetration_m(positions: np.ndarray) -> float:
+    """Mean depth (m) below the floor of the lowest foot joint, over frames (0 when above)."""
+    p = np.asarray(positions, dtype=np.float64)
+    lowest = p[:, :, FOOT_JOINTS, 1].min(axis=-1)
+    return float(np.mean(np.maximum(0.0, -lowest)))
+
+
+def foot_floating_m(positions: np.ndarray) -> float:
+    """Mean height (m) of the lowest foot joint over each clip's lowest 10 % of frames.
+
+    Real walking keeps this near the toe/ankle height; a clip whose feet never come down floats.
+    """
+    p = np.asarray(positions, dtype=np.float64)
+    lowest = p[:, :, FOOT_JOINTS, 1].min(axis=-1)  # (N, T)
+    k = max(1, lowest.shape[1] // 10)
+    return float(np.mean(np.sort(lowest, axis=1)[:, :k]))
+
+
+def bone_length_std_m(positions: np.ndarray, parents=None) -> float:
+    """Mean over clips and bones of the standard deviation of each bone's length over time (m)."""
+    p = np.asarray(positions, dtype=np.float64)
+    parents = default_feature_skeleton().parents if parents is None else np.asarray(parents)
+    child = np.arange(1, len(parents))
+    lengths = np.linalg.norm(p[:, :, child] - p[:, :, parents[child]], axis=-1)  # (N, T, J-1)
+    return float(lengths.std(axis=1).mean())
+
+
+def mean_joint_speed_ms(positions: np.ndarray, fps: float) -> float:
+    """Mean speed (m/s) of all joints over all frames."""
+    p = np.asarray(positions, dtype=np.float64)
+    return float(np.linalg.norm(np.diff(p, axis=1), axis=-1).mean() * fps)
+
+
+# ------------------------------------------------------------------------------------------------
+# Diversity and memorisation
+
+
+def apd_m(positions: np.ndarray, *, pairs: int = 2000, seed: int = 0) -> float:
+    """Average pairwise distance in joint space: mean over random clip pairs of the mean per-frame,
+    per-joint distance between the root-relative poses (m)."""
+    p = np.asarray(positions, dtype=np.float64)
+    rel = p - p[:, :, :1]
+    n = rel.shape[0]
+    if n < 2:
+        raise ValidationError("APD needs at least two clips")
+    rng = np.random.default_rng(seed)
+    a = rng.integers(0, n, pairs)
+    b = (a + rng.integers(1, n, pairs)) % n
+    return float(np.linalg.norm(rel[a] - rel[b], axis=-1).mean())
+
+
+def diversity(features: np.ndarray, *, pairs: int = 2000, seed: int = 0) -> float:
+    """Mean Euclidean distance between random pairs of feature vectors (N, D)."""
+    f = np.asarray(features, dtype=np.float64)
+    rng = np.random.default_rng(seed)
+    a = rng.integers(0, len(f), pairs)
+    b = (a + rng.integers(1, len(f), pairs)) % len(f)
+    return float(np.linalg.norm(f[a] - f[b], axis=-1).mean())
+
+
+def pose_sequence_vectors(positions: np.ndarray, *, stride: int = 4) -> np.ndarray:
+    """Flattened root-relative, heading-free pose sequences (N, D) for nearest-neighbour distances."""
+    from motiongen.represent.features import heading_angles
+
+    p = np.asarray(positions, dtype=np.float64)
+    out = []
+    for clip in p:
+        th = heading_angles(clip[:1])[0]
+        c, s = np.cos(-th), np.sin(-th)
+        rot = np.array([[c, 0, s], [0, 1, 0], [-s, 0, c]])
+        rel = clip - clip[:1, :1] * np.array([1, 0, 1])
+        out.append((rel[::stride] @ rot.T).reshape(-1))
+    return np.stack(out)
+
+
+def nearest_distances(queries: np.ndarray, references: np.ndarray, *, exclude_self: bool = False) -> np.ndarray:
+    """(Nq,) Euclidean distance of each query vector to its nearest reference vector."""
+    q = np.asarray(queries, dtype=np.float64)
+    r = np.asarray(references, dtype=np.float64)
+    out = np.empty(len(q))
+    rr = np.sum(r * r, axis=1)
+    for start in range(0, len(q), 256):
+        qq = q[start:start + 256]
+        d2 = np.sum(qq * qq, axis=1)[:, None] + rr[None, :] - 2 * qq @ r.T
+        if exclude_self:
+            d2[d2 <= 1e-12] = np.inf
+        out[start:start + 256] = np.sqrt(np.maximum(d2.min(axis=1), 0.0))
+    return out
+
+
+# ------------------------------------------------------------------------------------------------
+# Distribution metrics
+
+
+def fid(a: np.ndarray, b: np.ndarray) -> float:
+    """Fréchet distance between Gaussians fitted to feature sets a (N, D) and b (M, D)."""
+    from scipy import linalg
+
+    a = np.asarray(a, dtype=np.float64)
+    b = np.asarray(b, dtype=np.float64)
+    mu_a, mu_b = a.mean(0), b.mean(0)
+    ca, cb = np.cov(a, rowvar=False), np.cov(b, rowvar=False)
+    covmean = linalg.sqrtm(ca @ cb)
+    if not np.all(np.isfinite(covmean)):
+        eps = np.eye(ca.shape[0]) * 1e-6
+        covmean = linalg.sqrtm((ca + eps) @ (cb + eps))
+    covmean = np.real(covmean)
+    return float(max(0.0, np.sum((mu_a - mu_b) ** 2) + np.trace(ca) + np.trace(cb) - 2 * np.trace(covmean)))
+
+
+def kid(a: np.ndarray, b: np.ndarray, *, subsets: int = 20, subset_size: int = 200, seed: int = 0) -> float:
+    """Kernel Inception Distance: unbiased MMD² with the cubic polynomial kernel, averaged over subsets."""
+    a = np.asarray(a, dtype=np.float64)
+    b = np.asarray(b, dtype=np.float64)
+    d = a.shape[1]
+    m = min(subset_size, len(a), len(b))
+    if m < 2:
+        raise ValidationError("KID needs at least two samples per set")
+    rng = np.random.default_rng(seed)
+    vals = []
+    for _ in range(subsets):
+        x = a[rng.choice(len(a), m, replace=False)]
+        y = b[rng.choice(len(b), m, replace=False)]
+        kxx = (x @ x.T / d + 1) ** 3
+        kyy = (y @ y.T / d + 1) ** 3
+        kxy = (x @ y.T / d + 1) ** 3
+        vals.append((kxx.sum() - np.trace(kxx)) / (m * (m - 1)) + (kyy.sum() - np.trace(kyy)) / (m * (m - 1)) - 2 * kxy.mean())
+    return float(np.mean(vals))
+
+
+def precision_recall(real: np.ndarray, fake: np.ndarray, *, k: int = 3) -> tuple[float, float]:
+    """Improved precision and recall (Kynkäänniemi et al. 2019) with k-nearest-neighbour manifolds.
+
+    Precision: share of fake samples inside the real manifold (a ball around some real sample of
+    radius = its k-th neighbour distance); recall: share of real samples inside the fake manifold.
+    """
+    real = np.asarray(real, dtype=np.float64)
+    fake = np.asarray(fake, dtype=np.float64)
+
+    def radii(x):
+        d = np.sqrt(np.maximum(np.sum(x * x, 1)[:, None] + np.sum(x * x, 1)[None] - 2 * x @ x.T, 0))
+        return np.sort(d, axis=1)[:, min(k, len(x) - 1)]
+
+    def inside(queries, refs, r):
+        d = np.sqrt(np.maximum(np.sum(queries ** 2, 1)[:, None] + np.sum(refs ** 2, 1)[None] - 2 * queries @ refs.T, 0))
+        return float(np.mean(np.any(d <= r[None, :], axis=1)))
+
+    return inside(fake, real, radii(real)), inside(real, fake, radii(fake))
+
+
+# ------------------------------------------------------------------------------------------------
+# Hand-crafted features (the extractor-free cross-check)
+
+
+def kinetic_geometric_features(positions: np.ndarray, fps: float) -> np.ndarray:
+    """(N, 2·19 + 6) hand-crafted features: per-joint mean speed and mean root-relative height, plus
+    root speed, yaw rate, pose extent and foot-contact share (after Onuma et al.'s kinetic features)."""
+    from motiongen.represent.features import heading_angles
+
+    p = np.asarray(positions, dtype=np.float64)
+    vel = np.linalg.norm(np.diff(p, axis=1), axis=-1) * fps  # (N, T-1, J)
+    rel = p - p[:, :, :1]
+    feats = [vel.mean(axis=1), rel[..., 1].mean(axis=1)]
+    root_speed = np.linalg.norm(np.diff(p[:, :, 0, [0, 2]], axis=1), axis=-1).mean(axis=1) * fps
+    yaw = []
+    for clip in p:
+        th = np.unwrap(heading_angles(clip))
+        yaw.append(np.abs(np.diff(th)).mean() * fps)
+    extent = (rel.max(axis=2) - rel.min(axis=2)).mean(axis=1)  # (N, 3)
+    contact = (p[:, :, FOOT_JOINTS, 1] < SKATE_HEIGHT_M).mean(axis=(1, 2))
+    return np.concatenate([feats[0], feats[1], root_speed[:, None], np.array(yaw)[:, None], extent, contact[:, None]], axis=1)
