@@ -26,6 +26,9 @@ from motiongen.core.skeleton import Skeleton
 from motiongen.errors import MotionFormatError
 
 DEFAULT_AMC_FPS = 120.0
+# Numbers beyond this magnitude (file units or degrees) are rejected: no mocap file means them, and
+# they would overflow to inf in forward kinematics.
+MAX_ABS_VALUE = 1e9
 _ROT_DOFS = {"rx": "X", "ry": "Y", "rz": "Z"}
 _TRANS_DOFS = {"tx": 0, "ty": 1, "tz": 2}
 
@@ -88,6 +91,8 @@ def _floats(tokens: list[str], n: int, path, line: int, what: str) -> np.ndarray
         raise MotionFormatError(f"{what}: expected numbers, found {' '.join(tokens[:n])!r}", path, line) from None
     if not np.all(np.isfinite(vals)):
         raise MotionFormatError(f"{what}: values must be finite, found {' '.join(tokens[:n])!r}", path, line)
+    if np.any(np.abs(vals) > MAX_ABS_VALUE):
+        raise MotionFormatError(f"{what}: implausibly large value in {' '.join(tokens[:n])!r} (limit ±{MAX_ABS_VALUE:g})", path, line)
     return vals
 
 
@@ -341,6 +346,9 @@ def read_amc(path: str | Path, asf: AsfSkeleton, *, fps: float | None = None, da
         row, col = np.argwhere(~np.isfinite(table))[0]
         bone_idx = int(np.searchsorted(np.cumsum([dof_bones[n] for n in first]), col, side="right"))
         raise MotionFormatError("values must be finite (found NaN or inf)", path, line_of[row * per_frame + bone_idx])
+    if np.any(np.abs(table) > MAX_ABS_VALUE):
+        row = int(np.argwhere(np.abs(table) > MAX_ABS_VALUE)[0][0])
+        raise MotionFormatError(f"implausibly large value (limit ±{MAX_ABS_VALUE:g})", path, line_of[row * per_frame])
     # Column ranges per bone.
     cols: dict[str, slice] = {}
     c0 = 0

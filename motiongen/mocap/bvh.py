@@ -27,6 +27,7 @@ from motiongen.core import rotations as R
 from motiongen.core.motion import Motion
 from motiongen.core.skeleton import Skeleton
 from motiongen.errors import MotionFormatError
+from motiongen.mocap.asfamc import MAX_ABS_VALUE
 
 CMU_SCALE = 0.056444
 DEFAULT_BVH_SCALE = 0.01  # centimeters, for BVH files that are not recognised as CMU
@@ -96,6 +97,8 @@ def read_bvh(path: str | Path, *, fps: float | None = None, scale: float | None 
             raise MotionFormatError(f"{what}: expected a number, found {tok!r}", path, ln) from None
         if not np.isfinite(v):
             raise MotionFormatError(f"{what}: values must be finite, found {tok!r}", path, ln)
+        if abs(v) > MAX_ABS_VALUE:
+            raise MotionFormatError(f"{what}: implausibly large value {tok!r} (limit ±{MAX_ABS_VALUE:g})", path, ln)
         return v
 
     seen_root = False
@@ -237,6 +240,9 @@ def read_bvh(path: str | Path, *, fps: float | None = None, scale: float | None 
     if not np.all(np.isfinite(table)):
         r = int(np.argwhere(~np.isfinite(table))[0][0])
         raise MotionFormatError("values must be finite (found NaN or inf)", path, base_line + k + r)
+    if np.any(np.abs(table) > MAX_ABS_VALUE):
+        r = int(np.argwhere(np.abs(table) > MAX_ABS_VALUE)[0][0])
+        raise MotionFormatError(f"implausibly large value (limit ±{MAX_ABS_VALUE:g})", path, base_line + k + r)
     names_set = set(names)
     is_cmu = _CMU_BVH_MARKERS <= names_set
     if scale is None:

@@ -1,0 +1,27 @@
+"""A quick subset of the reader fuzzing (the long run: benchmarks/fuzz_readers.py)."""
+
+import resource
+
+import pytest
+
+from motiongen.errors import MotionFormatError
+from motiongen.mocap.bvh import read_bvh
+from motiongen.mocap.fuzz import fuzz, seed_files
+
+
+def test_fuzzed_readers_parse_or_raise_motion_format_error(cmu_dir):
+    seeds, asf = seed_files(cmu_dir)
+    totals = fuzz(seeds, asf, 150, seed=12345)
+    print(totals.merge_line())
+    assert sum(totals.tried.values()) == 450
+    assert totals.crashes == []
+    assert all(totals.rejected[r] > 0 and totals.parsed[r] > 0 for r in ("asf", "amc", "bvh"))
+
+
+def test_huge_declared_frame_count_does_not_allocate(cmu_dir):
+    text = (cmu_dir / "bvh/02/02_03.bvh").read_bytes().replace(b"Frames: 61", b"Frames: 1000000000")
+    before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    with pytest.raises(MotionFormatError, match="declares 1000000000 frames but the file has 61") as info:
+        read_bvh("huge.bvh", data=text)
+    assert info.value.line is not None
+    assert resource.getrusage(resource.RUSAGE_SELF).ru_maxrss - before < 50 * 1024  # KiB: < 50 MiB
