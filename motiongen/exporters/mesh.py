@@ -25,6 +25,9 @@ from motiongen.errors import MissingDependencyError, ValidationError
 
 #: fraction of a bone's length, at each end, over which weights blend into the neighbouring bone.
 BLEND_ZONE = 0.25
+#: capsule radii of the torso and neck bones, as fractions of the body size.
+TORSO_RADIUS = 0.075
+NECK_RADIUS = 0.025
 
 
 def _ro(a, dtype) -> np.ndarray:
@@ -100,7 +103,9 @@ def body_mesh(skeleton: Skeleton, *, segments: int = 8) -> BodyMesh:
 
     Each bone (parent joint -> joint, skipped when shorter than 0.1% of the body size) is a capsule
     of radius ``clip(0.2 * length, 0.015 * size, 0.05 * size)``, where ``size`` is the largest
-    extent of the rest pose; a leaf joint whose name contains "head" gets a sphere of radius
+    extent of the rest pose; bones on the body's midline (|x - root x| < 3% of size) are the torso
+    (radius ``0.075 * size``) below the highest branching midline joint and the neck (``0.025 *
+    size``) above it; a leaf joint whose name contains "head" gets a sphere of radius
     ``0.06 * size`` centred one radius beyond it along its bone. ``segments`` sets the capsules'
     resolution (around and along). A skeleton without bones gets one sphere at the root.
     """
@@ -124,13 +129,19 @@ def _body_mesh_cached(skeleton: Skeleton, segments: int) -> BodyMesh:
     lengths = skeleton.bone_lengths()
 
     parts: list[tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]] = []
+    torso, neck = _midline_bones(skeleton, rest, size)
 
     for j in range(1, skeleton.num_joints):
         p = int(parents[j])
         length = float(lengths[j])
         if length < 1e-3 * size:
             continue
-        radius = float(np.clip(0.2 * length, 0.015 * size, 0.05 * size))
+        if j in torso:
+            radius = TORSO_RADIUS * size
+        elif j in neck:
+            radius = NECK_RADIUS * size
+        else:
+            radius = float(np.clip(0.2 * length, 0.015 * size, 0.05 * size))
         direction = skeleton.offsets[j] / length
         part = trimesh.creation.capsule(height=length, radius=radius, count=[segments, segments])
         _place(part, direction, (rest[p] + rest[j]) / 2.0)
@@ -175,6 +186,25 @@ def _body_mesh_cached(skeleton: Skeleton, segments: int) -> BodyMesh:
     n_all = np.concatenate(normals)
     n_all /= np.linalg.norm(n_all, axis=1, keepdims=True)
     return BodyMesh(np.concatenate(vertices), n_all, np.concatenate(faces), np.concatenate(idx), w_all)
+
+
+def _midline_bones(skeleton: Skeleton, rest: np.ndarray, size: float) -> tuple[set[int], set[int]]:
+    """Bones (by child joint) of the body's midline: the torso below the highest branching midline
+    joint (the shoulder junction) and the neck/head chain above it."""
+    mid = np.abs(rest[:, 0] - rest[0, 0]) < 0.03 * size
+    branching = [j for j in range(skeleton.num_joints) if mid[j] and len(skeleton.children(j)) >= 2]
+    if not branching:
+        return set(), set()
+    junction = max(branching, key=lambda j: rest[j, 1])
+    above = set()
+    for j in range(1, skeleton.num_joints):  # parents come first: one pass finds all descendants
+        if int(skeleton.parents[j]) == junction or int(skeleton.parents[j]) in above:
+            above.add(j)
+    torso, neck = set(), set()
+    for j in range(1, skeleton.num_joints):
+        if mid[j] and mid[skeleton.parents[j]]:
+            (neck if j in above else torso).add(j)
+    return torso, neck
 
 
 def _place(part, direction: np.ndarray, center: np.ndarray) -> None:
