@@ -1,0 +1,551 @@
+"""Closed-form inverse kinematics: 19 feature-joint positions -> rotations on the 23-joint export skeleton.
+
+See :func:`solve` for the method, its preconditions and what it cannot recover.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+from typing import Any
+
+import numpy as np
+
+from motiongen.core import rotations as R
+from motiongen.core.motion import Motion
+from motiongen.core.skeleton import Skeleton
+from motiongen.errors import IKError
+from motiongen.ik import _geometry as g
+from motiongen.mocap.canonical import EXPORT_HIERARCHY, EXPORT_JOINTS, FEATURE_IN_EXPORT, FEATURE_JOINTS
+
+_J = {n: i for i, n in enumerate(EXPORT_JOINTS)}
+_F = {n: i for i, n in enumerate(FEATURE_JOINTS)}
+_EXPORT_PARENTS = np.array([-1 if p is None else EXPORT_JOINTS.index(p) for _, p in EXPORT_HIERARCHY])
+# Feature joints whose export parent is also a feature joint: their distance to it is a rigid bone.
+_RIGID_FEATURE_BONES = tuple(
+    (_F[n], _F[EXPORT_JOINTS[_EXPORT_PARENTS[_J[n]]]]) for n in FEATURE_JOINTS[1:]
+    if EXPORT_JOINTS[_EXPORT_PARENTS[_J[n]]] in _F
+)
+# Bones whose rest offset must not be zero (the solver aims them at targets).
+_AIMED = ("LeftUpLeg", "RightUpLeg", "LeftLeg", "LeftFoot", "LeftToeBase", "RightLeg", "RightFoot", "RightToeBase",
+          "Spine", "Spine1", "Neck1", "Head", "LeftArm", "LeftForeArm", "LeftHand", "RightArm", "RightForeArm",
+          "RightHand")
+
+
+@dataclass(frozen=True)
+class IKConfig:
+    """Settings of :func:`solve` (defaults suit CMU-like targets at any fps).
+
+    Closed form:
+        hips_spine_weight: weight of the Hips->Spine direction in the pelvis fit, next to the two hip
+            vectors (weight 1 each). 0 (default) fits the pelvis to the hip vectors alone: they are rigid
+            (CMU's lhipjoint has no DOF) and not parallel, so they fix it exactly, and LowerBack takes the
+            whole back bend. >0 trades exactness for less pelvis jitter on noisy targets (SVD path, slower).
+        spine_twist_split: shares of the twist about the spine that LowerBack and Spine take (Spine1 keeps
+            the rest). Positions do not determine it; an even split keeps each joint close to rest.
+        straight_limb_deg: knees and elbows bent less than this are "nearly straight": their bend plane
+            (hence the thigh's / upper arm's twist) comes from the neighbouring bent frames.
+        hinge_tolerance_m: how far (meters, at the ankle / wrist) a nearly straight limb may miss its target
+            to keep the interpolated bend plane; the solver raises it to ``noise_factor`` times the
+            targets' estimated noise (rigid-bone length scatter), so noisy limbs do not twist-jitter.
+        knee_flexion, elbow_flexion: rest-pose direction the foot / hand moves when the knee / elbow
+            flexes (CMU: knees bend backward; elbows forward and 30 degrees up, the CMU ASF hinge axes).
+        thorax_iterations, thorax_damping: Gauss-Newton steps placing the thorax (Spine1's rotation) so
+            the rigid neck and clavicle bones reach Neck1 and both arms; damping (m^2 per rad^2) keeps it near
+            the best-fit rotation where the targets leave it free, raised with the estimated noise.
+        eps_m: joints closer than this are coincident (no direction): see :func:`solve`.
+        nan_policy: "raise" (IKError naming frames and joints) or "interpolate" (linear in time per joint;
+            a joint with no finite frame at all still raises).
+    Refinement (``refine=True``, torch; see :mod:`motiongen.ik.refine`):
+        refine_iterations, refine_lr, refine_smoothness, refine_prior, refine_device ("auto": CUDA if
+        available, else CPU).
+    Foot cleanup (``clean_feet=True``, see :mod:`motiongen.ik.feet`):
+        contact_height_m (ankle, toe), contact_speed_mps, contact_hysteresis, contact_min_frames,
+        contact_blend_s; skating is measured with skate_height_m / skate_speed_mps.
+    """
+
+    hips_spine_weight: float = 0.0
+    spine_twist_split: tuple[float, float] = (1.0 / 3.0, 1.0 / 3.0)
+    straight_limb_deg: float = 15.0
+    hinge_tolerance_m: float = 2.5e-4
+    noise_factor: float = 1.0
+    knee_flexion: tuple[float, float, float] = (0.0, 0.0, -1.0)
+    elbow_flexion: tuple[float, float, float] = (0.0, 0.5, 0.8660254037844386)
+    thorax_iterations: int = 6
+    thorax_damping: float = 1e-7
+    thorax_noise_damping: float = 10.0
+    thorax_linear_damping: float = 100.0
+    eps_m: float = 1e-6
+    nan_policy: str = "raise"
+
+    refine: bool = False
+    refine_iterations: int = 60
+    refine_lr: float = 0.02
+    refine_smoothness: float = 0.05
+    refine_prior: float = 1e-3
+    refine_device: str = "auto"
+
+    clean_feet: bool = False
+    contact_height_m: tuple[float, float] = (0.10, 0.06)
+    contact_speed_mps: float = 0.6
+    contact_hysteresis: float = 1.25
+    contact_min_frames: int = 3
+    contact_blend_s: float = 0.1
+    skate_height_m: float = 0.05
+    skate_speed_mps: float = 0.5
+
+    def replace(self, **changes) -> "IKConfig":
+        return replace(self, **changes)
+
+
+@dataclass(frozen=True, eq=False)
+class IKResult:
+    """What :func:`solve` returns.
+
+    Attributes:
+        motion: the rotations on the given export skeleton (root_positions = the Hips targets).
+        position_error_m: (T, 19) distance of each solved feature joint from its target, meters.
+        bone_length_error_m: (19,) mean over frames of how far each target lies from the sphere its rigid
+            bone can reach (| |target - solved parent| - bone length |); 0 for the root. The part of the
+            position error that no rotation can remove.
+        stats: figures: ``max_position_error_m``, ``mean_position_error_m``, ``noise_m`` (estimated target
+            noise), ``straight_fraction`` per limb, ``coincident_frames`` per joint, and with the options
+            ``foot_skating_before/after``, ``contact_fraction``, ``refine_*``.
+    """
+
+    motion: Motion
+    position_error_m: np.ndarray
+    bone_length_error_m: np.ndarray
+    stats: dict[str, Any] = field(default_factory=dict)
+
+    def summary(self) -> str:
+        s = self.stats
+        text = (f"position error max {s['max_position_error_m'] * 1000:.3f} mm, mean {s['mean_position_error_m'] * 1000:.3f} mm; "
+                f"bone length error max {float(np.max(self.bone_length_error_m)) * 1000:.3f} mm")
+        if "foot_skating_before" in s:
+            text += f"; foot skating {s['foot_skating_before']:.3f} -> {s['foot_skating_after']:.3f}"
+        return text
+
+
+# ----------------------------------------------------------------------------------------------------
+# input checks
+
+
+def _check_skeleton(skeleton: Skeleton) -> None:
+    if not isinstance(skeleton, Skeleton):
+        raise IKError(f"skeleton must be a Skeleton, got {type(skeleton).__name__}")
+    if skeleton.names != EXPORT_JOINTS or not np.array_equal(skeleton.parents, _EXPORT_PARENTS):
+        raise IKError(
+            "IK solves onto the 23-joint export skeleton (names and parents of motiongen.mocap.canonical.EXPORT_JOINTS); "
+            f"got joints {list(skeleton.names)[:6]}... — use export_skeleton_from(subject) or default_export_skeleton()"
+        )
+    short = [n for n in _AIMED if np.linalg.norm(skeleton.offsets[_J[n]]) < 1e-6]
+    if short:
+        raise IKError(f"the export skeleton has zero-length bones {short}; IK needs their rest directions")
+
+
+def _check_targets(targets, config: IKConfig) -> np.ndarray:
+    try:
+        P = np.array(targets, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise IKError("targets must be a numeric array of shape (T, 19, 3)") from None
+    if P.ndim != 3 or P.shape[1:] != (len(FEATURE_JOINTS), 3) or P.shape[0] == 0:
+        raise IKError(f"targets must have shape (T, {len(FEATURE_JOINTS)}, 3) in FEATURE_JOINTS order, got {P.shape}")
+    bad = ~np.all(np.isfinite(P), axis=-1)
+    if bad.any():
+        if config.nan_policy == "interpolate":
+            P = _interpolate_missing(P, bad)
+        else:
+            frames, joints = np.nonzero(bad)
+            names = sorted({FEATURE_JOINTS[j] for j in joints}, key=FEATURE_JOINTS.index)
+            shown = ", ".join(str(f) for f in np.unique(frames)[:10])
+            more = "" if np.unique(frames).size <= 10 else f" (and {np.unique(frames).size - 10} more)"
+            raise IKError(
+                f"targets contain NaN or inf at {bad.sum()} joint positions: frames {shown}{more}; joints {names} "
+                "(pass IKConfig(nan_policy='interpolate') to fill gaps linearly in time)"
+            )
+    return P
+
+
+def _interpolate_missing(P: np.ndarray, bad: np.ndarray) -> np.ndarray:
+    P = P.copy()
+    t = np.arange(P.shape[0])
+    for j in range(P.shape[1]):
+        ok = ~bad[:, j]
+        if not ok.any():
+            raise IKError(f"targets of joint {FEATURE_JOINTS[j]} are NaN in every frame; nothing to interpolate from")
+        if ok.all():
+            continue
+        for k in range(3):
+            P[~ok, j, k] = np.interp(t[~ok], t[ok], P[ok, j, k])
+    return P
+
+
+def estimate_noise(P: np.ndarray, skeleton: Skeleton) -> float:
+    """Median scatter (m) of the rigid feature bones' target lengths around the skeleton's rest lengths."""
+    lengths = skeleton.bone_lengths()
+    errs = [np.abs(g.norm(P[:, c] - P[:, p]) - lengths[FEATURE_IN_EXPORT[c]]) for c, p in _RIGID_FEATURE_BONES]
+    return float(np.median(np.stack(errs)))
+
+
+# ----------------------------------------------------------------------------------------------------
+# per-joint pieces
+
+
+def _aim(G_parent, X_joint, P_child, offset, eps):
+    """Local minimal-twist rotation aiming ``offset`` at ``P_child`` from ``X_joint``; coincident frames
+    keep the last valid frame's rotation (identity when none)."""
+    d = offset / np.linalg.norm(offset)
+    u, ok = g.unit(g.tmatvec(G_parent, P_child - X_joint), eps)
+    L = g.swing(d, u)
+    return g.fill_invalid(L, ok, g.EYE), ok
+
+
+def _hinge(Gp, X0, P1, P2, o1, o2, flex, straight_rad, tol, eps):
+    """Two-bone limb (hip-knee-ankle, shoulder-elbow-wrist): upper joint free, lower a hinge.
+
+    Returns (L_upper, L_lower, X_mid, X_end, straight mask, ok mask). The hinge axis is the bend plane's
+    normal where the limb is bent more than ``straight_rad`` (flexion positive); elsewhere the upper
+    bone's twist is interpolated in time from the bent frames, turned towards the bend normal only as far
+    as needed to keep the end within ``tol`` meters of its target direction.
+    """
+    l1, l2 = float(np.linalg.norm(o1)), float(np.linalg.norm(o2))
+    d1, d2 = o1 / l1, o2 / l2
+    t1, ok1 = g.unit(g.tmatvec(Gp, P1 - X0), eps)
+    X1 = X0 + l1 * g.matvec(Gp, t1)
+    t2, ok2 = g.unit(g.tmatvec(Gp, P2 - X1), eps)
+    t2 = np.where(ok2[:, None], t2, t1)
+    # Rest hinge axis h (perpendicular to d1) and rest bend theta0 about it.
+    flex = np.asarray(flex, float)
+    fperp = flex - np.dot(flex, d1) * d1
+    hx = np.cross(d1, fperp)
+    h = hx / np.linalg.norm(hx) if np.linalg.norm(hx) > 1e-9 else g.perpendicular(d1)
+    c = np.cross(d1, d2)
+    if np.linalg.norm(c) > 1e-6:
+        h = c / np.linalg.norm(c) * (1.0 if np.dot(c, h) >= 0 else -1.0)
+    theta0 = float(np.arctan2(np.dot(np.cross(d1, d2), h), np.dot(d1, d2)))
+    h_ref = g.matvec(g.swing(d1, t1), h)  # zero-twist hinge axis
+    n = g.cross(t1, t2)
+    sinb = g.norm(n)
+    beta = np.arctan2(sinb, g.dot(t1, t2))
+    bent = sinb > 1e-12
+    n_hat = np.where(bent[:, None], n / np.where(bent, sinb, 1.0)[:, None], h_ref)
+    reliable = (beta > straight_rad) & ok1 & ok2
+    T = t1.shape[0]
+    if reliable.any():
+        frames = np.nonzero(reliable)[0]
+        tau_rel = np.unwrap(g.signed_angle(h_ref[frames], n_hat[frames], t1[frames]))
+        tau = np.interp(np.arange(T), frames, tau_rel)
+    else:
+        tau = np.zeros(T)
+    a_int = np.cos(tau)[:, None] * h_ref + np.sin(tau)[:, None] * g.cross(t1, h_ref)
+    s = np.where(g.dot(n_hat, a_int) < 0, -1.0, 1.0)
+    ns = s[:, None] * n_hat
+    phi = g.signed_angle(ns, a_int, t1)
+    sin_max = tol / np.maximum(l2 * sinb, 1e-300)
+    phi_max = np.where(sin_max >= 1.0, np.pi, np.arcsin(np.minimum(sin_max, 1.0)))
+    phi = np.clip(phi, -phi_max, phi_max)
+    a = np.cos(phi)[:, None] * ns + np.sin(phi)[:, None] * g.cross(t1, ns)
+    theta = g.signed_angle(t1, t2, a)
+    L1 = np.matmul(g.frame(t1, a), g.frame(d1, h).T)
+    L2 = g.axis_angle(h, theta - theta0)
+    L1 = g.fill_invalid(L1, ok1, g.EYE)
+    L2 = g.fill_invalid(L2, ok1, g.EYE)
+    G1 = np.matmul(Gp, L1)
+    X1 = X0 + g.matvec(G1, o1)
+    X2 = X1 + g.matvec(np.matmul(G1, L2), o2)
+    return L1, L2, X1, X2, ~reliable, ok1
+
+
+def _thorax(G_init, X_s1, offsets, targets, lengths, iterations, damping):
+    """Spine1's global rotation: Gauss-Newton on the rigid in-between bones, near ``G_init``.
+
+    Residuals ``|X_s1 + G o_i - c_i| - r_i`` for the three in-between joints (Neck, clavicles) and their
+    children's targets; a damping prior ``damping * |log(G G_init^T)|^2`` holds the directions the
+    residuals do not see (twist about the neck, the second-order forward lean).
+    """
+    G = G_init
+    omega = np.zeros(X_s1.shape)
+    lam = np.asarray(damping, float)
+    for _ in range(iterations):
+        A = lam[..., None, None] * g.EYE + np.zeros(X_s1.shape[:-1] + (3, 3))
+        b = -lam[..., None] * omega
+        for o, c, r in zip(offsets, targets, lengths):
+            y = g.matvec(G, o)
+            e = X_s1 + y - c
+            dist = g.norm(e)
+            e_hat = e / np.maximum(dist, 1e-12)[..., None]
+            Jr = g.cross(y, e_hat)
+            A = A + Jr[..., :, None] * Jr[..., None, :]
+            b = b - Jr * (dist - r)[..., None]
+        delta = g.solve3(A, b)
+        ang = g.norm(delta)
+        axis = delta / np.maximum(ang, 1e-300)[..., None]
+        G = np.matmul(g.axis_angle(axis, ang), G)
+        omega = omega + delta
+    return G
+
+
+def _thorax_point(X_s1, y_prior, targets, radii, mu):
+    """The point at ``radii[0]`` from Spine1 and ``radii[1:]`` from ``targets`` (Neck1 and the arms).
+
+    Subtracting the sphere equations ``|X - c_i|^2 = r_i^2`` pairwise leaves three linear equations in X,
+    exact for consistent targets. The four centres are nearly coplanar (the thorax point's forward lean
+    is a second-order effect on the distances), so the system is solved with Tikhonov damping ``mu``
+    (m^2, raised with the targets' noise) towards the best-fit prior ``X_s1 + y_prior``.
+    """
+    x = np.zeros_like(X_s1)  # work relative to Spine1
+    cs = [c - X_s1 for c in targets]
+    r0 = radii[0]
+    A = np.stack([2.0 * c for c in cs], axis=-2)  # (T, 3, 3): 2 c_i . X = |c_i|^2 - r_i^2 + r0^2
+    b = np.stack([g.dot(c, c) - r * r + r0 * r0 for c, r in zip(cs, radii[1:])], axis=-1)
+    AtA = np.matmul(np.swapaxes(A, -1, -2), A) + mu * g.EYE
+    Atb = g.tmatvec(A, b) + mu * y_prior
+    x = g.solve3(AtA, Atb)
+    return X_s1 + x
+
+
+def _twist_angle(M, axis) -> np.ndarray:
+    """Twist (radians, (-pi, pi]) of rotations M about unit ``axis`` (swing-twist decomposition)."""
+    q = R.from_matrix(M)
+    return 2.0 * np.arctan2(q[..., :3] @ axis, q[..., 3])
+
+
+# ----------------------------------------------------------------------------------------------------
+
+
+def solve(targets, skeleton: Skeleton, fps: float, config: IKConfig | None = None) -> IKResult:
+    """Joint rotations on the 23-joint export skeleton that put its 19 feature joints at ``targets``.
+
+    Args:
+        targets: (T, 19, 3) meters, world frame (+Y up), FEATURE_JOINTS order — e.g. a PositionBatch clip
+            or ``feature_positions(motion)``.
+        skeleton: the 23-joint export skeleton (``export_skeleton_from(subject)`` for a CMU subject's own
+            proportions, ``default_export_skeleton()`` for generated clips).
+        fps: frames per second of the targets (used by foot cleanup and refinement; the result's fps).
+        config: :class:`IKConfig`.
+
+    Method (closed form, vectorised over frames, top-down over the 23 joints; every joint aims at targets
+    from its *solved* position, so errors do not accumulate):
+
+    * Hips: root translation = the Hips target; rotation = the optimal rotation of the two rest hip vectors
+      (Hips->LeftUpLeg, Hips->RightUpLeg) onto the targets' (two-vector Wahba problem in closed form;
+      with ``hips_spine_weight`` > 0 the Hips->Spine direction joins, SVD). Any facing works.
+    * Back: LowerBack aims its Spine offset at the Spine target, Spine its Spine1 offset at Spine1, each
+      with minimal swing; the twist about the spine that positions cannot see is then spread over
+      LowerBack, Spine and Spine1 (``spine_twist_split``).
+    * Spine1 (thorax): best-fit rotation of the shoulder line and the neck direction (closed form), then a
+      few damped Gauss-Newton steps so that the rigid Neck, LeftShoulder and RightShoulder bones can reach
+      Neck1 and the two arms; Neck and the clavicles then aim at those targets (minimal twist), which is
+      where shrugs and neck bends go.
+    * Legs and arms: the upper joint aims at the knee / elbow; its twist is fixed by the bend plane, and the
+      knee / elbow is a hinge about one rest axis (perpendicular to the bone and the flexion direction),
+      bent by the signed angle. Where the limb is nearly straight the plane is unreliable: the twist is
+      interpolated from the neighbouring bent frames and turned towards the bend plane only as far as the
+      hinge tolerance requires, so there are no 180-degree flips; bent frames are flexion-positive.
+    * Feet aim at the toes, Neck1 at the Head (minimal twist); leaves (toes, head, hands) keep identity.
+    * Quaternion signs are made continuous over time.
+
+    Preconditions:
+        targets finite (or ``nan_policy='interpolate'``); the skeleton is the export skeleton with non-zero
+        aimed bones; targets roughly consistent with the skeleton's bone lengths (errors are reported, not
+        hidden); the character is a CMU-like biped (flexion directions of ``IKConfig``).
+
+    What cannot be recovered (positions do not determine it):
+        twist of the forearms, shins, feet and neck about their bones; rotations of the leaves (toes, head,
+        hands keep identity); how back twist is shared between LowerBack, Spine and Spine1; the upper
+        arm's / thigh's twist on frames where that limb is straight (interpolated from bent frames);
+        Spine1's forward lean versus the clavicles' and neck's (a second-order effect on positions: kept near
+        the best fit); knee or elbow hyperextension beyond ``straight_limb_deg`` (read as flexion).
+
+    Degenerate input:
+        NaN/inf targets raise :class:`~motiongen.errors.IKError` naming the frames and joints (or are
+        interpolated, see ``nan_policy``). A joint whose child target coincides with it (closer than
+        ``eps_m``) has no direction: it keeps the rotation of the last frame where it had one (the next such
+        frame at the start of a clip, identity if none); ``stats['coincident_frames']`` counts these.
+        Unreachable targets (bones too short or long) give the closest aim, never NaN.
+
+    Returns:
+        :class:`IKResult` with the motion, per-joint residuals and stats.
+    """
+    config = IKConfig() if config is None else config
+    if not isinstance(config, IKConfig):
+        raise IKError(f"config must be an IKConfig, got {type(config).__name__}")
+    _check_skeleton(skeleton)
+    P = _check_targets(targets, config)
+    try:
+        fps = float(fps)
+    except (TypeError, ValueError):
+        raise IKError(f"fps must be a number, got {fps!r}") from None
+    if not np.isfinite(fps) or fps <= 0:
+        raise IKError(f"fps must be positive, got {fps}")
+
+    noise = estimate_noise(P, skeleton)
+    X, L, info = _closed_form(P, skeleton, config, noise)
+    rotations = R.make_continuous(R.from_matrix(L), axis=0)
+    stats: dict[str, Any] = {"noise_m": noise, **info}
+    motion = Motion(skeleton, fps, rotations, P[:, 0], name="ik", meta={"ik": "closed-form"})
+
+    if config.refine:
+        from motiongen.ik.refine import refine
+
+        motion, refine_stats = refine(motion, P, config)
+        stats.update(refine_stats)
+    if config.clean_feet:
+        from motiongen.ik.feet import clean_feet
+
+        motion, feet_stats = clean_feet(motion, config)
+        stats.update(feet_stats)
+    return _result(motion, P, skeleton, stats)
+
+
+def _result(motion: Motion, P: np.ndarray, skeleton: Skeleton, stats: dict) -> IKResult:
+    from motiongen.core.kinematics import positions
+
+    X = positions(motion)
+    err = g.norm(X[:, FEATURE_IN_EXPORT] - P)
+    stats = dict(stats)
+    stats["max_position_error_m"] = float(err.max())
+    stats["mean_position_error_m"] = float(err.mean())
+    return IKResult(motion, err, bone_length_error(P, X, skeleton), stats)
+
+
+def bone_length_error(P: np.ndarray, X: np.ndarray, skeleton: Skeleton) -> np.ndarray:
+    """(19,) mean over frames of | |target_j - solved parent_j| - rest length_j | (0 for the root)."""
+    lengths = skeleton.bone_lengths()
+    out = np.zeros(len(FEATURE_JOINTS))
+    for f in range(1, len(FEATURE_JOINTS)):
+        j = FEATURE_IN_EXPORT[f]
+        out[f] = float(np.mean(np.abs(g.norm(P[:, f] - X[:, _EXPORT_PARENTS[j]]) - lengths[j])))
+    return out
+
+
+def _closed_form(P: np.ndarray, skeleton: Skeleton, config: IKConfig, noise: float):
+    """(X (T, 23, 3) solved positions, L (T, 23, 3, 3) local rotation matrices, info dict)."""
+    T = P.shape[0]
+    o = skeleton.offsets
+    eps = config.eps_m
+    tp = {n: P[:, _F[n]] for n in FEATURE_JOINTS}
+    X = np.zeros((T, 23, 3))
+    L = np.broadcast_to(g.EYE, (T, 23, 3, 3)).copy()
+    G = np.empty((T, 23, 3, 3))
+    coincident: dict[str, int] = {}
+    straight: dict[str, float] = {}
+    j = _J
+
+    # Hips
+    X[:, 0] = tp["Hips"]
+    uL = tp["LeftUpLeg"] - X[:, 0]
+    uR = tp["RightUpLeg"] - X[:, 0]
+    if config.hips_spine_weight > 0:
+        uS = tp["Spine"] - X[:, 0]
+        vs = [o[j["LeftUpLeg"]], o[j["RightUpLeg"]], o[j["LowerBack"]] + o[j["Spine"]]]
+        Gh = g.kabsch(vs, np.stack([uL, uR, uS], axis=1), [1.0, 1.0, config.hips_spine_weight])
+        ok = g.norm(g.cross(uL, uR)) > eps * eps
+    else:
+        Gh, ok = g.fit_two(o[j["LeftUpLeg"]], o[j["RightUpLeg"]], uL, uR, eps=eps)
+    if not ok.all():
+        if ok.any():
+            Gh = g.fill_invalid(Gh, ok, g.EYE)
+        else:  # no frame with usable hip vectors: face the spine direction, else rest
+            Gh = _aim(np.broadcast_to(g.EYE, (T, 3, 3)), X[:, 0], tp["Spine"], o[j["LowerBack"]] + o[j["Spine"]], eps)[0]
+        coincident["Hips"] = int((~ok).sum())
+    L[:, 0] = G[:, 0] = Gh
+
+    def aim(name, parent_G, child):
+        Lj, okj = _aim(parent_G, X[:, j[name]], tp[child], o[j[child]], eps)
+        if not okj.all():
+            coincident[name] = int((~okj).sum())
+        return Lj
+
+    # Back: swings first.
+    X[:, j["LowerBack"]] = X[:, 0] + g.matvec(Gh, o[j["LowerBack"]])
+    L_lb0 = aim("LowerBack", Gh, "Spine")
+    G_lb0 = np.matmul(Gh, L_lb0)
+    X[:, j["Spine"]] = X[:, j["LowerBack"]] + g.matvec(G_lb0, o[j["Spine"]])
+    L_sp0 = aim("Spine", G_lb0, "Spine1")
+    G_sp0 = np.matmul(G_lb0, L_sp0)
+    X_s1 = X[:, j["Spine1"]] = X[:, j["Spine"]] + g.matvec(G_sp0, o[j["Spine1"]])
+
+    # Thorax: best fit of shoulder line and neck direction, then Gauss-Newton on the rigid in-between bones.
+    ib = ("Neck", "LeftShoulder", "RightShoulder")
+    kids = ("Neck1", "LeftArm", "RightArm")
+    rest_to = {k: o[j[i]] + o[j[k]] for i, k in zip(ib, kids)}
+    across_v = rest_to["LeftArm"] - rest_to["RightArm"]
+    up_v = rest_to["Neck1"] - 0.5 * (rest_to["LeftArm"] + rest_to["RightArm"])
+    across_u = tp["LeftArm"] - tp["RightArm"]
+    up_u = tp["Neck1"] - 0.5 * (tp["LeftArm"] + tp["RightArm"])
+    G_k, okk = g.fit_two(across_v, up_v, across_u, up_u, eps=eps)
+    if not okk.all():
+        G_k = g.fill_invalid(G_k, okk, G_sp0[int(np.argmin(okk))]) if okk.any() else G_sp0.copy()
+        coincident["Spine1"] = int((~okk).sum())
+    lam = config.thorax_damping + config.thorax_noise_damping * noise**2
+    o_ib = np.array([o[j[i]] for i in ib])
+    if np.linalg.norm(o_ib[0]) > 1e-6 and np.abs(o_ib - o_ib[0]).max() < 1e-6:
+        # Neck and clavicles start at one thorax point: place it exactly (4 spheres, linear), then turn
+        # the best fit minimally so that Spine1's bone points at it.
+        Xc = _thorax_point(X_s1, g.matvec(G_k, o_ib[0]), [tp[k] for k in kids],
+                           [float(np.linalg.norm(o_ib[0]))] + [float(np.linalg.norm(o[j[k]])) for k in kids],
+                           config.thorax_linear_damping * noise**2 + 1e-14)
+        y_k, _ = g.unit(g.matvec(G_k, o_ib[0]))
+        y_c, okc = g.unit(Xc - X_s1)
+        G_k = np.matmul(g.swing(y_k, np.where(okc[:, None], y_c, y_k)), G_k)
+    G_s1 = _thorax(G_k, X_s1, [o[j[i]] for i in ib], [tp[k] for k in kids],
+                   [float(np.linalg.norm(o[j[k]])) for k in kids], config.thorax_iterations, np.full(T, lam))
+
+    # Spread the unobservable twist about the spine over LowerBack, Spine and Spine1.
+    up = o[j["Neck"]] if np.linalg.norm(o[j["Neck"]]) > 1e-9 else o[j["Spine1"]]
+    up = up / np.linalg.norm(up)
+    tau = _twist_angle(np.matmul(np.swapaxes(G_sp0, -1, -2), G_s1), up)
+    f_lb, f_sp = config.spine_twist_split
+    d_sp = o[j["Spine"]] / np.linalg.norm(o[j["Spine"]])
+    d_s1 = o[j["Spine1"]] / np.linalg.norm(o[j["Spine1"]])
+    L_lb = np.matmul(L_lb0, g.axis_angle(d_sp, f_lb * tau))
+    G_lb = np.matmul(Gh, L_lb)
+    L_sp = np.matmul(aim("Spine", G_lb, "Spine1"), g.axis_angle(d_s1, f_sp * tau))
+    G_sp = np.matmul(G_lb, L_sp)
+    L[:, j["LowerBack"]], G[:, j["LowerBack"]] = L_lb, G_lb
+    L[:, j["Spine"]], G[:, j["Spine"]] = L_sp, G_sp
+    L[:, j["Spine1"]] = np.matmul(np.swapaxes(G_sp, -1, -2), G_s1)
+    G[:, j["Spine1"]] = G_s1
+
+    # Neck, head.
+    X[:, j["Neck"]] = X_s1 + g.matvec(G_s1, o[j["Neck"]])
+    L[:, j["Neck"]] = aim("Neck", G_s1, "Neck1")
+    G[:, j["Neck"]] = np.matmul(G_s1, L[:, j["Neck"]])
+    X[:, j["Neck1"]] = X[:, j["Neck"]] + g.matvec(G[:, j["Neck"]], o[j["Neck1"]])
+    L[:, j["Neck1"]] = aim("Neck1", G[:, j["Neck"]], "Head")
+    G[:, j["Neck1"]] = np.matmul(G[:, j["Neck"]], L[:, j["Neck1"]])
+    X[:, j["Head"]] = X[:, j["Neck1"]] + g.matvec(G[:, j["Neck1"]], o[j["Head"]])
+
+    straight_rad = np.radians(config.straight_limb_deg)
+    tol = max(config.hinge_tolerance_m, config.noise_factor * noise)
+
+    # Arms.
+    for side in ("Left", "Right"):
+        sh, arm, fa, hand = (side + n for n in ("Shoulder", "Arm", "ForeArm", "Hand"))
+        X[:, j[sh]] = X_s1 + g.matvec(G_s1, o[j[sh]])
+        L[:, j[sh]] = aim(sh, G_s1, arm)
+        G[:, j[sh]] = np.matmul(G_s1, L[:, j[sh]])
+        X[:, j[arm]] = X[:, j[sh]] + g.matvec(G[:, j[sh]], o[j[arm]])
+        L1, L2, X1, X2, st, ok1 = _hinge(G[:, j[sh]], X[:, j[arm]], tp[fa], tp[hand], o[j[fa]], o[j[hand]],
+                                         config.elbow_flexion, straight_rad, tol, eps)
+        L[:, j[arm]], L[:, j[fa]], X[:, j[fa]], X[:, j[hand]] = L1, L2, X1, X2
+        straight[fa] = float(st.mean())
+        if not ok1.all():
+            coincident[arm] = int((~ok1).sum())
+
+    # Legs.
+    for side in ("Left", "Right"):
+        up_, leg, foot, toe = (side + n for n in ("UpLeg", "Leg", "Foot", "ToeBase"))
+        X[:, j[up_]] = X[:, 0] + g.matvec(Gh, o[j[up_]])
+        L1, L2, X1, X2, st, ok1 = _hinge(Gh, X[:, j[up_]], tp[leg], tp[foot], o[j[leg]], o[j[foot]],
+                                         config.knee_flexion, straight_rad, tol, eps)
+        L[:, j[up_]], L[:, j[leg]], X[:, j[leg]], X[:, j[foot]] = L1, L2, X1, X2
+        straight[leg] = float(st.mean())
+        if not ok1.all():
+            coincident[up_] = int((~ok1).sum())
+        G_leg = np.matmul(np.matmul(Gh, L1), L2)
+        L[:, j[foot]] = aim(foot, G_leg, toe)
+        X[:, j[toe]] = X[:, j[foot]] + g.matvec(np.matmul(G_leg, L[:, j[foot]]), o[j[toe]])
+
+    return X, L, {"coincident_frames": coincident, "straight_fraction": straight, "hinge_tolerance_m": tol}
