@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import importlib
 from pathlib import Path
 
 import click
@@ -104,25 +103,21 @@ def _resample(motion, fps: float):
 
 
 def _canonical(motion):
-    """The motion on the 23-joint export skeleton: IK on the export joints' FK positions."""
-    solve = None
+    """The motion on its subject's 23-joint export skeleton (DESIGN §4).
+
+    Uses ``motiongen.ik.reference.export_motion``: each export joint keeps its world rotation from the
+    full CMU skeleton (the dropped joints carry no DOF or are leaves), so the export joints' positions
+    are exactly the source's; no IK residual.
+    """
     try:
-        ik = importlib.import_module("motiongen.ik")
-        solve = getattr(ik, "solve", None)
+        from motiongen.ik.reference import export_motion
     except ImportError:
-        pass
-    if solve is None:
-        raise MotiongenError("--canonical requires motiongen.ik (inverse kinematics), which is not available in this build")
-    from motiongen.core import positions
-    from motiongen.mocap.canonical import ASF_TO_BVH, EXPORT_JOINTS, export_skeleton_from, is_cmu_skeleton
+        raise MotiongenError("--canonical requires motiongen.ik (inverse kinematics), which is not available in this build") from None
+    from motiongen.mocap.canonical import is_cmu_skeleton
 
     if not is_cmu_skeleton(motion.skeleton):
         raise MotiongenError("--canonical needs a CMU skeleton (ASF bone names or the CMU BVH names)")
-    names = [ASF_TO_BVH.get(n, n) for n in motion.skeleton.names]
-    targets = positions(motion)[:, [names.index(n) for n in EXPORT_JOINTS]]
-    skeleton = export_skeleton_from(motion.skeleton)
-    config_cls = getattr(ik, "IKConfig", None)
-    result = solve(targets, skeleton, motion.fps, config_cls()) if config_cls else solve(targets, skeleton, motion.fps)
-    meta = dict(motion.meta)
-    meta["canonical"] = True
-    return result.motion.replace(name=motion.name, meta=meta)
+    result = export_motion(motion)
+    meta = dict(result.meta)
+    meta["canonical"] = "23-joint export skeleton"
+    return result.replace(name=motion.name, meta=meta)

@@ -112,13 +112,35 @@ def test_errors_are_one_line(tmp_path, capsys, bvh):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["bad.bvh"]
 
 
-def test_canonical(tmp_path, capsys, bvh):
-    ik = importlib.util.find_spec("motiongen.ik")
-    has_solve = ik is not None and hasattr(importlib.import_module("motiongen.ik"), "solve")
-    code, stdout, err = run([bvh, tmp_path / "c.glb", "--canonical", "--end", "6"], capsys)
-    if not has_solve:
+@pytest.mark.parametrize("source", ["bvh", "amc"])
+def test_canonical(tmp_path, capsys, request, source):
+    path = request.getfixturevalue(source)
+    if importlib.util.find_spec("motiongen.ik.reference") is None:
+        code, _, err = run([path, tmp_path / "c.glb", "--canonical"], capsys)
         assert code == 1 and "requires motiongen.ik" in err
         return
+    from motiongen.mocap.canonical import ASF_TO_BVH, EXPORT_JOINTS
+
+    code, stdout, err = run([path, tmp_path / "c.glb", "--canonical", "--end", "6"], capsys)
     assert code == 0, err
+    assert "23 joints" in stdout
     rb = read_asset(tmp_path / "c.glb")
-    assert rb.positions.shape == (6, 23, 3)
+    assert rb.names == EXPORT_JOINTS
+    src = mocap.load(path).slice(0, 6)
+    names = [ASF_TO_BVH.get(n, n) for n in src.skeleton.names]
+    expected = positions(src)[:, [names.index(n) for n in EXPORT_JOINTS]]
+    assert np.abs(rb.positions - expected).max() < 1e-4
+
+
+def test_canonical_needs_a_cmu_skeleton(tmp_path, capsys):
+    import sys
+    from pathlib import Path
+
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "exporters"))
+    from exporter_fixtures import SMALL, make_skeleton, random_motion
+
+    from motiongen.exporters import export
+
+    src = export(random_motion(make_skeleton(SMALL), frames=3), tmp_path / "small.bvh")
+    code, _, err = run([src, tmp_path / "c.usda", "--canonical"], capsys)
+    assert code == 1 and ("CMU skeleton" in err or "requires motiongen.ik" in err)
