@@ -49,6 +49,7 @@ class FormatSpec:
         install_hint: pip requirement to install them.
         supports_mesh: whether the format can carry the skinned body mesh.
         description: one line for ``--help`` and listings.
+        options: names of the format-specific keyword options its writer takes.
     """
 
     name: str
@@ -58,6 +59,7 @@ class FormatSpec:
     install_hint: str
     supports_mesh: bool
     description: str
+    options: tuple[str, ...] = ()
 
     def missing(self) -> list[str]:
         """The required packages that cannot be imported (without importing them)."""
@@ -84,7 +86,8 @@ FORMATS: dict[str, FormatSpec] = {
     "glb": FormatSpec("glb", (".glb",), "motiongen.exporters.gltf", ("pygltflib", "trimesh"),
                       "pygltflib trimesh", True, "glTF 2.0 binary container"),
     "bvh": FormatSpec("bvh", (".bvh",), "motiongen.exporters.bvh", (), "", False,
-                      "Biovision hierarchy; centimeters by default (scale= meters per unit)"),
+                      "Biovision hierarchy; centimeters by default, CMU units for CMU skeletons (scale= meters per unit)",
+                      options=("scale",)),
 }
 
 # pip names of the importable packages (for the install hint).
@@ -181,6 +184,10 @@ def export(
         raise _missing_dependency(spec, missing)
     if isinstance(mesh, str) and mesh != "default":
         raise ExportError(f"mesh must be 'default', None or a BodyMesh, got {mesh!r}")
+    unknown = sorted(set(options) - set(spec.options))
+    if unknown:
+        raise ExportError(f"the {spec.name} writer has no option {', '.join(unknown)}"
+                          + (f"; its options: {', '.join(spec.options)}" if spec.options else ""))
     from motiongen.exporters._io import check_destination, check_motion
 
     check_motion(motion)

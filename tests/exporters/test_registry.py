@@ -138,6 +138,12 @@ def test_nan_motion_is_refused(tmp_path, motion):
     assert leftovers(tmp_path) == []
 
 
+def test_unknown_option(tmp_path, motion):
+    with pytest.raises(ExportError, match="no option scale"):
+        export(motion, tmp_path / "a.usda", scale=0.01)
+    export(motion, tmp_path / "a.bvh", scale=0.01)
+
+
 def test_not_a_motion(tmp_path):
     with pytest.raises(ExportError, match="Motion"):
         export("walk", tmp_path / "a.usda")
