@@ -51,7 +51,7 @@ def command(out, count, seconds, seed):
             for m in r["messages"]:
                 click.echo(f"  {p}: {m}")
     try:
-        from motiongen.eval.preview import preview_assets
+        from motiongen.eval.sources import preview_assets
 
         preview = out / "preview.png"
         preview_assets(results["glb"], preview)

@@ -64,7 +64,7 @@ def command(formats, model, count, seconds, seed, out, name, fps, mesh, clean_fe
 
 
 def _preview(summary, path: Path):
-    from motiongen.eval.preview import preview_assets
+    from motiongen.eval.sources import preview_assets
 
     preview_assets([summary.out_dir / r.path for r in summary.written], path)
     click.echo(f"preview: {path}")

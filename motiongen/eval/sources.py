@@ -1,0 +1,143 @@
+"""Reading joint positions from any motion source, for previews and evaluation.
+
+Sources: a samples file (``motiongen sample`` npz: ``positions`` (N,T,J,3)), a positions npz with
+(T,J,3), a prepared dataset (``DATASET.npz:train`` / ``:val`` / ``:test`` -> its 120-frame windows),
+a mocap file (``.bvh``, ``.amc``) and exported assets read back through their own libraries
+(``.usda/.usdc/.usd/.usdz`` via pxr.UsdSkel, ``.gltf/.glb`` via pygltflib).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from motiongen.errors import MotionFormatError, ValidationError
+
+USD_EXTENSIONS = (".usd", ".usda", ".usdc", ".usdz")
+GLTF_EXTENSIONS = (".gltf", ".glb")
+
+
+@dataclass
+class PositionSource:
+    """Clips of world joint positions: positions (N, T, J, 3) meters, parents (J,), names, fps."""
+
+    positions: np.ndarray
+    parents: np.ndarray
+    names: tuple[str, ...]
+    fps: float
+    label: str
+
+
+def _parents_from_paths(paths: list[str]) -> np.ndarray:
+    index = {p: i for i, p in enumerate(paths)}
+    parents = []
+    for p in paths:
+        parent = p.rsplit("/", 1)[0] if "/" in p else None
+        parents.append(index.get(parent, -1) if parent else -1)
+    return np.array(parents)
+
+
+def _usd_parents(path: Path) -> np.ndarray:
+    from pxr import Usd, UsdSkel
+
+    stage = Usd.Stage.Open(str(path))
+    skel = next(p for p in stage.Traverse() if p.IsA(UsdSkel.Skeleton))
+    return _parents_from_paths([str(t) for t in UsdSkel.Skeleton(skel).GetJointsAttr().Get()])
+
+
+def _gltf_parents(path: Path, names: tuple[str, ...]) -> np.ndarray:
+    import pygltflib
+
+    gltf = pygltflib.GLTF2().load(str(path))
+    joints = list(gltf.skins[0].joints) if gltf.skins else [i for i, n in enumerate(gltf.nodes) if n.mesh is None]
+    parent_node = {}
+    for i, n in enumerate(gltf.nodes):
+        for c in n.children or []:
+            parent_node[c] = i
+    where = {node: k for k, node in enumerate(joints)}
+    return np.array([where.get(parent_node.get(node, -1), -1) for node in joints])
+
+
+def read_positions(source: str | Path) -> PositionSource:
+    """Positions of any supported source; raises ValidationError / MotionFormatError naming it."""
+    text = str(source)
+    split = None
+    if ".npz:" in text:
+        text, split = text.rsplit(":", 1)
+    path = Path(text)
+    if not path.exists():
+        raise ValidationError(f"{path}: no such file")
+    ext = path.suffix.lower()
+    if ext == ".npz":
+        with np.load(path, allow_pickle=False) as z:
+            files = set(z.files)
+            if "trial_splits" in files:
+                from motiongen.mocap.canonical import default_feature_skeleton
+                from motiongen.represent.dataset import Dataset
+
+                ds = Dataset(path)
+                pos = ds.window_positions("w120", split or "test")
+                skel = default_feature_skeleton()
+                return PositionSource(pos.astype(np.float64), skel.parents, skel.names, ds.fps, f"{path.name}:{split or 'test'}")
+            if "positions" not in files:
+                raise ValidationError(f"{path}: expected an array 'positions' (N,T,J,3) or (T,J,3); found {sorted(files)}")
+            pos = np.asarray(z["positions"], dtype=np.float64)
+            fps = float(z["fps"]) if "fps" in files else 30.0
+            if pos.ndim == 3:
+                pos = pos[None]
+            if pos.ndim != 4 or pos.shape[-1] != 3:
+                raise ValidationError(f"{path}: 'positions' must be (N,T,J,3) or (T,J,3), got {pos.shape}")
+            if "parents" in files:
+                parents = np.asarray(z["parents"])
+            else:
+                from motiongen.mocap.canonical import default_feature_skeleton
+
+                if pos.shape[2] != 19:
+                    raise ValidationError(f"{path}: no 'parents' array and not the 19 feature joints")
+                parents = default_feature_skeleton().parents
+            names = tuple(str(n) for n in z["joint_names"]) if "joint_names" in files else tuple(f"j{i}" for i in range(pos.shape[2]))
+            return PositionSource(pos, parents, names, fps, path.name)
+    if ext in (".bvh", ".amc"):
+        from motiongen.core import positions as fk
+        from motiongen.mocap import load
+
+        m = load(path)
+        return PositionSource(fk(m)[None], m.skeleton.parents, m.skeleton.names, m.fps, path.name)
+    if ext in USD_EXTENSIONS:
+        from motiongen.exporters.readback import read_usd
+
+        rb = read_usd(path)
+        return PositionSource(rb.positions[None], _usd_parents(path), rb.names, rb.fps, path.name)
+    if ext in GLTF_EXTENSIONS:
+        from motiongen.exporters.readback import read_gltf
+
+        rb = read_gltf(path)
+        return PositionSource(rb.positions[None], _gltf_parents(path, rb.names), rb.names, rb.fps, path.name)
+    raise MotionFormatError(f"cannot preview {ext or 'a file without extension'}; expected .npz, .bvh, .amc, "
+                            f"{', '.join(USD_EXTENSIONS + GLTF_EXTENSIONS)}", path)
+
+
+def read_many(sources: list[str | Path]) -> PositionSource:
+    """Several single-clip sources of the same skeleton as one multi-clip source (cut to the shortest)."""
+    parts = [read_positions(s) for s in sources]
+    if not parts:
+        raise ValidationError("no sources to read")
+    if len(parts) == 1:
+        return parts[0]
+    J = parts[0].positions.shape[2]
+    if any(p.positions.shape[2] != J for p in parts):
+        raise ValidationError("sources have different joint counts; preview them separately")
+    T = min(p.positions.shape[1] for p in parts)
+    pos = np.concatenate([p.positions[:, :T] for p in parts])
+    return PositionSource(pos, parts[0].parents, parts[0].names, parts[0].fps, f"{len(parts)} files")
+
+
+def preview_assets(paths: list[str | Path], out: str | Path, **options) -> Path:
+    """Preview written assets (read back through their own libraries) as a PNG grid or animation."""
+    from motiongen.commands.preview import write_preview
+
+    src = read_many([str(p) for p in paths])
+    write_preview(src, Path(out), **options)
+    return Path(out)
