@@ -168,12 +168,9 @@ def _export_skeleton():
 
 
 def _mesh_for(skeleton):
-    from motiongen.exporters.mesh import build_body_mesh
+    from motiongen.exporters.mesh import body_mesh
 
-    key = ("__mesh__", skeleton.names, skeleton.offsets.tobytes())
-    if key not in _MODEL_CACHE:
-        _MODEL_CACHE[key] = build_body_mesh(skeleton)
-    return _MODEL_CACHE[key]
+    return body_mesh(skeleton)  # cached per skeleton by the mesh module
 
 
 def process_chunk(job: Job, chunk: Chunk, out_dir: str, skip: frozenset[str], hooks=None) -> tuple[list[AssetRecord], list[str]]:
@@ -280,6 +277,9 @@ def sample_clips(gen, seeds: list[int], seconds: float):
 
     if hasattr(gen, "sample_seeds"):
         return gen.sample_seeds(seeds, seconds)
+    # Clip i of sample(n, s, seed) uses seed + i: consecutive seeds are one batched call.
+    if all(b - a == 1 for a, b in zip(seeds, seeds[1:])):
+        return gen.sample(len(seeds), seconds, seed=int(seeds[0]))
     parts = [gen.sample(1, seconds, seed=int(s)) for s in seeds]
     first = parts[0]
     return PositionBatch(np.concatenate([p.positions for p in parts]), first.skeleton, first.fps, np.array(seeds),
