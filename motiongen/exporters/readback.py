@@ -34,12 +34,15 @@ class ReadBack:
         positions: (T, J, 3) world joint positions, meters.
         fps: frames per second stated by the file (USD ``timeCodesPerSecond``, BVH ``1/Frame Time``,
             glTF ``asset.extras["fps"]`` or the key spacing).
+        parents: (J,) int parent index of each joint in this joint order (-1 for roots), from the
+            file's hierarchy (USD joint paths, glTF node children, BVH nesting).
     """
 
     names: tuple[str, ...]
     times: np.ndarray
     positions: np.ndarray
     fps: float
+    parents: np.ndarray | None = None
 
 
 # --------------------------------------------------------------------------------------------------
@@ -77,7 +80,10 @@ def read_usd(path: str | os.PathLike) -> ReadBack:
         names = [str(t).rsplit("/", 1)[-1] for t in query.GetJointOrder()]
     tcps = stage.GetTimeCodesPerSecond()
     times = np.array([0.0 if isinstance(c, Usd.TimeCode) else float(c) for c in codes]) / tcps
-    return ReadBack(tuple(str(n) for n in names), times, positions, float(tcps))
+    tokens = [str(t) for t in query.GetJointOrder()]
+    where = {t: i for i, t in enumerate(tokens)}
+    parents = np.array([where.get(t.rsplit("/", 1)[0], -1) if "/" in t else -1 for t in tokens])
+    return ReadBack(tuple(str(n) for n in names), times, positions, float(tcps), parents)
 
 
 def usd_joint_world_positions(path: str | os.PathLike) -> np.ndarray:
@@ -166,7 +172,15 @@ def read_gltf(path: str | os.PathLike) -> ReadBack:
     K = len(times)
     fps = float(extras.get("fps", 0.0)) or (1.0 / float(np.median(np.diff(times))) if K > 1 else 0.0)
     names = tuple(gltf.nodes[j].name or f"node{j}" for j in joints)
-    return ReadBack(names, times, positions, fps)
+    node_parent = {c: i for i, n in enumerate(gltf.nodes) for c in (n.children or [])}
+    where = {node: k for k, node in enumerate(joints)}
+    parents = []
+    for node in joints:  # nearest ancestor that is a joint
+        p = node_parent.get(node)
+        while p is not None and p not in where:
+            p = node_parent.get(p)
+        parents.append(-1 if p is None else where[p])
+    return ReadBack(names, times, positions, fps, np.array(parents))
 
 
 def gltf_skinned_points(path: str | os.PathLike, key: int) -> np.ndarray:
@@ -297,7 +311,8 @@ def read_bvh(path: str | os.PathLike, scale: float | None = None) -> ReadBack:
     doc.scale = float(scale)
     positions = document_world_positions(doc)
     times = np.arange(doc.frames.shape[0]) * doc.frame_time
-    return ReadBack(tuple(j.name for j in doc.joints), times, positions, 1.0 / doc.frame_time)
+    return ReadBack(tuple(j.name for j in doc.joints), times, positions, 1.0 / doc.frame_time,
+                    np.array([j.parent for j in doc.joints]))
 
 
 def bvh_joint_world_positions(path: str | os.PathLike, scale: float | None = None) -> np.ndarray:

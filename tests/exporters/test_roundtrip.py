@@ -52,6 +52,14 @@ def test_every_format_has_a_reader():
 
 
 @pytest.mark.parametrize("fmt,ext", EXTENSIONS)
+def test_readback_hierarchy(tmp_path, skeletons, fmt, ext):
+    motion = random_motion(skeletons["export23"], frames=2)
+    rb = READERS[fmt](export(motion, tmp_path / f"h{ext}"))
+    assert rb.names == motion.skeleton.names
+    np.testing.assert_array_equal(rb.parents, motion.skeleton.parents)
+
+
+@pytest.mark.parametrize("fmt,ext", EXTENSIONS)
 @pytest.mark.parametrize("skeleton_name", ["small", "export23", "cmu31"])
 def test_positions_round_trip(tmp_path, skeletons, fmt, ext, skeleton_name):
     motion = random_motion(skeletons[skeleton_name], frames=9, fps=24.0, seed=11)
