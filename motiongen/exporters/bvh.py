@@ -49,9 +49,9 @@ from motiongen.exporters import _io
 #: default length unit of written files: meters per file unit (centimeters).
 DEFAULT_SCALE = 0.01
 #: CMU's BVH unit (the reader's factor for files it recognises as CMU conversions).
-CMU_SCALE = 0.056444
-# joint names by which the BVH reader recognises a CMU conversion (motiongen.mocap.bvh)
-CMU_MARKERS = frozenset({"LHipJoint", "RHipJoint", "LowerBack", "Spine1", "Neck1", "LeftFingerBase"})
+# Joint names by which the BVH reader recognises a CMU conversion: one source, the reader's.
+from motiongen.mocap.bvh import CMU_BVH_MARKERS as CMU_MARKERS  # noqa: E402
+from motiongen.mocap.bvh import CMU_SCALE  # noqa: E402
 ROOT_CHANNELS = ("Xposition", "Yposition", "Zposition", "Zrotation", "Yrotation", "Xrotation")
 ROTATION_CHANNELS = ("Zrotation", "Yrotation", "Xrotation")
 _NAME_OK = re.compile(r"^\S+$")

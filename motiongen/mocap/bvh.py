@@ -11,7 +11,7 @@
   CMU factor 0.056444; any other file defaults to centimeters (0.01), the unit most BVH exporters
   write. The unit used is recorded in ``meta["scale_m_per_unit"]``.
 * The CMU conversions start with a synthetic T-pose frame; ``drop_tpose="auto"`` detects and drops
-  it (``meta["dropped_tpose"]``).
+  it in files recognised as CMU conversions (``meta["dropped_tpose"]``); other files keep frame 0.
 * Frame rate: ``fps`` from the caller (or the trial index) wins over the header's ``Frame Time``,
   which is sometimes wrong; ``meta["header_fps"]`` keeps the header's value.
 """
@@ -31,7 +31,7 @@ from motiongen.mocap.asfamc import MAX_ABS_VALUE
 
 CMU_SCALE = 0.056444
 DEFAULT_BVH_SCALE = 0.01  # centimeters, for BVH files that are not recognised as CMU
-_CMU_BVH_MARKERS = {"LHipJoint", "RHipJoint", "LowerBack", "Spine1", "Neck1", "LeftFingerBase"}
+CMU_BVH_MARKERS = {"LHipJoint", "RHipJoint", "LowerBack", "Spine1", "Neck1", "LeftFingerBase"}
 _CHANNELS = {"xposition", "yposition", "zposition", "xrotation", "yrotation", "zrotation"}
 _TOKEN = re.compile(r"\S+")
 
@@ -244,7 +244,7 @@ def read_bvh(path: str | Path, *, fps: float | None = None, scale: float | None 
         r = int(np.argwhere(np.abs(table) > MAX_ABS_VALUE)[0][0])
         raise MotionFormatError(f"implausibly large value (limit ±{MAX_ABS_VALUE:g})", path, base_line + k + r)
     names_set = set(names)
-    is_cmu = _CMU_BVH_MARKERS <= names_set
+    is_cmu = is_cmu_bvh_names(names)
     if scale is None:
         scale = CMU_SCALE if is_cmu else DEFAULT_BVH_SCALE
     scale = float(scale)
@@ -281,7 +281,8 @@ def read_bvh(path: str | Path, *, fps: float | None = None, scale: float | None 
                 for axis, c in pos_cols.items():
                     translations[:, j, axis] = table[:, c] * scale
     dropped = False
-    if drop_tpose is True or (drop_tpose == "auto" and _looks_like_tpose(table, channels)):
+    # Only the CMU conversions add a synthetic T-pose; other files keep their first frame.
+    if drop_tpose is True or (drop_tpose == "auto" and is_cmu and _looks_like_tpose(table, channels)):
         if T < 2:
             raise MotionFormatError("the motion has only its T-pose frame", path, base_line + k)
         rot, root_pos = rot[1:], root_pos[1:]
@@ -295,6 +296,11 @@ def read_bvh(path: str | Path, *, fps: float | None = None, scale: float | None 
         "end_sites": {n: (np.asarray(v) * scale).tolist() for n, v in end_sites.items()}, "cmu": is_cmu,
     }
     return Motion(skel, header_fps if fps is None else float(fps), rot, root_pos, name or Path(str(path)).stem, meta, translations)
+
+
+def is_cmu_bvh_names(names) -> bool:
+    """True for the joint names of the CMU BVH conversion (cgspeed/Hahne), used to pick units and T-pose handling."""
+    return CMU_BVH_MARKERS <= set(names)
 
 
 def _looks_like_tpose(table: np.ndarray, channels: list[list[str]]) -> bool:
