@@ -1,0 +1,86 @@
+"""``motiongen sample``: sample joint-position clips from a model, or interpolate between two seeds."""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from pathlib import Path
+
+import click
+
+
+def write_samples_npz(path: Path, batch, **extra) -> Path:
+    """positions (N, T, J, 3) m, fps, seeds, parents, joint_names, generator, checkpoint_sha256 (+ extra); atomic."""
+    import numpy as np
+
+    arrays = {
+        "positions": batch.positions.astype(np.float32), "fps": np.array(batch.fps), "seeds": batch.seeds,
+        "parents": batch.skeleton.parents, "joint_names": np.array(batch.skeleton.names),
+        "offsets": batch.skeleton.offsets, "generator": np.array(batch.generator),
+        "checkpoint_sha256": np.array(str(batch.meta.get("checkpoint_sha256") or "")),
+    }
+    arrays.update({k: np.asarray(v) for k, v in extra.items()})
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=path.name + ".", suffix=".tmp.npz", dir=path.parent)
+    os.close(fd)
+    try:
+        np.savez(tmp, **arrays)
+        os.chmod(tmp, 0o644)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+    return path
+
+
+@click.command(name="sample")
+@click.argument("model_or_ckpt")
+@click.option("--n", "n", type=click.IntRange(min=1), default=64, show_default=True, help="Number of clips.")
+@click.option("--seconds", type=float, default=4.0, show_default=True, help="Clip length (30 fps).")
+@click.option("--seed", type=click.IntRange(min=0), default=0, show_default=True, help="Clip i uses seed SEED + i.")
+@click.option("--out", type=click.Path(dir_okay=False, path_type=Path), default=Path("samples.npz"), show_default=True,
+              help="Output .npz (positions, fps, seeds, parents, joint_names, ...).")
+@click.option("--preview", type=click.Path(dir_okay=False, path_type=Path), default=None, help="Also draw a filmstrip grid PNG.")
+@click.option("--interpolate", "interp", type=click.IntRange(min=0), nargs=2, default=None, metavar="A B",
+              help="Latent interpolation between the clips of seeds A and B (replaces --n/--seed).")
+@click.option("--steps", type=click.IntRange(min=2), default=8, show_default=True, help="Clips of the interpolation (ends included).")
+@click.option("--device", default="cpu", show_default=True, help="cpu, cuda[:k] or auto.")
+def command(model_or_ckpt, n, seconds, seed, out, preview, interp, steps, device):
+    """Sample clips from MODEL_OR_CKPT ("wgan-gp", "vrnn" or a checkpoint path) into an .npz.
+
+    \b
+    Clips start at the origin facing +Z. With --interpolate A B the output holds --steps clips
+    whose latents go linearly from seed A's to seed B's (wgan-gp: the 512-D uniform latent, at most
+    one 4 s window; vrnn: the per-frame prior noise, variance-preserving); the ends equal the
+    clips `--seed A --n 1` and `--seed B --n 1` sample. Interpolated clips have seed -1 in `seeds`
+    and their mixing weights in `alphas`.
+
+    \b
+    Examples:
+      motiongen sample vrnn --n 16 --seconds 4 --seed 0 --out samples.npz --preview grid.png
+      motiongen sample wgan-gp --interpolate 3 7 --steps 8 --out interp.npz --preview interp.png
+    """
+    from motiongen.models import load
+
+    gen = load(model_or_ckpt, device=device)
+    extra = {}
+    if interp is not None:
+        a, b = interp
+        batch = gen.interpolate_seeds(a, b, steps, seconds, device=device)
+        extra = {"alphas": batch.meta["alphas"], "interpolate": [a, b]}
+        labels = [f"{a}->{b} {t:.2f}" for t in batch.meta["alphas"]]
+        title = f"{gen.name}: seed {a} -> seed {b}"
+    else:
+        batch = gen.sample(n, seconds, seed, device=device)
+        labels = [str(s) for s in batch.seeds]
+        title = f"{gen.name}: seeds {seed}..{seed + n - 1}, {seconds:g} s"
+    write_samples_npz(out, batch, **extra)
+    click.echo(f"wrote {out}: {len(batch)} clips x {batch.num_frames} frames at {batch.fps:g} fps ({gen.name}, "
+               f"checkpoint {str(gen.sha256)[:12]})")
+    if preview is not None:
+        from motiongen.eval.preview import filmstrip_grid
+
+        filmstrip_grid(batch.positions, batch.skeleton.parents, preview, title=title, labels=labels)
+        click.echo(f"wrote {preview}")

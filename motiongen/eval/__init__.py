@@ -1,0 +1,1 @@
+"""Evaluation: metrics and previews (submodules import their heavy dependencies themselves)."""

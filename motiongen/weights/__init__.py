@@ -1,0 +1,1 @@
+"""Shipped trained checkpoints (wgan-gp.pt, vrnn.pt); see MODELS.md."""
