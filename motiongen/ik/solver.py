@@ -220,7 +220,7 @@ def _hinge(Gp, X0, P1, P2, o1, o2, flex, straight_rad, tol, eps):
     hx = np.cross(d1, fperp)
     h = hx / np.linalg.norm(hx) if np.linalg.norm(hx) > 1e-9 else g.perpendicular(d1)
     c = np.cross(d1, d2)
-    if np.linalg.norm(c) > 1e-6:
+    if np.linalg.norm(c) > 0.05:  # clearly bent at rest (> ~3 deg): the rest plane is the hinge plane
         h = c / np.linalg.norm(c) * (1.0 if np.dot(c, h) >= 0 else -1.0)
     theta0 = float(np.arctan2(np.dot(np.cross(d1, d2), h), np.dot(d1, d2)))
     h_ref = g.matvec(g.swing(d1, t1), h)  # zero-twist hinge axis
@@ -229,16 +229,49 @@ def _hinge(Gp, X0, P1, P2, o1, o2, flex, straight_rad, tol, eps):
     beta = np.arctan2(sinb, g.dot(t1, t2))
     bent = sinb > 1e-12
     n_hat = np.where(bent[:, None], n / np.where(bent, sinb, 1.0)[:, None], h_ref)
-    reliable = (beta > straight_rad) & ok1 & ok2
     T = t1.shape[0]
-    if reliable.any():
-        frames = np.nonzero(reliable)[0]
-        tau_rel = np.unwrap(g.signed_angle(h_ref[frames], n_hat[frames], t1[frames]))
-        tau = np.interp(np.arange(T), frames, tau_rel)
+    # Flexion segments: runs of frames whose bend normal turns continuously (no frame below a third of the
+    # straight threshold, no sign reversal between frames). A run that bends past ``straight_rad``
+    # somewhere is read as flexion throughout (the normal itself is the hinge axis, flexion positive);
+    # other frames take the sign that agrees with the interpolated axis (hyperextension is allowed there).
+    cut = bent & ok1 & ok2 & (beta >= straight_rad / 3.0)
+    if T > 1:
+        cut[1:] &= g.dot(n_hat[1:], n_hat[:-1]) > 0.0
+        starts = np.ones(T, dtype=bool)
+        starts[1:] = ~cut[:-1] | ~cut[1:] | (g.dot(n_hat[1:], n_hat[:-1]) <= 0.0)
     else:
-        tau = np.zeros(T)
-    a_int = np.cos(tau)[:, None] * h_ref + np.sin(tau)[:, None] * g.cross(t1, h_ref)
-    s = np.where(g.dot(n_hat, a_int) < 0, -1.0, 1.0)
+        starts = np.ones(T, dtype=bool)
+    seg = np.cumsum(starts) - 1
+    peak = np.zeros(seg[-1] + 1)
+    np.maximum.at(peak, seg, np.where(bent & ok1 & ok2 & (beta >= straight_rad / 3.0), beta, 0.0))
+    flexing = (peak[seg] >= straight_rad) & (beta >= straight_rad / 3.0) & bent & ok1 & ok2
+    reliable = flexing & (beta > straight_rad)
+    # psi: the angle about t1 from h_ref to the hinge axis parallel-transported along the upper bone's
+    # path (frame to frame by minimal swings). Twist relative to it is what "no twist" means over time;
+    # the zero-twist-from-rest reference alone drifts with the path (up to 90 deg between arm down and
+    # arm forward).
+    psi = np.zeros(T)
+    if T > 1:
+        moved = g.matvec(g.swing(t1[:-1], t1[1:]), h_ref[:-1])
+        psi[1:] = np.cumsum(g.signed_angle(h_ref[1:], moved, t1[1:]))
+
+    def interpolated_axis(anchor, sign):
+        # Twist relative to the transported reference, interpolated in time between anchor frames.
+        if anchor.any():
+            frames = np.nonzero(anchor)[0]
+            rel = g.signed_angle(h_ref[frames], sign[frames, None] * n_hat[frames], t1[frames]) - psi[frames]
+            tau = np.interp(np.arange(T), frames, np.unwrap(rel)) + psi
+        else:
+            tau = psi
+        return np.cos(tau)[:, None] * h_ref + np.sin(tau)[:, None] * g.cross(t1, h_ref)
+
+    # Pass 1: axis interpolated between clearly flexed frames; it signs the runs without flexed neighbours.
+    a_int = interpolated_axis(reliable, np.ones(T))
+    trusted = bent & ok1 & ok2 & (tol < 0.5 * l2 * sinb)
+    s = _hinge_signs(beta, n_hat, a_int, flexing, trusted)
+    # Pass 2: every frame whose normal is trustworthy anchors the interpolation (for the straightest frames).
+    a_int = interpolated_axis(trusted | reliable, s)
+    s = np.where(trusted | flexing, s, np.where(g.dot(n_hat, a_int) >= 0, 1.0, -1.0))
     ns = s[:, None] * n_hat
     phi = g.signed_angle(ns, a_int, t1)
     sin_max = tol / np.maximum(l2 * sinb, 1e-300)
@@ -254,6 +287,62 @@ def _hinge(Gp, X0, P1, P2, o1, o2, flex, straight_rad, tol, eps):
     X1 = X0 + g.matvec(G1, o1)
     X2 = X1 + g.matvec(np.matmul(G1, L2), o2)
     return L1, L2, X1, X2, ~reliable, ok1
+
+
+def _runs(mask: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(starts, ends) inclusive frame indices of the runs of True in a 1-D mask."""
+    m = np.concatenate([[False], mask, [False]])
+    d = np.diff(m.astype(np.int8))
+    return np.nonzero(d == 1)[0], np.nonzero(d == -1)[0] - 1
+
+
+def _hinge_signs(beta, n_hat, a_int, flexing, trusted) -> np.ndarray:
+    """Per-frame sign of the bend normal that serves as hinge axis (+1: flexion).
+
+    Flexing frames: +1. Trusted near-straight runs (the normal is well defined but the bend small):
+    the sign follows the normal continuously from the neighbouring flexing frames (a reversal of the
+    normal between frames means the limb passed through straight), chained from the left anchor up to
+    the run's straightest frame and from the right anchor after it; a run without anchors is chained from
+    its most bent frame, signed by the interpolated axis. Untrusted frames (normal lost in noise): the
+    sign agreeing with the interpolated axis ``a_int``.
+    """
+    T = beta.shape[0]
+    s = np.where(flexing | (g.dot(n_hat, a_int) >= 0), 1.0, -1.0)
+    chain = trusted & ~flexing
+    if not chain.any():
+        return s
+    c = np.ones(T)
+    if T > 1:
+        c[1:] = np.where(g.dot(n_hat[1:], n_hat[:-1]) < 0, -1.0, 1.0)
+    C = np.cumprod(c)  # +-1
+    starts, ends = _runs(chain)
+    run = np.full(T, -1)
+    lengths = ends - starts + 1
+    run[chain] = np.repeat(np.arange(starts.size), lengths)
+    left = starts - 1
+    right = ends + 1
+    has_left = (left >= 0) & flexing[np.clip(left, 0, T - 1)]
+    has_right = (right < T) & flexing[np.clip(right, 0, T - 1)]
+    b = np.where(chain, beta, np.inf)
+    mins = np.minimum.reduceat(b, starts)
+    is_min = chain & (b == mins[np.clip(run, 0, None)])
+    split = np.full(starts.size, T)
+    np.minimum.at(split, run[is_min], np.nonzero(is_min)[0])
+    bm = np.where(chain, beta, -np.inf)
+    maxs = np.maximum.reduceat(bm, starts)
+    is_max = chain & (bm == maxs[np.clip(run, 0, None)])
+    m_idx = np.full(starts.size, T)
+    np.minimum.at(m_idx, run[is_max], np.nonzero(is_max)[0])
+    m_sign = np.where(g.dot(n_hat[m_idx], a_int[m_idx]) >= 0, 1.0, -1.0)
+    t = np.nonzero(chain)[0]
+    r = run[t]
+    from_left = C[t] * C[np.clip(left[r], 0, None)]
+    from_right = C[t] * C[np.clip(right[r], 0, T - 1)]
+    from_mid = C[t] * C[m_idx[r]] * m_sign[r]
+    both = has_left[r] & has_right[r]
+    s[t] = np.where(both, np.where(t < split[r], from_left, from_right),
+                    np.where(has_left[r], from_left, np.where(has_right[r], from_right, from_mid)))
+    return s
 
 
 def _thorax(G_init, X_s1, offsets, targets, lengths, iterations, damping):
