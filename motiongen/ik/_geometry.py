@@ -1,8 +1,12 @@
-"""Batched 3-D geometry for the IK solver: rotation matrices over leading (frame) axes, numpy only.
+"""Batched 3-D geometry for the IK solver, numpy only, in *component-major* layout.
 
-Every function takes arrays with any leading shape (usually ``(T,)``) and broadcasts a constant
-``(3,)`` rest vector against them. Rotations are 3x3 matrices acting on column vectors
-(``x' = R @ x``, DESIGN §2); the solver converts to xyzw quaternions once, at the end.
+Speed matters here (the closed form runs at >100k frames/s), so batches are stored component-first:
+a vector batch is ``(3, T)`` (``v[0]`` is the contiguous x of every frame), a matrix batch ``(3, 3, T)``
+(``m[i, j]`` is entry (i, j) of every frame), a quaternion batch ``(4, T)`` (x, y, z, w). Every
+operation is a handful of contiguous elementwise numpy calls instead of many tiny (3, 3) products.
+A constant rest vector is a plain ``(3,)`` array and broadcasts against ``(3, T)`` batches.
+
+Matrices act on column vectors (``x' = R x``, DESIGN §2).
 """
 
 from __future__ import annotations
@@ -10,104 +14,162 @@ from __future__ import annotations
 import numpy as np
 
 EYE = np.eye(3)
+Y = np.array([0.0, 1.0, 0.0])
 
 
-def dot(a, b) -> np.ndarray:
-    return np.einsum("...i,...i->...", a, b)
+def soa(v: np.ndarray) -> np.ndarray:
+    """(T, ...) array -> (..., T) contiguous: (T, 3) -> (3, T), (T, 3, 3) -> (3, 3, T), (T, J, 3) -> (J, 3, T)."""
+    return np.ascontiguousarray(np.moveaxis(np.asarray(v, dtype=np.float64), 0, -1))
 
 
-def cross(a, b) -> np.ndarray:
-    a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
-    b0, b1, b2 = b[..., 0], b[..., 1], b[..., 2]
-    return np.stack([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0], axis=-1)
+def aos(v: np.ndarray) -> np.ndarray:
+    """(..., T) -> (T, ...), the inverse of :func:`soa`."""
+    return np.moveaxis(v, -1, 0)
 
 
-def norm(v) -> np.ndarray:
-    return np.sqrt(dot(v, v))
-
-
-def unit(v, eps: float = 1e-9) -> tuple[np.ndarray, np.ndarray]:
-    """(unit vectors, valid mask): vectors shorter than ``eps`` give +Y and ``valid=False``."""
-    n = norm(v)
-    valid = n > eps
-    safe = np.where(valid, n, 1.0)[..., None]
-    u = np.where(valid[..., None], v / safe, np.array([0.0, 1.0, 0.0]))
-    return u, valid
-
-
-def matvec(m, v) -> np.ndarray:
-    """``m @ v`` for matrices (..., 3, 3) and vectors (..., 3) or a constant (3,)."""
-    return np.matmul(m, np.asarray(v)[..., None])[..., 0]
-
-
-def tmatvec(m, v) -> np.ndarray:
-    """``m.T @ v`` (the inverse rotation) for matrices (..., 3, 3) and vectors (..., 3)."""
-    return np.matmul(np.swapaxes(m, -1, -2), np.asarray(v)[..., None])[..., 0]
-
-
-def perpendicular(a) -> np.ndarray:
-    """A unit vector perpendicular to unit ``a`` (deterministic: cross with the least aligned axis)."""
-    a = np.asarray(a, dtype=np.float64)
-    helper = np.where(np.abs(a[..., :1]) < 0.9, np.array([1.0, 0.0, 0.0]), np.array([0.0, 1.0, 0.0]))
-    p = cross(a, helper)
-    return p / norm(p)[..., None]
-
-
-def axis_angle(axis, angle) -> np.ndarray:
-    """Rotation matrices for unit ``axis (..., 3)`` and ``angle (...)`` radians (Rodrigues)."""
-    axis = np.asarray(axis, dtype=np.float64)
-    angle = np.asarray(angle, dtype=np.float64)
-    shape = np.broadcast_shapes(axis.shape[:-1], angle.shape)
-    axis = np.broadcast_to(axis, shape + (3,))
-    c = np.cos(angle)[..., None, None]
-    s = np.sin(angle)[..., None, None]
-    x, y, z = axis[..., 0], axis[..., 1], axis[..., 2]
-    zero = np.zeros(shape)
-    K = np.stack([zero, -z, y, z, zero, -x, -y, x, zero], axis=-1).reshape(shape + (3, 3))
-    outer = axis[..., :, None] * axis[..., None, :]
-    return c * EYE + s * K + (1.0 - c) * outer
-
-
-def swing(a, b) -> np.ndarray:
-    """The shortest-arc rotation taking unit ``a`` onto unit ``b`` (minimal twist), batched.
-
-    For (nearly) opposite vectors the rotation is by pi about :func:`perpendicular` of ``a``; with a
-    constant rest vector ``a`` that axis is the same in every frame, so the choice is deterministic.
-    """
-    a = np.asarray(a, dtype=np.float64)
-    b = np.asarray(b, dtype=np.float64)
-    a, b = np.broadcast_arrays(a, b)
-    k = cross(a, b)
-    c = dot(a, b)
-    opposite = c < -1.0 + 1e-9
-    denom = np.where(opposite, 1.0, 1.0 + c)[..., None, None]
-    x, y, z = k[..., 0], k[..., 1], k[..., 2]
-    zero = np.zeros(c.shape)
-    K = np.stack([zero, -z, y, z, zero, -x, -y, x, zero], axis=-1).reshape(c.shape + (3, 3))
-    outer = k[..., :, None] * k[..., None, :]
-    m = c[..., None, None] * EYE + K + outer / denom
-    if np.any(opposite):
-        p = perpendicular(a[opposite])
-        m[opposite] = 2.0 * p[:, :, None] * p[:, None, :] - EYE
+def eye(T: int) -> np.ndarray:
+    m = np.zeros((3, 3, T))
+    m[0, 0] = m[1, 1] = m[2, 2] = 1.0
     return m
 
 
+def dot(a, b):
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+
+
+def cross(a, b) -> np.ndarray:
+    return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
+
+
+def norm(v):
+    return np.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2])
+
+
+def unit(v, eps: float = 1e-9):
+    """(unit vectors, valid mask): vectors not longer than ``eps`` give +Y and ``valid=False``."""
+    n = norm(v)
+    valid = n > eps
+    if valid.all():
+        return v / n, valid
+    u = np.where(valid, v / np.where(valid, n, 1.0), Y.reshape((3,) + (1,) * np.ndim(n)))
+    return u, valid
+
+
+def scale(v, s):
+    """Vector batch times a per-frame scalar."""
+    return v * s
+
+
+def matvec(m, v) -> np.ndarray:
+    """``m @ v`` per frame; ``v`` may be a constant (3,)."""
+    return np.array([m[i, 0] * v[0] + m[i, 1] * v[1] + m[i, 2] * v[2] for i in range(3)])
+
+
+def tmatvec(m, v) -> np.ndarray:
+    """``m.T @ v`` per frame (the inverse rotation)."""
+    return np.array([m[0, i] * v[0] + m[1, i] * v[1] + m[2, i] * v[2] for i in range(3)])
+
+
+def _as_batch_matrix(m):
+    m = np.asarray(m, dtype=np.float64)
+    return m[..., None] if m.ndim == 2 else m
+
+
+def matmul(a, b) -> np.ndarray:
+    """``a @ b`` per frame; either may be a constant (3, 3)."""
+    a = _as_batch_matrix(a)
+    b = _as_batch_matrix(b)
+    return a[:, 0, None] * b[0][None] + a[:, 1, None] * b[1][None] + a[:, 2, None] * b[2][None]
+
+
+def tmatmul(a, b) -> np.ndarray:
+    """``a.T @ b`` per frame."""
+    a = _as_batch_matrix(a)
+    b = _as_batch_matrix(b)
+    return a[0][:, None] * b[0][None] + a[1][:, None] * b[1][None] + a[2][:, None] * b[2][None]
+
+
+def perpendicular(a) -> np.ndarray:
+    """A unit vector perpendicular to unit ``a`` (cross with the least aligned of x, y)."""
+    a = np.asarray(a, dtype=np.float64)
+    use_x = np.abs(a[0]) < 0.9
+    p = np.where(use_x, cross(a, np.array([1.0, 0.0, 0.0])), cross(a, Y))
+    return p / norm(p)
+
+
+def axis_angle(axis, angle) -> np.ndarray:
+    """Rotation matrices about unit ``axis`` by ``angle`` (Rodrigues); axis (3,) or (3, T)."""
+    c = np.cos(angle)
+    s = np.sin(angle)
+    x, y, z = axis[0], axis[1], axis[2]
+    C = 1.0 - c
+    return np.array([
+        [c + x * x * C, x * y * C - z * s, x * z * C + y * s],
+        [y * x * C + z * s, c + y * y * C, y * z * C - x * s],
+        [z * x * C - y * s, z * y * C + x * s, c + z * z * C],
+    ])
+
+
+def swing(a, b) -> np.ndarray:
+    """Shortest-arc rotations taking unit ``a`` onto unit ``b`` (minimal twist).
+
+    ``R = c I + [k]x + k k^T / (1 + c)`` with ``k = a x b``, ``c = a . b``. For (nearly) opposite vectors
+    it is the rotation by pi about :func:`perpendicular` of ``a``: deterministic for a constant ``a``.
+    """
+    k = cross(a, b)
+    c = dot(a, b)
+    c = np.asarray(c, dtype=np.float64)
+    opposite = c < -1.0 + 1e-9
+    inv = 1.0 / np.where(opposite, 1.0, 1.0 + c)
+    x, y, z = k[0], k[1], k[2]
+    m = np.array([
+        [c + x * x * inv, x * y * inv - z, x * z * inv + y],
+        [y * x * inv + z, c + y * y * inv, y * z * inv - x],
+        [z * x * inv - y, z * y * inv + x, c + z * z * inv],
+    ])
+    if np.any(opposite):
+        a = np.asarray(a, dtype=np.float64)
+        if k.ndim == 1:
+            p = perpendicular(a)
+            return 2.0 * np.outer(p, p) - EYE
+        aa = np.broadcast_to(a.reshape((3,) + (1,) * (k.ndim - 1)) if a.ndim == 1 else a, k.shape)
+        p = perpendicular(aa[:, opposite])
+        m[:, :, opposite] = 2.0 * p[:, None] * p[None, :] - EYE[:, :, None]
+    return m
+
+
+def swing_apply(a, b, v) -> np.ndarray:
+    """``swing(a, b) @ v`` without forming the matrix: ``c v + k x v + k (k.v) / (1 + c)``."""
+    k = cross(a, b)
+    c = np.asarray(dot(a, b), dtype=np.float64)
+    opposite = c < -1.0 + 1e-9
+    v = np.asarray(v, dtype=np.float64)
+    if v.ndim == 1 and c.ndim:
+        v = v.reshape((3,) + (1,) * c.ndim)
+    out = v * c + cross(k, v) + k * (dot(k, v) / np.where(opposite, 1.0, 1.0 + c))
+    if np.any(opposite):
+        return np.where(opposite, matvec(swing(a, b), v), out)
+    return out
+
+
 def frame(d, h) -> np.ndarray:
-    """Rotation matrix with columns ``d, h, d x h`` for unit ``d`` and unit ``h`` perpendicular to it."""
-    return np.stack([d, h, cross(d, h)], axis=-1)
+    """Rotation matrices with columns ``d, h, d x h`` (``h`` perpendicular to ``d``, both unit)."""
+    return np.stack([d, h, cross(d, h)], axis=1)
 
 
-def signed_angle(a, b, axis) -> np.ndarray:
-    """Angle (radians, (-pi, pi]) rotating ``a`` towards ``b`` about ``axis`` (components along it ignored)."""
+def signed_angle(a, b, axis):
+    """Angle in (-pi, pi] turning ``a`` towards ``b`` about unit ``axis`` (components along it ignored)."""
     return np.arctan2(dot(cross(a, b), axis), dot(a, b) - dot(a, axis) * dot(b, axis))
 
 
-def best_angle_about(axis, ps, us, weights) -> np.ndarray:
-    """Angle of the rotation about unit ``axis`` that best maps the vectors ``ps`` onto ``us``.
+def rotate_about(v, axis, angle):
+    """``v`` (perpendicular to unit ``axis``) turned about it by ``angle``."""
+    return v * np.cos(angle) + cross(axis, v) * np.sin(angle)
 
-    Maximises ``sum_i w_i u_i . R(axis, phi) p_i`` (weighted least squares), in closed form:
-    ``phi = atan2(sum w a.(p x u), sum w (p.u - (p.a)(u.a)))``.
-    """
+
+def best_angle_about(axis, ps, us, weights):
+    """Angle of the rotation about unit ``axis`` best mapping vectors ``ps`` onto ``us`` (weighted LSQ):
+    ``atan2(sum w a.(p x u), sum w (p.u - (p.a)(u.a)))``."""
     s = 0.0
     c = 0.0
     for p, u, w in zip(ps, us, weights):
@@ -117,63 +179,117 @@ def best_angle_about(axis, ps, us, weights) -> np.ndarray:
 
 
 def fit_two(v1, v2, u1, u2, w1: float = 1.0, w2: float = 1.0, eps: float = 1e-9):
-    """Optimal (weighted least squares) rotation taking rest vectors ``v1, v2`` onto ``u1, u2``.
+    """Optimal rotations taking constant rest vectors ``v1, v2`` (3,) onto ``u1, u2`` (3, T).
 
-    The two-observation Wahba problem in closed form: the optimal rotation maps the rest plane normal
-    ``v1 x v2`` onto the target normal ``u1 x u2``, then turns about it by the best in-plane angle.
-    Returns (rotations (..., 3, 3), valid mask); frames whose target vectors are (nearly) parallel or
-    zero are invalid.
+    The two-observation Wahba problem in closed form: the optimum maps the rest plane normal
+    ``v1 x v2`` onto ``u1 x u2`` and then turns about it by the best in-plane angle. Returns
+    (rotations (3, 3, T), valid mask); frames with (nearly) parallel or zero target vectors are invalid.
     """
-    nv, okv = unit(cross(np.asarray(v1, float), np.asarray(v2, float)), eps)
-    nu, oku = unit(cross(u1, u2), eps * (norm(u1) * norm(u2) + eps))
+    v1 = np.asarray(v1, float)
+    v2 = np.asarray(v2, float)
+    nv = cross(v1, v2)
+    nv = nv / np.linalg.norm(nv)
+    nu, ok = unit(cross(u1, u2), eps * eps)
     align = swing(nv, nu)
     p1 = matvec(align, v1)
     p2 = matvec(align, v2)
     phi = best_angle_about(nu, [p1, p2], [u1, u2], [w1, w2])
-    return np.matmul(axis_angle(nu, phi), align), oku & okv
+    return matmul(axis_angle(nu, phi), align), ok
 
 
 def kabsch(vs, us, weights) -> np.ndarray:
-    """Optimal rotations (..., 3, 3) taking rest vectors ``vs`` (K, 3) onto ``us`` (..., K, 3) (SVD)."""
+    """Optimal rotations (3, 3, T) taking rest vectors ``vs`` (K, 3) onto ``us`` (K, 3, T), by SVD."""
     vs = np.asarray(vs, float)
-    w = np.asarray(weights, float)
-    H = np.einsum("k,ki,...kj->...ij", w, vs, us)
+    H = np.einsum("k,ki,kjt->tij", np.asarray(weights, float), vs, us)
     U, _, Vt = np.linalg.svd(H)
-    d = np.sign(np.linalg.det(np.matmul(np.swapaxes(Vt, -1, -2), np.swapaxes(U, -1, -2))))
-    D = np.broadcast_to(EYE, d.shape + (3, 3)).copy()
-    D[..., 2, 2] = np.where(d == 0, 1.0, d)
-    return np.swapaxes(Vt, -1, -2) @ D @ np.swapaxes(U, -1, -2)
+    V = np.swapaxes(Vt, -1, -2)
+    d = np.sign(np.linalg.det(V @ np.swapaxes(U, -1, -2)))
+    V[..., :, 2] *= np.where(d == 0, 1.0, d)[..., None]
+    Rm = V @ np.swapaxes(U, -1, -2)
+    return np.ascontiguousarray(Rm.transpose(1, 2, 0))
 
 
 def solve3(A, b) -> np.ndarray:
-    """Solve batched symmetric 3x3 systems ``A x = b`` by cofactors (A (..., 3, 3), b (..., 3))."""
-    a, bb, c = A[..., 0, 0], A[..., 0, 1], A[..., 0, 2]
-    d, e, f = A[..., 1, 0], A[..., 1, 1], A[..., 1, 2]
-    g, h, i = A[..., 2, 0], A[..., 2, 1], A[..., 2, 2]
+    """Solve 3x3 systems ``A x = b`` per frame by cofactors (A (3, 3, T), b (3, T))."""
+    a, bb, c = A[0, 0], A[0, 1], A[0, 2]
+    d, e, f = A[1, 0], A[1, 1], A[1, 2]
+    gg, h, i = A[2, 0], A[2, 1], A[2, 2]
     co00 = e * i - f * h
-    co01 = f * g - d * i
-    co02 = d * h - e * g
-    det = a * co00 + bb * co01 + c * co02
-    inv = np.stack([
-        co00, c * h - bb * i, bb * f - c * e,
-        co01, a * i - c * g, c * d - a * f,
-        co02, bb * g - a * h, a * e - bb * d,
-    ], axis=-1).reshape(A.shape) / det[..., None, None]
-    return matvec(inv, b)
+    co01 = f * gg - d * i
+    co02 = d * h - e * gg
+    inv_det = 1.0 / (a * co00 + bb * co01 + c * co02)
+    inv = np.array([
+        [co00, c * h - bb * i, bb * f - c * e],
+        [co01, a * i - c * gg, c * d - a * f],
+        [co02, bb * gg - a * h, a * e - bb * d],
+    ])
+    return matvec(inv, b) * inv_det
 
 
 def fill_invalid(values: np.ndarray, valid: np.ndarray, default) -> np.ndarray:
-    """Replace invalid frames (axis 0) by the last valid frame before them (else the first after).
+    """Replace invalid frames (last axis) by the last valid frame before them (else the first after).
 
-    With no valid frame at all every frame becomes ``default``. Vectorised (no loop over frames).
+    With no valid frame at all every frame becomes ``default`` (broadcast over the last axis).
+    Vectorised: no loop over frames.
     """
     if valid.all():
         return values
     T = valid.shape[0]
     if not valid.any():
-        return np.broadcast_to(np.asarray(default, dtype=values.dtype), values.shape).copy()
+        d = np.asarray(default, dtype=values.dtype)
+        return np.broadcast_to(d.reshape(d.shape + (1,) * (values.ndim - d.ndim)), values.shape).copy()
     idx = np.where(valid, np.arange(T), -1)
     idx = np.maximum.accumulate(idx)
-    first = int(np.argmax(valid))
-    idx[idx < 0] = first
-    return values[idx]
+    idx[idx < 0] = int(np.argmax(valid))
+    return values[..., idx]
+
+
+def to_quat(m) -> np.ndarray:
+    """Rotation matrices (3, 3, ...) -> unit quaternions (4, ...) xyzw with w >= 0.
+
+    Trace branch where it is well conditioned (w >= 0.35); Shepperd's largest-component branch for the
+    rest (rotations beyond ~120 degrees), so any rotation converts accurately.
+    """
+    tr = m[0, 0] + m[1, 1] + m[2, 2]
+    w4 = 2.0 * np.sqrt(np.maximum(1.0 + tr, 1e-300))  # 4 w
+    r = 1.0 / w4
+    q = np.array([(m[2, 1] - m[1, 2]) * r, (m[0, 2] - m[2, 0]) * r, (m[1, 0] - m[0, 1]) * r, 0.25 * w4])
+    bad = tr < -0.5
+    if np.any(bad):
+        mb = m[:, :, bad]
+        a00, a11, a22 = mb[0, 0], mb[1, 1], mb[2, 2]
+        cand = np.array([1 + a00 - a11 - a22, 1 - a00 + a11 - a22, 1 - a00 - a11 + a22])
+        k = np.argmax(cand, axis=0)
+        s = 2.0 * np.sqrt(np.maximum(np.take_along_axis(cand, k[None], 0)[0], 1e-300))  # 4 |component k|
+        sxy, sxz, syz = (mb[0, 1] + mb[1, 0]) / s, (mb[0, 2] + mb[2, 0]) / s, (mb[1, 2] + mb[2, 1]) / s
+        dx, dy, dz = (mb[2, 1] - mb[1, 2]) / s, (mb[0, 2] - mb[2, 0]) / s, (mb[1, 0] - mb[0, 1]) / s
+        qk = 0.25 * s
+        qb = np.where(k == 0, np.array([qk, sxy, sxz, dx]),
+                      np.where(k == 1, np.array([sxy, qk, syz, dy]), np.array([sxz, syz, qk, dz])))
+        qb = np.where(qb[3] < 0, -qb, qb)
+        q[:, bad] = qb / np.sqrt((qb * qb).sum(axis=0))
+    return q
+
+
+def quat_to_matrix(q) -> np.ndarray:
+    """Unit quaternions (4, ...) xyzw -> rotation matrices (3, 3, ...)."""
+    x, y, z, w = q[0], q[1], q[2], q[3]
+    return np.array([
+        [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+        [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+        [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
+    ])
+
+
+def continuous(q: np.ndarray) -> np.ndarray:
+    """Flip quaternion signs (4, ..., T) along the last axis so consecutive frames have dot >= 0."""
+    if q.shape[-1] < 2:
+        return q
+    d = q[0, ..., 1:] * q[0, ..., :-1] + q[1, ..., 1:] * q[1, ..., :-1] + q[2, ..., 1:] * q[2, ..., :-1] \
+        + q[3, ..., 1:] * q[3, ..., :-1]
+    neg = d < 0
+    if not neg.any():
+        return q
+    sign = np.ones(q.shape[1:])
+    sign[..., 1:] = 1.0 - 2.0 * (np.cumsum(neg, axis=-1) % 2)
+    return q * sign

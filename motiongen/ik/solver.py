@@ -70,7 +70,7 @@ class IKConfig:
     noise_factor: float = 1.0
     knee_flexion: tuple[float, float, float] = (0.0, 0.0, -1.0)
     elbow_flexion: tuple[float, float, float] = (0.0, 0.5, 0.8660254037844386)
-    thorax_iterations: int = 6
+    thorax_iterations: int = 2
     thorax_damping: float = 1e-7
     thorax_noise_damping: float = 10.0
     thorax_linear_damping: float = 100.0
@@ -181,130 +181,137 @@ def _interpolate_missing(P: np.ndarray, bad: np.ndarray) -> np.ndarray:
 
 
 def estimate_noise(P: np.ndarray, skeleton: Skeleton) -> float:
-    """Median scatter (m) of the rigid feature bones' target lengths around the skeleton's rest lengths."""
+    """Median scatter (m) of the rigid feature bones' target lengths around the skeleton's rest lengths.
+
+    ``P`` is (T, 19, 3). 0 for targets made by FK on the same skeleton; about the noise level otherwise.
+    """
     lengths = skeleton.bone_lengths()
-    errs = [np.abs(g.norm(P[:, c] - P[:, p]) - lengths[FEATURE_IN_EXPORT[c]]) for c, p in _RIGID_FEATURE_BONES]
+    errs = [np.abs(np.linalg.norm(P[:, c] - P[:, p], axis=-1) - lengths[FEATURE_IN_EXPORT[c]]) for c, p in _RIGID_FEATURE_BONES]
     return float(np.median(np.stack(errs)))
 
 
 # ----------------------------------------------------------------------------------------------------
-# per-joint pieces
+# per-joint pieces; batches are component-major (vectors (3, T), matrices (3, 3, T)), see _geometry
 
 
 def _aim(G_parent, X_joint, P_child, offset, eps):
     """Local minimal-twist rotation aiming ``offset`` at ``P_child`` from ``X_joint``; coincident frames
-    keep the last valid frame's rotation (identity when none)."""
+    keep the last valid frame's rotation (identity when none). Returns (L, ok)."""
     d = offset / np.linalg.norm(offset)
     u, ok = g.unit(g.tmatvec(G_parent, P_child - X_joint), eps)
-    L = g.swing(d, u)
-    return g.fill_invalid(L, ok, g.EYE), ok
+    return g.fill_invalid(g.swing(d, u), ok, g.EYE), ok
+
+
+def _rest_hinge(o1, o2, flex):
+    """Rest hinge axis h (unit, perpendicular to the upper bone) and rest bend angle about it.
+
+    h = upper bone x flexion direction, so flexing (positive angle) moves the lower bone towards
+    ``flex``; a limb clearly bent at rest (> ~3 deg) uses its rest bend plane instead.
+    """
+    d1, d2 = o1 / np.linalg.norm(o1), o2 / np.linalg.norm(o2)
+    flex = np.asarray(flex, float)
+    hx = np.cross(d1, flex - np.dot(flex, d1) * d1)
+    h = hx / np.linalg.norm(hx) if np.linalg.norm(hx) > 1e-9 else g.perpendicular(d1)
+    c = np.cross(d1, d2)
+    if np.linalg.norm(c) > 0.05:
+        h = c / np.linalg.norm(c) * (1.0 if np.dot(c, h) >= 0 else -1.0)
+    return d1, d2, h, float(np.arctan2(np.dot(np.cross(d1, d2), h), np.dot(d1, d2)))
 
 
 def _hinge(Gp, X0, P1, P2, o1, o2, flex, straight_rad, tol, eps):
-    """Two-bone limb (hip-knee-ankle, shoulder-elbow-wrist): upper joint free, lower a hinge.
+    """Two-bone limb (hip-knee-ankle, shoulder-elbow-wrist): the upper joint free, the lower a hinge.
 
-    Returns (L_upper, L_lower, X_mid, X_end, straight mask, ok mask). The hinge axis is the bend plane's
-    normal where the limb is bent more than ``straight_rad`` (flexion positive); elsewhere the upper
-    bone's twist is interpolated in time from the bent frames, turned towards the bend normal only as far
-    as needed to keep the end within ``tol`` meters of its target direction.
+    ``Gp`` is the parent's global rotation, ``X0`` the upper joint's solved position, ``P1``/``P2`` the
+    targets of the middle and end joints. Returns (L_upper, L_lower, X_mid, X_end, straight, ok).
+
+    The upper bone aims at ``P1``. The hinge axis is the bend plane's normal ``n`` where the limb is
+    flexed (runs of frames that bend past ``straight_rad``: flexion positive); on nearly straight frames
+    the normal's sign follows it continuously from flexed neighbours (hyperextension allowed), and the
+    axis is turned towards a time interpolation of the twist (relative to the hinge axis parallel-
+    transported along the upper bone's path) as far as ``tol`` (meters at the end joint) allows: exact
+    targets stay exact, noisy straight limbs do not twist-jitter or flip.
     """
     l1, l2 = float(np.linalg.norm(o1)), float(np.linalg.norm(o2))
-    d1, d2 = o1 / l1, o2 / l2
+    d1, d2, h, theta0 = _rest_hinge(o1, o2, flex)
     t1, ok1 = g.unit(g.tmatvec(Gp, P1 - X0), eps)
-    X1 = X0 + l1 * g.matvec(Gp, t1)
+    X1 = X0 + g.matvec(Gp, t1 * l1)
     t2, ok2 = g.unit(g.tmatvec(Gp, P2 - X1), eps)
-    t2 = np.where(ok2[:, None], t2, t1)
-    # Rest hinge axis h (perpendicular to d1) and rest bend theta0 about it.
-    flex = np.asarray(flex, float)
-    fperp = flex - np.dot(flex, d1) * d1
-    hx = np.cross(d1, fperp)
-    h = hx / np.linalg.norm(hx) if np.linalg.norm(hx) > 1e-9 else g.perpendicular(d1)
-    c = np.cross(d1, d2)
-    if np.linalg.norm(c) > 0.05:  # clearly bent at rest (> ~3 deg): the rest plane is the hinge plane
-        h = c / np.linalg.norm(c) * (1.0 if np.dot(c, h) >= 0 else -1.0)
-    theta0 = float(np.arctan2(np.dot(np.cross(d1, d2), h), np.dot(d1, d2)))
-    h_ref = g.matvec(g.swing(d1, t1), h)  # zero-twist hinge axis
+    t2 = np.where(ok2, t2, t1)
+    T = t1.shape[1]
+    h_ref = g.swing_apply(d1, t1, h)  # the hinge axis after a zero-twist swing from rest
     n = g.cross(t1, t2)
     sinb = g.norm(n)
     beta = np.arctan2(sinb, g.dot(t1, t2))
-    bent = sinb > 1e-12
-    n_hat = np.where(bent[:, None], n / np.where(bent, sinb, 1.0)[:, None], h_ref)
-    T = t1.shape[0]
-    # Flexion segments: runs of frames whose bend normal turns continuously (no frame below a third of the
-    # straight threshold, no sign reversal between frames). A run that bends past ``straight_rad``
-    # somewhere is read as flexion throughout (the normal itself is the hinge axis, flexion positive);
-    # other frames take the sign that agrees with the interpolated axis (hyperextension is allowed there).
-    cut = bent & ok1 & ok2 & (beta >= straight_rad / 3.0)
+    ok = ok1 & ok2
+    bent = (sinb > 1e-12) & ok
+    n_hat = np.where(bent, n / np.where(bent, sinb, 1.0), h_ref)
+    # Flexion runs: consecutive frames bent at least straight/3 whose normal does not reverse; a run that
+    # bends past straight_rad somewhere is flexion throughout.
+    firm = bent & (beta >= straight_rad / 3.0)
+    same = np.ones(T, dtype=bool)
     if T > 1:
-        cut[1:] &= g.dot(n_hat[1:], n_hat[:-1]) > 0.0
-        starts = np.ones(T, dtype=bool)
-        starts[1:] = ~cut[:-1] | ~cut[1:] | (g.dot(n_hat[1:], n_hat[:-1]) <= 0.0)
-    else:
-        starts = np.ones(T, dtype=bool)
+        same[1:] = g.dot(n_hat[:, 1:], n_hat[:, :-1]) > 0.0
+    starts = np.ones(T, dtype=bool)
+    starts[1:] = ~firm[:-1] | ~firm[1:] | ~same[1:]
     seg = np.cumsum(starts) - 1
-    peak = np.zeros(seg[-1] + 1)
-    np.maximum.at(peak, seg, np.where(bent & ok1 & ok2 & (beta >= straight_rad / 3.0), beta, 0.0))
-    flexing = (peak[seg] >= straight_rad) & (beta >= straight_rad / 3.0) & bent & ok1 & ok2
+    peak = np.maximum.reduceat(np.where(firm, beta, 0.0), np.nonzero(starts)[0])
+    flexing = firm & (peak[seg] >= straight_rad)
     reliable = flexing & (beta > straight_rad)
-    # psi: the angle about t1 from h_ref to the hinge axis parallel-transported along the upper bone's
-    # path (frame to frame by minimal swings). Twist relative to it is what "no twist" means over time;
-    # the zero-twist-from-rest reference alone drifts with the path (up to 90 deg between arm down and
-    # arm forward).
+    # psi: angle about t1 from h_ref to the axis parallel-transported frame to frame (minimal swings).
     psi = np.zeros(T)
     if T > 1:
-        moved = g.matvec(g.swing(t1[:-1], t1[1:]), h_ref[:-1])
-        psi[1:] = np.cumsum(g.signed_angle(h_ref[1:], moved, t1[1:]))
+        moved = g.swing_apply(t1[:, :-1], t1[:, 1:], h_ref[:, :-1])
+        psi[1:] = np.cumsum(g.signed_angle(h_ref[:, 1:], moved, t1[:, 1:]))
+    frames_all = np.arange(T)
 
     def interpolated_axis(anchor, sign):
-        # Twist relative to the transported reference, interpolated in time between anchor frames.
         if anchor.any():
-            frames = np.nonzero(anchor)[0]
-            rel = g.signed_angle(h_ref[frames], sign[frames, None] * n_hat[frames], t1[frames]) - psi[frames]
-            tau = np.interp(np.arange(T), frames, np.unwrap(rel)) + psi
+            f = np.nonzero(anchor)[0]
+            rel = g.signed_angle(h_ref[:, f], n_hat[:, f] * sign[f], t1[:, f]) - psi[f]
+            tau = np.interp(frames_all, f, np.unwrap(rel)) + psi
         else:
             tau = psi
-        return np.cos(tau)[:, None] * h_ref + np.sin(tau)[:, None] * g.cross(t1, h_ref)
+        return g.rotate_about(h_ref, t1, tau)
 
-    # Pass 1: axis interpolated between clearly flexed frames; it signs the runs without flexed neighbours.
+    # Pass 1: interpolate between clearly flexed frames; it signs runs that have no flexed neighbour.
     a_int = interpolated_axis(reliable, np.ones(T))
-    trusted = bent & ok1 & ok2 & (tol < 0.5 * l2 * sinb)
+    trusted = bent & (tol < 0.5 * l2 * sinb)
     s = _hinge_signs(beta, n_hat, a_int, flexing, trusted)
-    # Pass 2: every frame whose normal is trustworthy anchors the interpolation (for the straightest frames).
+    # Pass 2: every frame with a trustworthy normal anchors the interpolation used at the straightest ones.
     a_int = interpolated_axis(trusted | reliable, s)
     s = np.where(trusted | flexing, s, np.where(g.dot(n_hat, a_int) >= 0, 1.0, -1.0))
-    ns = s[:, None] * n_hat
-    phi = g.signed_angle(ns, a_int, t1)
+    ns = n_hat * s
     sin_max = tol / np.maximum(l2 * sinb, 1e-300)
     phi_max = np.where(sin_max >= 1.0, np.pi, np.arcsin(np.minimum(sin_max, 1.0)))
-    phi = np.clip(phi, -phi_max, phi_max)
-    a = np.cos(phi)[:, None] * ns + np.sin(phi)[:, None] * g.cross(t1, ns)
+    phi = np.clip(g.signed_angle(ns, a_int, t1), -phi_max, phi_max)
+    a = g.rotate_about(ns, t1, phi)
     theta = g.signed_angle(t1, t2, a)
-    L1 = np.matmul(g.frame(t1, a), g.frame(d1, h).T)
+    L1 = g.matmul(g.frame(t1, a), g.frame(d1, h).T)
     L2 = g.axis_angle(h, theta - theta0)
-    L1 = g.fill_invalid(L1, ok1, g.EYE)
-    L2 = g.fill_invalid(L2, ok1, g.EYE)
-    G1 = np.matmul(Gp, L1)
+    if not ok1.all():
+        L1 = g.fill_invalid(L1, ok1, g.EYE)
+        L2 = g.fill_invalid(L2, ok1, g.EYE)
+    G1 = g.matmul(Gp, L1)
     X1 = X0 + g.matvec(G1, o1)
-    X2 = X1 + g.matvec(np.matmul(G1, L2), o2)
+    X2 = X1 + g.matvec(g.matmul(G1, L2), o2)
     return L1, L2, X1, X2, ~reliable, ok1
 
 
 def _runs(mask: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """(starts, ends) inclusive frame indices of the runs of True in a 1-D mask."""
-    m = np.concatenate([[False], mask, [False]])
-    d = np.diff(m.astype(np.int8))
+    d = np.diff(np.concatenate([[0], mask.astype(np.int8), [0]]))
     return np.nonzero(d == 1)[0], np.nonzero(d == -1)[0] - 1
 
 
 def _hinge_signs(beta, n_hat, a_int, flexing, trusted) -> np.ndarray:
-    """Per-frame sign of the bend normal that serves as hinge axis (+1: flexion).
+    """Per-frame sign of the bend normal used as hinge axis (+1: flexion).
 
-    Flexing frames: +1. Trusted near-straight runs (the normal is well defined but the bend small):
-    the sign follows the normal continuously from the neighbouring flexing frames (a reversal of the
-    normal between frames means the limb passed through straight), chained from the left anchor up to
-    the run's straightest frame and from the right anchor after it; a run without anchors is chained from
-    its most bent frame, signed by the interpolated axis. Untrusted frames (normal lost in noise): the
-    sign agreeing with the interpolated axis ``a_int``.
+    Flexing frames: +1. Trusted near-straight runs (the normal is well defined, the bend small): the
+    sign follows the normal continuously from the neighbouring flexing frames (a reversal of the normal
+    between frames means the limb passed through straight), chained from the left neighbour up to the
+    run's straightest frame and from the right one after it; a run without flexing neighbours is chained
+    from its most bent frame, signed there by the interpolated axis. Other frames: the sign agreeing with
+    the interpolated axis ``a_int``.
     """
     T = beta.shape[0]
     s = np.where(flexing | (g.dot(n_hat, a_int) >= 0), 1.0, -1.0)
@@ -312,30 +319,24 @@ def _hinge_signs(beta, n_hat, a_int, flexing, trusted) -> np.ndarray:
     if not chain.any():
         return s
     c = np.ones(T)
-    if T > 1:
-        c[1:] = np.where(g.dot(n_hat[1:], n_hat[:-1]) < 0, -1.0, 1.0)
-    C = np.cumprod(c)  # +-1
+    c[1:] = np.where(g.dot(n_hat[:, 1:], n_hat[:, :-1]) < 0, -1.0, 1.0)
+    C = np.cumprod(c)  # +-1: the normal's orientation relative to frame 0, followed continuously
     starts, ends = _runs(chain)
     run = np.full(T, -1)
-    lengths = ends - starts + 1
-    run[chain] = np.repeat(np.arange(starts.size), lengths)
-    left = starts - 1
-    right = ends + 1
+    run[chain] = np.repeat(np.arange(starts.size), ends - starts + 1)
+    left, right = starts - 1, ends + 1
     has_left = (left >= 0) & flexing[np.clip(left, 0, T - 1)]
     has_right = (right < T) & flexing[np.clip(right, 0, T - 1)]
-    b = np.where(chain, beta, np.inf)
-    mins = np.minimum.reduceat(b, starts)
-    is_min = chain & (b == mins[np.clip(run, 0, None)])
-    split = np.full(starts.size, T)
-    np.minimum.at(split, run[is_min], np.nonzero(is_min)[0])
-    bm = np.where(chain, beta, -np.inf)
-    maxs = np.maximum.reduceat(bm, starts)
-    is_max = chain & (bm == maxs[np.clip(run, 0, None)])
-    m_idx = np.full(starts.size, T)
-    np.minimum.at(m_idx, run[is_max], np.nonzero(is_max)[0])
-    m_sign = np.where(g.dot(n_hat[m_idx], a_int[m_idx]) >= 0, 1.0, -1.0)
     t = np.nonzero(chain)[0]
     r = run[t]
+    # straightest and most bent frame of each run (first index on ties); runs are contiguous in t
+    first = np.searchsorted(t, starts)
+    bt = beta[t]
+    mins = np.minimum.reduceat(bt, first)
+    split = np.minimum.reduceat(np.where(bt == mins[r], t, T), first)
+    maxs = np.maximum.reduceat(bt, first)
+    m_idx = np.minimum.reduceat(np.where(bt == maxs[r], t, T), first)
+    m_sign = np.where(g.dot(n_hat[:, m_idx], a_int[:, m_idx]) >= 0, 1.0, -1.0)
     from_left = C[t] * C[np.clip(left[r], 0, None)]
     from_right = C[t] * C[np.clip(right[r], 0, T - 1)]
     from_mid = C[t] * C[m_idx[r]] * m_sign[r]
@@ -346,57 +347,53 @@ def _hinge_signs(beta, n_hat, a_int, flexing, trusted) -> np.ndarray:
 
 
 def _thorax(G_init, X_s1, offsets, targets, lengths, iterations, damping):
-    """Spine1's global rotation: Gauss-Newton on the rigid in-between bones, near ``G_init``.
+    """Spine1's global rotation: damped Gauss-Newton on the rigid in-between bones, near ``G_init``.
 
-    Residuals ``|X_s1 + G o_i - c_i| - r_i`` for the three in-between joints (Neck, clavicles) and their
-    children's targets; a damping prior ``damping * |log(G G_init^T)|^2`` holds the directions the
-    residuals do not see (twist about the neck, the second-order forward lean).
+    Residuals ``|X_s1 + G o_i - c_i| - r_i`` for the in-between joints (Neck, clavicles) and their
+    children's targets; the damping prior ``damping * |log(G G_init^T)|^2`` holds what the residuals do
+    not see (twist about the neck, the second-order forward lean).
     """
     G = G_init
-    omega = np.zeros(X_s1.shape)
-    lam = np.asarray(damping, float)
+    T = X_s1.shape[1]
+    omega = np.zeros((3, T))
     for _ in range(iterations):
-        A = lam[..., None, None] * g.EYE + np.zeros(X_s1.shape[:-1] + (3, 3))
-        b = -lam[..., None] * omega
+        A = g.eye(T) * damping
+        b = -damping * omega
         for o, c, r in zip(offsets, targets, lengths):
             y = g.matvec(G, o)
             e = X_s1 + y - c
             dist = g.norm(e)
-            e_hat = e / np.maximum(dist, 1e-12)[..., None]
-            Jr = g.cross(y, e_hat)
-            A = A + Jr[..., :, None] * Jr[..., None, :]
-            b = b - Jr * (dist - r)[..., None]
+            Jr = g.cross(y, e / np.maximum(dist, 1e-12))
+            A = A + Jr[:, None] * Jr[None, :]
+            b = b - Jr * (dist - r)
         delta = g.solve3(A, b)
         ang = g.norm(delta)
-        axis = delta / np.maximum(ang, 1e-300)[..., None]
-        G = np.matmul(g.axis_angle(axis, ang), G)
+        G = g.matmul(g.axis_angle(delta / np.maximum(ang, 1e-300), ang), G)
         omega = omega + delta
     return G
 
 
 def _thorax_point(X_s1, y_prior, targets, radii, mu):
-    """The point at ``radii[0]`` from Spine1 and ``radii[1:]`` from ``targets`` (Neck1 and the arms).
+    """The point ``radii[0]`` from Spine1 and ``radii[1:]`` from ``targets`` (Neck1 and the arms).
 
-    Subtracting the sphere equations ``|X - c_i|^2 = r_i^2`` pairwise leaves three linear equations in X,
-    exact for consistent targets. The four centres are nearly coplanar (the thorax point's forward lean
-    is a second-order effect on the distances), so the system is solved with Tikhonov damping ``mu``
+    Subtracting the sphere equations ``|X - c_i|^2 = r_i^2`` from Spine1's leaves three linear equations
+    in X, exact for consistent targets. The four centres are nearly coplanar (the thorax point's forward
+    lean is a second-order effect on the distances), so they are solved with Tikhonov damping ``mu``
     (m^2, raised with the targets' noise) towards the best-fit prior ``X_s1 + y_prior``.
     """
-    x = np.zeros_like(X_s1)  # work relative to Spine1
     cs = [c - X_s1 for c in targets]
     r0 = radii[0]
-    A = np.stack([2.0 * c for c in cs], axis=-2)  # (T, 3, 3): 2 c_i . X = |c_i|^2 - r_i^2 + r0^2
-    b = np.stack([g.dot(c, c) - r * r + r0 * r0 for c, r in zip(cs, radii[1:])], axis=-1)
-    AtA = np.matmul(np.swapaxes(A, -1, -2), A) + mu * g.EYE
+    A = np.stack([2.0 * c for c in cs], axis=0)  # (3 rows, 3, T): 2 c_i . x = |c_i|^2 - r_i^2 + r0^2
+    b = np.array([g.dot(c, c) - r * r + r0 * r0 for c, r in zip(cs, radii[1:])])
+    AtA = g.tmatmul(A, A) + mu * g.EYE[:, :, None]
     Atb = g.tmatvec(A, b) + mu * y_prior
-    x = g.solve3(AtA, Atb)
-    return X_s1 + x
+    return X_s1 + g.solve3(AtA, Atb)
 
 
 def _twist_angle(M, axis) -> np.ndarray:
-    """Twist (radians, (-pi, pi]) of rotations M about unit ``axis`` (swing-twist decomposition)."""
-    q = R.from_matrix(M)
-    return 2.0 * np.arctan2(q[..., :3] @ axis, q[..., 3])
+    """Twist (radians, (-pi, pi]) of rotations M (3, 3, T) about unit ``axis`` (swing-twist split)."""
+    q = g.to_quat(M)
+    return 2.0 * np.arctan2(q[0] * axis[0] + q[1] * axis[1] + q[2] * axis[2], q[3])
 
 
 # ----------------------------------------------------------------------------------------------------
@@ -469,11 +466,11 @@ def solve(targets, skeleton: Skeleton, fps: float, config: IKConfig | None = Non
         raise IKError(f"fps must be positive, got {fps}")
 
     noise = estimate_noise(P, skeleton)
-    X, L, info = _closed_form(P, skeleton, config, noise)
-    rotations = R.make_continuous(R.from_matrix(L), axis=0)
+    X, Q, info = closed_form(P, skeleton, config, noise)
     stats: dict[str, Any] = {"noise_m": noise, **info}
-    motion = Motion(skeleton, fps, rotations, P[:, 0], name="ik", meta={"ik": "closed-form"})
-
+    motion = Motion(skeleton, fps, Q, P[:, 0], name="ik", meta={"ik": "closed-form"})
+    if not (config.refine or config.clean_feet):
+        return _result(motion, P, skeleton, stats, X)
     if config.refine:
         from motiongen.ik.refine import refine
 
@@ -487,11 +484,13 @@ def solve(targets, skeleton: Skeleton, fps: float, config: IKConfig | None = Non
     return _result(motion, P, skeleton, stats)
 
 
-def _result(motion: Motion, P: np.ndarray, skeleton: Skeleton, stats: dict) -> IKResult:
-    from motiongen.core.kinematics import positions
+def _result(motion: Motion, P: np.ndarray, skeleton: Skeleton, stats: dict, X: np.ndarray | None = None) -> IKResult:
+    """Residuals of a motion against the targets; ``X`` (T, 23, 3) are its joint positions if known."""
+    if X is None:
+        from motiongen.core.kinematics import positions
 
-    X = positions(motion)
-    err = g.norm(X[:, FEATURE_IN_EXPORT] - P)
+        X = positions(motion)
+    err = np.linalg.norm(X[:, FEATURE_IN_EXPORT] - P, axis=-1)
     stats = dict(stats)
     stats["max_position_error_m"] = float(err.max())
     stats["mean_position_error_m"] = float(err.mean())
@@ -501,140 +500,134 @@ def _result(motion: Motion, P: np.ndarray, skeleton: Skeleton, stats: dict) -> I
 def bone_length_error(P: np.ndarray, X: np.ndarray, skeleton: Skeleton) -> np.ndarray:
     """(19,) mean over frames of | |target_j - solved parent_j| - rest length_j | (0 for the root)."""
     lengths = skeleton.bone_lengths()
-    out = np.zeros(len(FEATURE_JOINTS))
-    for f in range(1, len(FEATURE_JOINTS)):
-        j = FEATURE_IN_EXPORT[f]
-        out[f] = float(np.mean(np.abs(g.norm(P[:, f] - X[:, _EXPORT_PARENTS[j]]) - lengths[j])))
-    return out
+    j = FEATURE_IN_EXPORT[1:]
+    d = np.linalg.norm(P[:, 1:] - X[:, _EXPORT_PARENTS[j]], axis=-1)
+    return np.concatenate([[0.0], np.mean(np.abs(d - lengths[j]), axis=0)])
 
 
-def _closed_form(P: np.ndarray, skeleton: Skeleton, config: IKConfig, noise: float):
-    """(X (T, 23, 3) solved positions, L (T, 23, 3, 3) local rotation matrices, info dict)."""
+def closed_form(P: np.ndarray, skeleton: Skeleton, config: IKConfig, noise: float = 0.0):
+    """The closed-form solve without checks: (positions (T, 23, 3), rotations (T, 23, 4), info dict).
+
+    ``P`` (T, 19, 3) must be finite; see :func:`solve` for the method.
+    """
     T = P.shape[0]
     o = skeleton.offsets
     eps = config.eps_m
-    tp = {n: P[:, _F[n]] for n in FEATURE_JOINTS}
-    X = np.zeros((T, 23, 3))
-    L = np.broadcast_to(g.EYE, (T, 23, 3, 3)).copy()
-    G = np.empty((T, 23, 3, 3))
+    Ps = g.soa(P)  # (19, 3, T)
+    tp = {n: Ps[_F[n]] for n in FEATURE_JOINTS}
+    j = _J
+    X: list = [None] * 23
+    L: list = [None] * 23
     coincident: dict[str, int] = {}
     straight: dict[str, float] = {}
-    j = _J
+
+    def aim(name, parent_G, child):
+        Lj, okj = _aim(parent_G, X[j[name]], tp[child], o[j[child]], eps)
+        if not okj.all():
+            coincident[name] = coincident.get(name, 0) + int((~okj).sum())
+        return Lj
 
     # Hips
-    X[:, 0] = tp["Hips"]
-    uL = tp["LeftUpLeg"] - X[:, 0]
-    uR = tp["RightUpLeg"] - X[:, 0]
+    X[0] = tp["Hips"]
+    uL = tp["LeftUpLeg"] - X[0]
+    uR = tp["RightUpLeg"] - X[0]
     if config.hips_spine_weight > 0:
-        uS = tp["Spine"] - X[:, 0]
         vs = [o[j["LeftUpLeg"]], o[j["RightUpLeg"]], o[j["LowerBack"]] + o[j["Spine"]]]
-        Gh = g.kabsch(vs, np.stack([uL, uR, uS], axis=1), [1.0, 1.0, config.hips_spine_weight])
+        Gh = g.kabsch(vs, np.stack([uL, uR, tp["Spine"] - X[0]]), [1.0, 1.0, config.hips_spine_weight])
         ok = g.norm(g.cross(uL, uR)) > eps * eps
     else:
         Gh, ok = g.fit_two(o[j["LeftUpLeg"]], o[j["RightUpLeg"]], uL, uR, eps=eps)
     if not ok.all():
         if ok.any():
             Gh = g.fill_invalid(Gh, ok, g.EYE)
-        else:  # no frame with usable hip vectors: face the spine direction, else rest
-            Gh = _aim(np.broadcast_to(g.EYE, (T, 3, 3)), X[:, 0], tp["Spine"], o[j["LowerBack"]] + o[j["Spine"]], eps)[0]
+        else:  # no frame with usable hip vectors: face the spine direction (else rest)
+            Gh = _aim(g.eye(T), X[0], tp["Spine"], o[j["LowerBack"]] + o[j["Spine"]], eps)[0]
         coincident["Hips"] = int((~ok).sum())
-    L[:, 0] = G[:, 0] = Gh
-
-    def aim(name, parent_G, child):
-        Lj, okj = _aim(parent_G, X[:, j[name]], tp[child], o[j[child]], eps)
-        if not okj.all():
-            coincident[name] = int((~okj).sum())
-        return Lj
+    L[0] = Gh
 
     # Back: swings first.
-    X[:, j["LowerBack"]] = X[:, 0] + g.matvec(Gh, o[j["LowerBack"]])
+    X[j["LowerBack"]] = X[0] + g.matvec(Gh, o[j["LowerBack"]])
     L_lb0 = aim("LowerBack", Gh, "Spine")
-    G_lb0 = np.matmul(Gh, L_lb0)
-    X[:, j["Spine"]] = X[:, j["LowerBack"]] + g.matvec(G_lb0, o[j["Spine"]])
-    L_sp0 = aim("Spine", G_lb0, "Spine1")
-    G_sp0 = np.matmul(G_lb0, L_sp0)
-    X_s1 = X[:, j["Spine1"]] = X[:, j["Spine"]] + g.matvec(G_sp0, o[j["Spine1"]])
+    G_lb0 = g.matmul(Gh, L_lb0)
+    X[j["Spine"]] = X[j["LowerBack"]] + g.matvec(G_lb0, o[j["Spine"]])
+    G_sp0 = g.matmul(G_lb0, aim("Spine", G_lb0, "Spine1"))
+    X_s1 = X[j["Spine1"]] = X[j["Spine"]] + g.matvec(G_sp0, o[j["Spine1"]])
 
-    # Thorax: best fit of shoulder line and neck direction, then Gauss-Newton on the rigid in-between bones.
+    # Thorax: best fit of the shoulder line and the neck direction ...
     ib = ("Neck", "LeftShoulder", "RightShoulder")
     kids = ("Neck1", "LeftArm", "RightArm")
     rest_to = {k: o[j[i]] + o[j[k]] for i, k in zip(ib, kids)}
-    across_v = rest_to["LeftArm"] - rest_to["RightArm"]
-    up_v = rest_to["Neck1"] - 0.5 * (rest_to["LeftArm"] + rest_to["RightArm"])
-    across_u = tp["LeftArm"] - tp["RightArm"]
-    up_u = tp["Neck1"] - 0.5 * (tp["LeftArm"] + tp["RightArm"])
-    G_k, okk = g.fit_two(across_v, up_v, across_u, up_u, eps=eps)
+    G_k, okk = g.fit_two(rest_to["LeftArm"] - rest_to["RightArm"],
+                         rest_to["Neck1"] - 0.5 * (rest_to["LeftArm"] + rest_to["RightArm"]),
+                         tp["LeftArm"] - tp["RightArm"], tp["Neck1"] - 0.5 * (tp["LeftArm"] + tp["RightArm"]), eps=eps)
     if not okk.all():
-        G_k = g.fill_invalid(G_k, okk, G_sp0[int(np.argmin(okk))]) if okk.any() else G_sp0.copy()
+        G_k = g.fill_invalid(G_k, okk, g.EYE) if okk.any() else G_sp0.copy()
         coincident["Spine1"] = int((~okk).sum())
-    lam = config.thorax_damping + config.thorax_noise_damping * noise**2
+    # ... then placed so that the rigid Neck and clavicle bones reach Neck1 and the arms.
     o_ib = np.array([o[j[i]] for i in ib])
+    kid_len = [float(np.linalg.norm(o[j[k]])) for k in kids]
     if np.linalg.norm(o_ib[0]) > 1e-6 and np.abs(o_ib - o_ib[0]).max() < 1e-6:
-        # Neck and clavicles start at one thorax point: place it exactly (4 spheres, linear), then turn
-        # the best fit minimally so that Spine1's bone points at it.
-        Xc = _thorax_point(X_s1, g.matvec(G_k, o_ib[0]), [tp[k] for k in kids],
-                           [float(np.linalg.norm(o_ib[0]))] + [float(np.linalg.norm(o[j[k]])) for k in kids],
+        # Neck and clavicles start at one thorax point: place it (4 spheres, linear) and turn the best fit
+        # minimally so that Spine1's bone points at it.
+        y_k = g.matvec(G_k, o_ib[0])
+        Xc = _thorax_point(X_s1, y_k, [tp[k] for k in kids], [float(np.linalg.norm(o_ib[0]))] + kid_len,
                            config.thorax_linear_damping * noise**2 + 1e-14)
-        y_k, _ = g.unit(g.matvec(G_k, o_ib[0]))
         y_c, okc = g.unit(Xc - X_s1)
-        G_k = np.matmul(g.swing(y_k, np.where(okc[:, None], y_c, y_k)), G_k)
-    G_s1 = _thorax(G_k, X_s1, [o[j[i]] for i in ib], [tp[k] for k in kids],
-                   [float(np.linalg.norm(o[j[k]])) for k in kids], config.thorax_iterations, np.full(T, lam))
+        y_k = y_k / g.norm(y_k)
+        G_k = g.matmul(g.swing(y_k, np.where(okc, y_c, y_k)), G_k)
+    lam = config.thorax_damping + config.thorax_noise_damping * noise**2
+    G_s1 = _thorax(G_k, X_s1, list(o_ib), [tp[k] for k in kids], kid_len, config.thorax_iterations, lam)
 
-    # Spread the unobservable twist about the spine over LowerBack, Spine and Spine1.
+    # Spread the twist about the spine (unobservable) over LowerBack, Spine and Spine1.
     up = o[j["Neck"]] if np.linalg.norm(o[j["Neck"]]) > 1e-9 else o[j["Spine1"]]
     up = up / np.linalg.norm(up)
-    tau = _twist_angle(np.matmul(np.swapaxes(G_sp0, -1, -2), G_s1), up)
+    tau = _twist_angle(g.tmatmul(G_sp0, G_s1), up)
     f_lb, f_sp = config.spine_twist_split
     d_sp = o[j["Spine"]] / np.linalg.norm(o[j["Spine"]])
     d_s1 = o[j["Spine1"]] / np.linalg.norm(o[j["Spine1"]])
-    L_lb = np.matmul(L_lb0, g.axis_angle(d_sp, f_lb * tau))
-    G_lb = np.matmul(Gh, L_lb)
-    L_sp = np.matmul(aim("Spine", G_lb, "Spine1"), g.axis_angle(d_s1, f_sp * tau))
-    G_sp = np.matmul(G_lb, L_sp)
-    L[:, j["LowerBack"]], G[:, j["LowerBack"]] = L_lb, G_lb
-    L[:, j["Spine"]], G[:, j["Spine"]] = L_sp, G_sp
-    L[:, j["Spine1"]] = np.matmul(np.swapaxes(G_sp, -1, -2), G_s1)
-    G[:, j["Spine1"]] = G_s1
+    L_lb = g.matmul(L_lb0, g.axis_angle(d_sp, f_lb * tau))
+    G_lb = g.matmul(Gh, L_lb)
+    L_sp = g.matmul(_aim(G_lb, X[j["Spine"]], tp["Spine1"], o[j["Spine1"]], eps)[0], g.axis_angle(d_s1, f_sp * tau))
+    G_sp = g.matmul(G_lb, L_sp)
+    L[j["LowerBack"]], L[j["Spine"]] = L_lb, L_sp
+    L[j["Spine1"]] = g.tmatmul(G_sp, G_s1)
 
     # Neck, head.
-    X[:, j["Neck"]] = X_s1 + g.matvec(G_s1, o[j["Neck"]])
-    L[:, j["Neck"]] = aim("Neck", G_s1, "Neck1")
-    G[:, j["Neck"]] = np.matmul(G_s1, L[:, j["Neck"]])
-    X[:, j["Neck1"]] = X[:, j["Neck"]] + g.matvec(G[:, j["Neck"]], o[j["Neck1"]])
-    L[:, j["Neck1"]] = aim("Neck1", G[:, j["Neck"]], "Head")
-    G[:, j["Neck1"]] = np.matmul(G[:, j["Neck"]], L[:, j["Neck1"]])
-    X[:, j["Head"]] = X[:, j["Neck1"]] + g.matvec(G[:, j["Neck1"]], o[j["Head"]])
+    X[j["Neck"]] = X_s1 + g.matvec(G_s1, o[j["Neck"]])
+    L[j["Neck"]] = aim("Neck", G_s1, "Neck1")
+    G_n = g.matmul(G_s1, L[j["Neck"]])
+    X[j["Neck1"]] = X[j["Neck"]] + g.matvec(G_n, o[j["Neck1"]])
+    L[j["Neck1"]] = aim("Neck1", G_n, "Head")
+    X[j["Head"]] = X[j["Neck1"]] + g.matvec(g.matmul(G_n, L[j["Neck1"]]), o[j["Head"]])
 
     straight_rad = np.radians(config.straight_limb_deg)
     tol = max(config.hinge_tolerance_m, config.noise_factor * noise)
-
-    # Arms.
     for side in ("Left", "Right"):
         sh, arm, fa, hand = (side + n for n in ("Shoulder", "Arm", "ForeArm", "Hand"))
-        X[:, j[sh]] = X_s1 + g.matvec(G_s1, o[j[sh]])
-        L[:, j[sh]] = aim(sh, G_s1, arm)
-        G[:, j[sh]] = np.matmul(G_s1, L[:, j[sh]])
-        X[:, j[arm]] = X[:, j[sh]] + g.matvec(G[:, j[sh]], o[j[arm]])
-        L1, L2, X1, X2, st, ok1 = _hinge(G[:, j[sh]], X[:, j[arm]], tp[fa], tp[hand], o[j[fa]], o[j[hand]],
-                                         config.elbow_flexion, straight_rad, tol, eps)
-        L[:, j[arm]], L[:, j[fa]], X[:, j[fa]], X[:, j[hand]] = L1, L2, X1, X2
+        X[j[sh]] = X_s1 + g.matvec(G_s1, o[j[sh]])
+        L[j[sh]] = aim(sh, G_s1, arm)
+        G_sh = g.matmul(G_s1, L[j[sh]])
+        X[j[arm]] = X[j[sh]] + g.matvec(G_sh, o[j[arm]])
+        L[j[arm]], L[j[fa]], X[j[fa]], X[j[hand]], st, ok1 = _hinge(
+            G_sh, X[j[arm]], tp[fa], tp[hand], o[j[fa]], o[j[hand]], config.elbow_flexion, straight_rad, tol, eps)
         straight[fa] = float(st.mean())
         if not ok1.all():
             coincident[arm] = int((~ok1).sum())
-
-    # Legs.
     for side in ("Left", "Right"):
-        up_, leg, foot, toe = (side + n for n in ("UpLeg", "Leg", "Foot", "ToeBase"))
-        X[:, j[up_]] = X[:, 0] + g.matvec(Gh, o[j[up_]])
-        L1, L2, X1, X2, st, ok1 = _hinge(Gh, X[:, j[up_]], tp[leg], tp[foot], o[j[leg]], o[j[foot]],
-                                         config.knee_flexion, straight_rad, tol, eps)
-        L[:, j[up_]], L[:, j[leg]], X[:, j[leg]], X[:, j[foot]] = L1, L2, X1, X2
+        upl, leg, foot, toe = (side + n for n in ("UpLeg", "Leg", "Foot", "ToeBase"))
+        X[j[upl]] = X[0] + g.matvec(Gh, o[j[upl]])
+        L[j[upl]], L[j[leg]], X[j[leg]], X[j[foot]], st, ok1 = _hinge(
+            Gh, X[j[upl]], tp[leg], tp[foot], o[j[leg]], o[j[foot]], config.knee_flexion, straight_rad, tol, eps)
         straight[leg] = float(st.mean())
         if not ok1.all():
-            coincident[up_] = int((~ok1).sum())
-        G_leg = np.matmul(np.matmul(Gh, L1), L2)
-        L[:, j[foot]] = aim(foot, G_leg, toe)
-        X[:, j[toe]] = X[:, j[foot]] + g.matvec(np.matmul(G_leg, L[:, j[foot]]), o[j[toe]])
+            coincident[upl] = int((~ok1).sum())
+        G_leg = g.matmul(g.matmul(Gh, L[j[upl]]), L[j[leg]])
+        L[j[foot]] = aim(foot, G_leg, toe)
+        X[j[toe]] = X[j[foot]] + g.matvec(g.matmul(G_leg, L[j[foot]]), o[j[toe]])
 
-    return X, L, {"coincident_frames": coincident, "straight_fraction": straight, "hinge_tolerance_m": tol}
+    eye = g.eye(T)
+    Lm = np.stack([eye if m is None else m for m in L], axis=2)  # (3, 3, 23, T)
+    Q = g.continuous(g.to_quat(Lm))  # (4, 23, T)
+    Xa = np.moveaxis(np.stack(X, axis=0), -1, 0)  # (T, 23, 3)
+    return Xa, np.ascontiguousarray(np.moveaxis(Q, 0, -1).transpose(1, 0, 2)), {
+        "coincident_frames": coincident, "straight_fraction": straight, "hinge_tolerance_m": tol}
