@@ -1,0 +1,194 @@
+"""Foot contacts: detection, the foot-skating figure, and cleanup (pin feet during contact, re-solve legs).
+
+* **Contact** (per foot joint: LeftFoot, LeftToeBase, RightFoot, RightToeBase): the joint is low and
+  slow. It starts when the height is below ``contact_height_m`` (ankle, toe) and the horizontal speed
+  below ``contact_speed_mps``, and lasts until height or speed exceed those thresholds times
+  ``contact_hysteresis`` (so a contact does not flicker at the threshold); contacts shorter than
+  ``contact_min_frames`` are dropped. The floor is y = 0 (DESIGN §2: +Y up; CMU's floor is at 0).
+* **Foot skating** (the figure :func:`foot_skating` reports): the fraction of frame steps in which some
+  foot joint is below ``skate_height_m`` (5 cm) and moves faster than ``skate_speed_mps`` (0.5 m/s)
+  horizontally, speeds from consecutive frames at the data's fps.
+* **Cleanup** (:func:`clean_feet`): during each contact the joint's target is its mean contact
+  position; the target blends from the solved position to the pin over ``contact_blend_s`` at both
+  ends of the contact (inside it, so the motion outside contacts is untouched: no pops). A pinned toe also moves the ankle target onto the sphere the foot bone
+  can reach around it. Each leg is then re-solved in closed form: two-bone analytic IK on hip, knee,
+  ankle (law of cosines, the knee kept in its bend plane), the foot aiming at the toe target.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from motiongen.core import rotations as R
+from motiongen.core.kinematics import global_transforms
+from motiongen.core.motion import Motion
+from motiongen.ik import _geometry as g
+
+FOOT_JOINTS = ("LeftFoot", "LeftToeBase", "RightFoot", "RightToeBase")
+
+
+def horizontal_speed(positions: np.ndarray, fps: float) -> np.ndarray:
+    """(T, K) horizontal speed (m/s) of positions (T, K, 3); the last frame repeats the one before."""
+    if positions.shape[0] < 2:
+        return np.zeros(positions.shape[:2])
+    v = np.linalg.norm(np.diff(positions[..., [0, 2]], axis=0), axis=-1) * fps
+    return np.concatenate([v, v[-1:]], axis=0)
+
+
+def foot_skating(positions: np.ndarray, fps: float, height_m: float = 0.05, speed_mps: float = 0.5) -> float:
+    """Fraction of frame steps with some foot joint below ``height_m`` moving faster than ``speed_mps``
+    horizontally. ``positions`` (T, K, 3) are the foot joints' world positions (K = 4 usually)."""
+    if positions.shape[0] < 2:
+        return 0.0
+    v = np.linalg.norm(np.diff(positions[..., [0, 2]], axis=0), axis=-1) * fps  # (T-1, K)
+    low = np.minimum(positions[1:, :, 1], positions[:-1, :, 1]) < height_m
+    return float(np.mean(np.any(low & (v > speed_mps), axis=1)))
+
+
+def detect_contacts(positions: np.ndarray, fps: float, heights, speed_mps: float, hysteresis: float = 1.25,
+                    min_frames: int = 3, max_drift_m: float | None = None, smooth_frames: int = 0) -> np.ndarray:
+    """(T, K) bool contacts of foot joints ``positions`` (T, K, 3), thresholds per joint ``heights`` (K,).
+
+    Hysteresis without a loop over frames: frames that satisfy the strict "on" test set the state, frames
+    past the loose "off" test clear it, and the frames between keep the last decided state. A contact
+    whose joint wanders more than ``max_drift_m`` from where it started is split there (one frame off),
+    so a slow shuffle becomes several pins rather than one far from most of its frames. With
+    ``smooth_frames`` > 0 the tests run on positions averaged over +-smooth_frames frames (noisy targets).
+    """
+    T, K = positions.shape[:2]
+    if smooth_frames > 0 and T > 2 * smooth_frames + 1:
+        positions = _box_smooth(positions, smooth_frames)
+    h = positions[..., 1]
+    v = horizontal_speed(positions, fps)
+    heights = np.broadcast_to(np.asarray(heights, float), (K,))
+    on = (h < heights) & (v < speed_mps)
+    off = (h > heights * hysteresis) | (v > speed_mps * hysteresis)
+    state = np.where(on, 1, np.where(off, 0, -1))  # -1: undecided, keep previous
+    idx = np.where(state >= 0, np.arange(T)[:, None], -1)
+    idx = np.maximum.accumulate(idx, axis=0)
+    contact = np.where(idx >= 0, np.take_along_axis(state, np.maximum(idx, 0), axis=0), 0) == 1
+    if max_drift_m is not None:
+        for k in range(K):
+            contact[:, k] = _split_drifting(contact[:, k], positions[:, k], max_drift_m)
+    if min_frames > 1:
+        for k in range(K):
+            starts, ends = _runs(contact[:, k])
+            for s, e in zip(starts, ends):
+                if e - s + 1 < min_frames:
+                    contact[s:e + 1, k] = False
+    return contact
+
+
+def _box_smooth(x: np.ndarray, r: int) -> np.ndarray:
+    """Centered moving average over 2r+1 frames (axis 0), edges padded by repetition."""
+    pad = np.concatenate([np.repeat(x[:1], r, axis=0), x, np.repeat(x[-1:], r, axis=0)], axis=0)
+    c = np.cumsum(pad, axis=0)
+    c = np.concatenate([np.zeros_like(c[:1]), c], axis=0)
+    return (c[2 * r + 1:] - c[:-2 * r - 1]) / (2 * r + 1)
+
+
+def _split_drifting(contact: np.ndarray, pos: np.ndarray, max_drift: float) -> np.ndarray:
+    contact = contact.copy()
+    starts, ends = _runs(contact)
+    for s, e in zip(starts, ends):
+        while e - s > 1:
+            drift = np.linalg.norm(pos[s:e + 1, [0, 2]] - pos[s, [0, 2]], axis=-1)
+            over = np.nonzero(drift > max_drift)[0]
+            if over.size == 0:
+                break
+            cut = s + int(over[0])
+            contact[cut] = False
+            s = cut + 1
+    return contact
+
+
+def _runs(mask: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    d = np.diff(np.concatenate([[0], mask.astype(np.int8), [0]]))
+    return np.nonzero(d == 1)[0], np.nonzero(d == -1)[0] - 1
+
+
+def pinned_targets(positions: np.ndarray, contact: np.ndarray, blend_frames: int) -> tuple[np.ndarray, np.ndarray]:
+    """(targets (T, K, 3), weights (T, K)): each contact's mean position as the target, with weights
+    ramping linearly from 0 to 1 over the first and last ``blend_frames`` frames *inside* the contact, so
+    the foot leaves and meets the solved motion exactly at the contact's ends (no pops, and an airborne
+    foot is never dragged towards a future pin)."""
+    T, K = contact.shape
+    targets = positions.copy()
+    weights = np.zeros((T, K))
+    for k in range(K):
+        starts, ends = _runs(contact[:, k])
+        for s, e in zip(starts, ends):
+            t = np.arange(s, e + 1)
+            w = np.minimum(1.0, np.minimum(t - s + 1, e - t + 1) / (blend_frames + 1.0))
+            pin = positions[s:e + 1, k].mean(axis=0)
+            weights[s:e + 1, k] = w
+            targets[s:e + 1, k] = (1.0 - w[:, None]) * positions[s:e + 1, k] + w[:, None] * pin
+    return targets, weights
+
+
+def clean_feet(motion: Motion, config) -> tuple[Motion, dict]:
+    """Pin the feet of an export-skeleton motion during contacts and re-solve the legs (see module doc)."""
+    from motiongen.ik.solver import _J, _aim, _hinge
+
+    sk = motion.skeleton
+    fps = motion.fps
+    g_rot, X = global_transforms(motion)
+    idx = [_J[n] for n in FOOT_JOINTS]
+    feet = X[:, idx]
+    h_ankle, h_toe = config.contact_height_m
+    contact = detect_contacts(feet, fps, [h_ankle, h_toe, h_ankle, h_toe], config.contact_speed_mps,
+                              config.contact_hysteresis, config.contact_min_frames, config.contact_max_drift_m,
+                              int(round(config.contact_smooth_s * fps / 2)))
+    blend = max(1, int(round(config.contact_blend_s * fps)))
+    targets, weights = pinned_targets(feet, contact, blend)
+    rot = np.array(motion.rotations)
+    o = sk.offsets
+    Gh = g.soa(R.to_matrix(g_rot[:, 0]))
+    straight_rad = np.radians(config.straight_limb_deg)
+    for side, (a_k, t_k) in (("Left", (0, 1)), ("Right", (2, 3))):
+        upl, leg, foot, toe = (_J[side + n] for n in ("UpLeg", "Leg", "Foot", "ToeBase"))
+        w_any = np.maximum(weights[:, a_k], weights[:, t_k])
+        if not np.any(w_any > 0):
+            continue
+        l1, l2, l3 = (float(np.linalg.norm(o[k])) for k in (leg, foot, toe))
+        hip, knee = X[:, upl], X[:, leg]
+        toe_t = targets[:, t_k]
+        ankle_t = targets[:, a_k]
+        # a pinned toe holds the ankle on the foot-length sphere around it
+        away = ankle_t - toe_t
+        on_sphere = toe_t + l3 * away / np.maximum(np.linalg.norm(away, axis=-1, keepdims=True), 1e-9)
+        wt = weights[:, t_k][:, None]
+        ankle_t = (1 - wt) * ankle_t + wt * on_sphere
+        # two-bone analytic IK, knee kept in its bend plane
+        reach = ankle_t - hip
+        D = np.linalg.norm(reach, axis=-1)
+        D_c = np.clip(D, abs(l1 - l2) + 1e-6, (l1 + l2) * (1 - 1e-9))
+        u = reach / np.maximum(D, 1e-9)[:, None]
+        kv = knee - hip
+        perp = kv - np.sum(kv * u, axis=-1, keepdims=True) * u
+        pn = np.linalg.norm(perp, axis=-1, keepdims=True)
+        flex_world = R.apply(g_rot[:, 0], np.array(config.knee_flexion))
+        fallback = flex_world - np.sum(flex_world * u, axis=-1, keepdims=True) * u
+        perp = np.where(pn > 1e-6, perp / np.maximum(pn, 1e-12), fallback / np.maximum(np.linalg.norm(fallback, axis=-1, keepdims=True), 1e-12))
+        cos_a = np.clip((l1 * l1 + D_c * D_c - l2 * l2) / (2 * l1 * D_c), -1.0, 1.0)
+        knee_t = hip + l1 * (cos_a[:, None] * u + np.sqrt(1 - cos_a**2)[:, None] * perp)
+        ankle_c = hip + D_c[:, None] * u
+        L1, L2, _, X2, _, _ = _hinge(Gh, g.soa(hip), g.soa(knee_t), g.soa(ankle_c), o[leg], o[foot],
+                                     config.knee_flexion, straight_rad, config.hinge_tolerance_m, config.eps_m)
+        G_leg = g.matmul(g.matmul(Gh, L1), L2)
+        L3, _ = _aim(G_leg, X2, g.soa(toe_t), o[toe], config.eps_m)
+        new = {upl: L1, leg: L2, foot: L3}
+        sel = w_any > 0
+        for k, m in new.items():
+            q = g.aos(g.to_quat(m))
+            rot[sel, k] = q[sel]
+    rot = R.make_continuous(rot / np.linalg.norm(rot, axis=-1, keepdims=True), axis=0)
+    cleaned = motion.replace(rotations=rot, meta={**motion.meta, "feet": "cleaned"})
+    after = global_transforms(cleaned)[1][:, idx]
+    stats = {
+        "foot_skating_before": foot_skating(feet, fps, config.skate_height_m, config.skate_speed_mps),
+        "foot_skating_after": foot_skating(after, fps, config.skate_height_m, config.skate_speed_mps),
+        "contact_fraction": {n: float(contact[:, k].mean()) for k, n in enumerate(FOOT_JOINTS)},
+        "foot_pin_error_m": float(np.max(np.linalg.norm(after - targets, axis=-1) * (weights >= 1.0))) if weights.size else 0.0,
+    }
+    return cleaned, stats
