@@ -5,6 +5,7 @@ from __future__ import annotations
 import hashlib
 import json
 import os
+import re
 import tempfile
 from pathlib import Path
 
@@ -16,6 +17,7 @@ MANIFEST_NAME = "manifest.json"
 LOCK_NAME = ".motiongen.lock"
 # Temp files of motiongen writers start with this prefix, so cleanup never touches other files.
 TEMP_PREFIX = ".motiongen-tmp-"
+_EXPORTER_TEMP = re.compile(r"^\..*\.[A-Za-z0-9_]{8}\.tmp(\.[A-Za-z0-9]+)?$")
 
 
 def sha256_file(path: str | Path) -> str:
@@ -107,13 +109,14 @@ def clean_temp_files(out_dir: Path) -> int:
             n += 1
         except OSError:
             pass
-    for p in out_dir.rglob(".*.tmp"):
-        # The exporters' temp-file pattern (".<name>.<random>.tmp").
-        try:
-            p.unlink()
-            n += 1
-        except OSError:
-            pass
+    for p in out_dir.rglob(".*.tmp*"):
+        # The exporters' temp files: ".<stem>.<8 random chars>.tmp<.ext>" (motiongen.exporters._io).
+        if _EXPORTER_TEMP.match(p.name):
+            try:
+                p.unlink()
+                n += 1
+            except OSError:
+                pass
     return n
 
 

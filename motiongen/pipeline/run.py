@@ -79,14 +79,17 @@ class RunSummary:
 
 
 def job_sha256(job: Job) -> str:
-    return hashlib.sha256(json.dumps(job.model_dump(mode="json"), sort_keys=True).encode()).hexdigest()
+    """SHA-256 of what the job makes (its output folder left out: the same job elsewhere hashes the same)."""
+    return hashlib.sha256(json.dumps(job.model_dump(mode="json", exclude={"output"}), sort_keys=True).encode()).hexdigest()
 
 
 def model_label(model: str) -> str:
     """A file-name-safe label for a model reference (a checkpoint path becomes its stem)."""
     name = DEFAULT_MODEL if model == "default" else model
     if "/" in name or name.endswith(".pt"):
-        name = Path(name).stem
+        p = Path(name)
+        # runs/vrnn/model.pt -> "vrnn": the run folder names a trained model better than "model".
+        name = p.parent.name if p.stem in ("model", "checkpoint") and p.parent.name else p.stem
     return "".join(c if c.isalnum() or c in "-_." else "_" for c in name)
 
 
