@@ -59,6 +59,8 @@ def command(formats, model, count, seconds, seed, out, name, fps, mesh, clean_fe
     summary = run_job(job, out=out, shard=parse_shard(shard), workers=workers, executor=executor, ray_address=ray_address,
                       progress=not quiet)
     click.echo(summary.table())
+    if summary.interrupted:
+        raise SystemExit(143)  # 128 + SIGTERM: the batch is not finished; rerun to resume
     if preview is not None:
         _preview(summary, preview)
 

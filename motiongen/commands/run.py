@@ -54,6 +54,8 @@ def command(job_file, out, workers, shard, executor, ray_address, check, quiet):
     summary = run_job(job, base_dir=base, out=out, shard=parse_shard(shard), workers=workers, executor=executor,
                       ray_address=ray_address, progress=not quiet)
     click.echo(summary.table())
+    if summary.interrupted:
+        raise SystemExit(143)  # 128 + SIGTERM: the batch is not finished; rerun to resume
     if summary.failed:
         for f in summary.failed:
             click.echo(f"warning: {f}", err=True)

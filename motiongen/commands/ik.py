@@ -1,0 +1,121 @@
+"""``motiongen ik``: solve joint rotations from a joint-positions file (debugging IK)."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import click
+
+
+def _load_skeleton(spec: str | None, data):
+    """The export skeleton: --skeleton (``mean``, an ASF, or a skeleton JSON), else the file's, else mean."""
+    from motiongen.core.skeleton import Skeleton
+    from motiongen.errors import MotionFormatError
+    from motiongen.mocap.canonical import EXPORT_JOINTS, default_export_skeleton, export_skeleton_from
+
+    if spec is None and "skeleton" in data.files:
+        try:
+            return Skeleton.from_dict(json.loads(str(data["skeleton"])))
+        except (ValueError, TypeError) as e:
+            raise MotionFormatError(f"'skeleton' must be a JSON skeleton dict (Skeleton.to_dict): {e}") from None
+    if spec is None and "skeleton_offsets" in data.files:
+        base = default_export_skeleton()
+        return base.with_offsets(data["skeleton_offsets"])
+    if spec is None or spec == "mean":
+        return default_export_skeleton()
+    path = Path(spec)
+    if not path.is_file():
+        raise click.BadParameter(f"expected 'mean' or an existing .asf/.json file, got {spec!r}", param_hint="--skeleton")
+    if path.suffix.lower() == ".asf":
+        from motiongen.mocap.asfamc import read_asf
+
+        return export_skeleton_from(read_asf(path).skeleton)
+    if path.suffix.lower() == ".json":
+        doc = json.loads(path.read_text())
+        skel = Skeleton.from_dict(doc.get("skeleton", doc))
+        return skel if skel.names == EXPORT_JOINTS else export_skeleton_from(skel)
+    raise click.BadParameter(f"{spec}: expected an .asf or .json skeleton", param_hint="--skeleton")
+
+
+@click.command(name="ik")
+@click.argument("inp", metavar="IN.npz", type=click.Path(exists=True, dir_okay=False, path_type=Path))
+@click.argument("out", metavar="OUT.npz", type=click.Path(dir_okay=False, path_type=Path))
+@click.option("--skeleton", "skeleton_spec", default=None, metavar="mean|FILE.asf",
+              help="Export skeleton: 'mean' (shipped mean), a CMU .asf (that subject's proportions) or a skeleton "
+                   ".json. Default: the skeleton stored in IN, else mean.")
+@click.option("--refine/--no-refine", default=False, show_default=True, help="Refine the closed form (torch L-BFGS).")
+@click.option("--clean-feet/--no-clean-feet", default=False, show_default=True, help="Pin feet during contacts.")
+@click.option("--device", default="auto", show_default=True, help="Refinement device: auto, cpu or cuda.")
+@click.option("--fps", type=float, default=None, help="Frame rate, if IN has no 'fps'.")
+def command(inp, out, skeleton_spec, refine, clean_feet, device, fps):
+    """Solve rotations on the 23-joint export skeleton from 19 feature-joint positions.
+
+    \b
+    IN.npz holds `positions` (T, 19, 3) or (N, T, 19, 3), meters, FEATURE_JOINTS order, and `fps`;
+    optionally `skeleton` (JSON of Skeleton.to_dict) or `skeleton_offsets` (23, 3).
+    OUT.npz gets `rotations` (..., T, 23, 4) xyzw, `root_positions` (..., T, 3), `position_error_m`
+    (..., T, 19), `bone_length_error_m` (..., 19), `fps`, `joint_names`, `parents`, `offsets`
+    (and `foot_skating_before/after` with --clean-feet). Residuals are printed.
+
+    \b
+    Example:
+      motiongen ik clip_positions.npz clip_rotations.npz --clean-feet
+    """
+    import numpy as np
+
+    from motiongen.errors import MotionFormatError
+    from motiongen.ik import IKConfig, solve
+
+    try:
+        data = np.load(inp, allow_pickle=False)
+    except (OSError, ValueError) as e:
+        raise MotionFormatError(f"not a readable .npz file: {e}", inp) from None
+    if "positions" not in data.files:
+        raise MotionFormatError(f"missing array 'positions' (has {sorted(data.files)})", inp)
+    positions = np.asarray(data["positions"], dtype=np.float64)
+    if "fps" in data.files:
+        fps = float(np.asarray(data["fps"]).reshape(-1)[0]) if fps is None else fps
+    if fps is None:
+        raise MotionFormatError("missing 'fps' (store it in the file or pass --fps)", inp)
+    single = positions.ndim == 3
+    if single:
+        positions = positions[None]
+    if positions.ndim != 4 or positions.shape[2:] != (19, 3):
+        raise MotionFormatError(f"'positions' must have shape (T, 19, 3) or (N, T, 19, 3), got {data['positions'].shape}", inp)
+    skeleton = _load_skeleton(skeleton_spec, data)
+    config = IKConfig(refine=refine, clean_feet=clean_feet, refine_device=device)
+    results = []
+    for n in range(positions.shape[0]):
+        res = solve(positions[n], skeleton, fps, config)
+        results.append(res)
+        prefix = f"clip {n}: " if not single else ""
+        click.echo(prefix + res.summary())
+    if len(results) > 1:
+        err = np.stack([r.position_error_m for r in results])
+        click.echo(f"all {len(results)} clips: position error max {err.max() * 1000:.3f} mm, mean {err.mean() * 1000:.3f} mm; "
+                   f"bone length error max {max(float(r.bone_length_error_m.max()) for r in results) * 1000:.3f} mm")
+
+    def stack(get):
+        arr = np.stack([get(r) for r in results])
+        return arr[0] if single else arr
+
+    arrays = {
+        "rotations": stack(lambda r: np.asarray(r.motion.rotations)),
+        "root_positions": stack(lambda r: np.asarray(r.motion.root_positions)),
+        "position_error_m": stack(lambda r: r.position_error_m),
+        "bone_length_error_m": stack(lambda r: r.bone_length_error_m),
+        "fps": np.float64(fps),
+        "joint_names": np.array(skeleton.names),
+        "parents": skeleton.parents,
+        "offsets": skeleton.offsets,
+        "skeleton": np.array(json.dumps(skeleton.to_dict())),
+    }
+    if clean_feet:
+        arrays["foot_skating_before"] = stack(lambda r: np.float64(r.stats["foot_skating_before"]))
+        arrays["foot_skating_after"] = stack(lambda r: np.float64(r.stats["foot_skating_after"]))
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = out.with_name(out.name + ".tmp.npz")
+    np.savez(tmp, **arrays)
+    tmp.replace(out)
+    click.echo(f"wrote {out}")
