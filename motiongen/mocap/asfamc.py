@@ -29,6 +29,27 @@ DEFAULT_AMC_FPS = 120.0
 # Numbers beyond this magnitude (file units or degrees) are rejected: no mocap file means them, and
 # they would overflow to inf in forward kinematics.
 MAX_ABS_VALUE = 1e9
+# Largest mocap file a reader accepts. Parsing holds about 20x the file size in memory (tokens and
+# arrays), so this keeps a read under ~6 GB; the largest CMU trial is 4 MiB (14_02.amc).
+MAX_FILE_BYTES = 256 * 2**20
+
+
+def read_bytes_limited(path, data=None) -> bytes | str:
+    """The file's content (or ``data``), refusing files over MAX_FILE_BYTES before reading them."""
+    if data is None:
+        try:
+            size = Path(path).stat().st_size
+        except OSError as e:
+            raise MotionFormatError(f"cannot read file: {e.strerror}", path) from None
+        if size > MAX_FILE_BYTES:
+            raise MotionFormatError(f"file is {size / 2**20:.0f} MiB; the readers accept at most {MAX_FILE_BYTES // 2**20} MiB", path)
+        try:
+            return Path(path).read_bytes()
+        except OSError as e:
+            raise MotionFormatError(f"cannot read file: {e.strerror}", path) from None
+    if len(data) > MAX_FILE_BYTES:
+        raise MotionFormatError(f"content is {len(data) / 2**20:.0f} MiB; the readers accept at most {MAX_FILE_BYTES // 2**20} MiB", path)
+    return data
 _ROT_DOFS = {"rx": "X", "ry": "Y", "rz": "Z"}
 _TRANS_DOFS = {"tx": 0, "ty": 1, "tz": 2}
 
@@ -70,11 +91,7 @@ class AsfSkeleton:
 
 
 def _read_text(path: str | Path, data: bytes | str | None) -> str:
-    if data is None:
-        try:
-            data = Path(path).read_bytes()
-        except OSError as e:
-            raise MotionFormatError(f"cannot read file: {e.strerror}", path) from None
+    data = read_bytes_limited(path, data)
     if isinstance(data, bytes):
         if b"\x00" in data[:4096]:
             raise MotionFormatError("binary data where a text mocap file was expected", path)

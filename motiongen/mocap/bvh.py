@@ -27,7 +27,7 @@ from motiongen.core import rotations as R
 from motiongen.core.motion import Motion
 from motiongen.core.skeleton import Skeleton
 from motiongen.errors import MotionFormatError
-from motiongen.mocap.asfamc import MAX_ABS_VALUE
+from motiongen.mocap.asfamc import MAX_ABS_VALUE, read_bytes_limited
 
 CMU_SCALE = 0.056444
 DEFAULT_BVH_SCALE = 0.01  # centimeters, for BVH files that are not recognised as CMU
@@ -57,11 +57,7 @@ def read_bvh(path: str | Path, *, fps: float | None = None, scale: float | None 
         drop_tpose: "auto" (drop a detected synthetic T-pose first frame), True (always drop frame 0)
             or False (keep every frame).
     """
-    if data is None:
-        try:
-            data = Path(path).read_bytes()
-        except OSError as e:
-            raise MotionFormatError(f"cannot read file: {e.strerror}", path) from None
+    data = read_bytes_limited(path, data)
     if isinstance(data, bytes):
         if b"\x00" in data[:4096]:
             raise MotionFormatError("binary data where a BVH text file was expected", path)

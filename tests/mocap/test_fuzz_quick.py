@@ -25,3 +25,13 @@ def test_huge_declared_frame_count_does_not_allocate(cmu_dir):
         read_bvh("huge.bvh", data=text)
     assert info.value.line is not None
     assert resource.getrusage(resource.RUSAGE_SELF).ru_maxrss - before < 50 * 1024  # KiB: < 50 MiB
+
+
+def test_files_over_the_size_limit_are_refused_before_reading(tmp_path, monkeypatch):
+    import motiongen.mocap.asfamc as asfamc
+
+    monkeypatch.setattr(asfamc, "MAX_FILE_BYTES", 1000)
+    p = tmp_path / "big.bvh"
+    p.write_bytes(b"HIERARCHY\n" + b" " * 2000)
+    with pytest.raises(MotionFormatError, match="accept at most"):
+        read_bvh(p)
