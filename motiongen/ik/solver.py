@@ -46,7 +46,8 @@ class IKConfig:
             (hence the thigh's / upper arm's twist) comes from the neighbouring bent frames.
         hinge_tolerance_m: how far (meters, at the ankle / wrist) a nearly straight limb may miss its target
             to keep the interpolated bend plane; the solver raises it to ``noise_factor`` times the
-            targets' estimated noise (rigid-bone length scatter), so noisy limbs do not twist-jitter.
+            targets' estimated noise (rigid-bone length scatter), so noisy limbs do not twist-jitter;
+            on noisy targets the bend plane's twist is also averaged over +-``hinge_smooth_frames``.
         knee_flexion, elbow_flexion: rest-pose direction the foot / hand moves when the knee / elbow
             flexes (CMU: knees bend backward; elbows forward and 30 degrees up, the CMU ASF hinge axes).
         thorax_iterations, thorax_damping: Gauss-Newton steps placing the thorax (Spine1's rotation) so
@@ -66,8 +67,9 @@ class IKConfig:
     hips_spine_weight: float = 0.0
     spine_twist_split: tuple[float, float] = (1.0 / 3.0, 1.0 / 3.0)
     straight_limb_deg: float = 15.0
-    hinge_tolerance_m: float = 2.5e-4
-    noise_factor: float = 1.0
+    hinge_tolerance_m: float = 5e-5
+    noise_factor: float = 3.0
+    hinge_smooth_frames: int = 3
     knee_flexion: tuple[float, float, float] = (0.0, 0.0, -1.0)
     elbow_flexion: tuple[float, float, float] = (0.0, 0.5, 0.8660254037844386)
     thorax_iterations: int = 2
@@ -220,7 +222,7 @@ def _rest_hinge(o1, o2, flex):
     return d1, d2, h, float(np.arctan2(np.dot(np.cross(d1, d2), h), np.dot(d1, d2)))
 
 
-def _hinge(Gp, X0, P1, P2, o1, o2, flex, straight_rad, tol, eps):
+def _hinge(Gp, X0, P1, P2, o1, o2, flex, straight_rad, tol, eps, smooth_frames=0):
     """Two-bone limb (hip-knee-ankle, shoulder-elbow-wrist): the upper joint free, the lower a hinge.
 
     ``Gp`` is the parent's global rotation, ``X0`` the upper joint's solved position, ``P1``/``P2`` the
@@ -234,7 +236,7 @@ def _hinge(Gp, X0, P1, P2, o1, o2, flex, straight_rad, tol, eps):
     targets stay exact, noisy straight limbs do not twist-jitter or flip.
     """
     l1, l2 = float(np.linalg.norm(o1)), float(np.linalg.norm(o2))
-    d1, d2, h, theta0 = _rest_hinge(o1, o2, flex)
+    d1, d2, h, _ = _rest_hinge(o1, o2, flex)
     t1, ok1 = g.unit(g.tmatvec(Gp, P1 - X0), eps)
     X1 = X0 + g.matvec(Gp, t1 * l1)
     t2, ok2 = g.unit(g.tmatvec(Gp, P2 - X1), eps)
@@ -257,7 +259,7 @@ def _hinge(Gp, X0, P1, P2, o1, o2, flex, straight_rad, tol, eps):
     starts[1:] = ~firm[:-1] | ~firm[1:] | ~same[1:]
     seg = np.cumsum(starts) - 1
     peak = np.maximum.reduceat(np.where(firm, beta, 0.0), np.nonzero(starts)[0])
-    flexing = firm & (peak[seg] >= straight_rad)
+    flexing = firm & (peak[seg] >= max(straight_rad, float(np.arcsin(min(1.0, 3.0 * tol / l2)))))
     reliable = flexing & (beta > straight_rad)
     # psi: angle about t1 from h_ref to the axis parallel-transported frame to frame (minimal swings).
     psi = np.zeros(T)
@@ -266,10 +268,22 @@ def _hinge(Gp, X0, P1, P2, o1, o2, flex, straight_rad, tol, eps):
         psi[1:] = np.cumsum(g.signed_angle(h_ref[:, 1:], moved, t1[:, 1:]))
     frames_all = np.arange(T)
 
+    # The hinge axis for a sign choice: the bend normal, unless the lower bone is not perpendicular to
+    # the hinge at rest (a rest pose bent slightly out of the hinge plane); then the exact axis keeps
+    # t2 . a = d2 . h and tilts from the normal towards the bend direction.
+    kappa = float(np.dot(d2, h))
+    k = np.where(bent, kappa / np.maximum(sinb, 1e-300), 0.0)
+    k = np.where(np.abs(k) < 1.0, k, 0.0)
+    c_k = np.sqrt(1.0 - k * k)
+    m_hat = g.cross(n_hat, t1)
+
+    def axis_for(sign):
+        return n_hat * (sign * c_k) + m_hat * k if abs(kappa) > 1e-12 else n_hat * sign
+
     def interpolated_axis(anchor, sign):
         if anchor.any():
             f = np.nonzero(anchor)[0]
-            rel = g.signed_angle(h_ref[:, f], n_hat[:, f] * sign[f], t1[:, f]) - psi[f]
+            rel = g.signed_angle(h_ref[:, f], axis_for(sign)[:, f], t1[:, f]) - psi[f]
             tau = np.interp(frames_all, f, np.unwrap(rel)) + psi
         else:
             tau = psi
@@ -277,19 +291,27 @@ def _hinge(Gp, X0, P1, P2, o1, o2, flex, straight_rad, tol, eps):
 
     # Pass 1: interpolate between clearly flexed frames; it signs runs that have no flexed neighbour.
     a_int = interpolated_axis(reliable, np.ones(T))
-    trusted = bent & (tol < 0.5 * l2 * sinb)
+    trusted = bent & (3.0 * tol < l2 * sinb)
     s = _hinge_signs(beta, n_hat, a_int, flexing, trusted)
     # Pass 2: every frame with a trustworthy normal anchors the interpolation used at the straightest ones.
     a_int = interpolated_axis(trusted | reliable, s)
     s = np.where(trusted | flexing, s, np.where(g.dot(n_hat, a_int) >= 0, 1.0, -1.0))
-    ns = n_hat * s
+    ns = axis_for(s)
+    if smooth_frames > 0 and T > 2:
+        # Noisy targets: the per-frame bend plane jitters; average its twist (relative to the transported
+        # reference) over +-smooth_frames frames, weighted by how well each frame defines it.
+        rel = np.unwrap(g.signed_angle(h_ref, ns, t1) - psi)
+        w = np.where(bent, (l2 * sinb) ** 2, 0.0) + 1e-300
+        kernel = np.ones(2 * smooth_frames + 1)
+        rel = np.convolve(w * rel, kernel, "same") / np.convolve(w, kernel, "same")
+        ns = g.rotate_about(h_ref, t1, rel + psi)
     sin_max = tol / np.maximum(l2 * sinb, 1e-300)
     phi_max = np.where(sin_max >= 1.0, np.pi, np.arcsin(np.minimum(sin_max, 1.0)))
     phi = np.clip(g.signed_angle(ns, a_int, t1), -phi_max, phi_max)
     a = g.rotate_about(ns, t1, phi)
-    theta = g.signed_angle(t1, t2, a)
     L1 = g.matmul(g.frame(t1, a), g.frame(d1, h).T)
-    L2 = g.axis_angle(h, theta - theta0)
+    theta = g.signed_angle(g.matvec(L1, d2), t2, a)
+    L2 = g.axis_angle(h, theta)
     if not ok1.all():
         L1 = g.fill_invalid(L1, ok1, g.EYE)
         L2 = g.fill_invalid(L2, ok1, g.EYE)
@@ -604,6 +626,7 @@ def closed_form(P: np.ndarray, skeleton: Skeleton, config: IKConfig, noise: floa
 
     straight_rad = np.radians(config.straight_limb_deg)
     tol = max(config.hinge_tolerance_m, config.noise_factor * noise)
+    smooth = config.hinge_smooth_frames if tol > config.hinge_tolerance_m else 0
     for side in ("Left", "Right"):
         sh, arm, fa, hand = (side + n for n in ("Shoulder", "Arm", "ForeArm", "Hand"))
         X[j[sh]] = X_s1 + g.matvec(G_s1, o[j[sh]])
@@ -611,7 +634,7 @@ def closed_form(P: np.ndarray, skeleton: Skeleton, config: IKConfig, noise: floa
         G_sh = g.matmul(G_s1, L[j[sh]])
         X[j[arm]] = X[j[sh]] + g.matvec(G_sh, o[j[arm]])
         L[j[arm]], L[j[fa]], X[j[fa]], X[j[hand]], st, ok1 = _hinge(
-            G_sh, X[j[arm]], tp[fa], tp[hand], o[j[fa]], o[j[hand]], config.elbow_flexion, straight_rad, tol, eps)
+            G_sh, X[j[arm]], tp[fa], tp[hand], o[j[fa]], o[j[hand]], config.elbow_flexion, straight_rad, tol, eps, smooth)
         straight[fa] = float(st.mean())
         if not ok1.all():
             coincident[arm] = int((~ok1).sum())
@@ -619,7 +642,7 @@ def closed_form(P: np.ndarray, skeleton: Skeleton, config: IKConfig, noise: floa
         upl, leg, foot, toe = (side + n for n in ("UpLeg", "Leg", "Foot", "ToeBase"))
         X[j[upl]] = X[0] + g.matvec(Gh, o[j[upl]])
         L[j[upl]], L[j[leg]], X[j[leg]], X[j[foot]], st, ok1 = _hinge(
-            Gh, X[j[upl]], tp[leg], tp[foot], o[j[leg]], o[j[foot]], config.knee_flexion, straight_rad, tol, eps)
+            Gh, X[j[upl]], tp[leg], tp[foot], o[j[leg]], o[j[foot]], config.knee_flexion, straight_rad, tol, eps, smooth)
         straight[leg] = float(st.mean())
         if not ok1.all():
             coincident[upl] = int((~ok1).sum())
