@@ -302,8 +302,7 @@ def _hinge(Gp, X0, P1, P2, o1, o2, flex, straight_rad, tol, eps, smooth_frames=0
         # reference) over +-smooth_frames frames, weighted by how well each frame defines it.
         rel = np.unwrap(g.signed_angle(h_ref, ns, t1) - psi)
         w = np.where(bent, (l2 * sinb) ** 2, 0.0) + 1e-300
-        kernel = np.ones(2 * smooth_frames + 1)
-        rel = np.convolve(w * rel, kernel, "same") / np.convolve(w, kernel, "same")
+        rel = _window_sum(w * rel, smooth_frames) / _window_sum(w, smooth_frames)
         ns = g.rotate_about(h_ref, t1, rel + psi)
     sin_max = tol / np.maximum(l2 * sinb, 1e-300)
     phi_max = np.where(sin_max >= 1.0, np.pi, np.arcsin(np.minimum(sin_max, 1.0)))
@@ -319,6 +318,13 @@ def _hinge(Gp, X0, P1, P2, o1, o2, flex, straight_rad, tol, eps, smooth_frames=0
     X1 = X0 + g.matvec(G1, o1)
     X2 = X1 + g.matvec(g.matmul(G1, L2), o2)
     return L1, L2, X1, X2, ~reliable, ok1
+
+
+def _window_sum(x: np.ndarray, r: int) -> np.ndarray:
+    """Sums of x over the centered windows [t - r, t + r] (clipped at the ends), same length as x."""
+    c = np.concatenate([[0.0], np.cumsum(x)])
+    t = np.arange(x.shape[0])
+    return c[np.minimum(t + r + 1, x.shape[0])] - c[np.maximum(t - r, 0)]
 
 
 def _runs(mask: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
