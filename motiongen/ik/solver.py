@@ -296,17 +296,25 @@ def _hinge(Gp, X0, P1, P2, o1, o2, flex, straight_rad, tol, eps, smooth_frames=0
     # Pass 2: every frame with a trustworthy normal anchors the interpolation used at the straightest ones.
     a_int = interpolated_axis(trusted | reliable, s)
     s = np.where(trusted | flexing, s, np.where(g.dot(n_hat, a_int) >= 0, 1.0, -1.0))
-    ns = axis_for(s)
+    ns = axis_for(s)  # the exact axis for the chosen sign
+    target = a_int
     if smooth_frames > 0 and T > 2:
-        # Noisy targets: the per-frame bend plane jitters; average its twist (relative to the transported
-        # reference) over +-smooth_frames frames, weighted by how well each frame defines it.
-        rel = np.unwrap(g.signed_angle(h_ref, ns, t1) - psi)
-        w = np.where(bent, (l2 * sinb) ** 2, 0.0) + 1e-300
+        # Noisy targets: the per-frame bend plane jitters. Aim at its twist (relative to the transported
+        # reference) averaged over +-smooth_frames frames, weighted by how well each frame defines it;
+        # frames without a trustworthy plane contribute the interpolated axis.
+        src = np.where(trusted | flexing, ns, a_int)
+        rel = np.unwrap(g.signed_angle(h_ref, src, t1) - psi)
+        w = np.where(trusted | flexing, (l2 * sinb) ** 2, (3.0 * tol) ** 2)
         rel = _window_sum(w * rel, smooth_frames) / _window_sum(w, smooth_frames)
-        ns = g.rotate_about(h_ref, t1, rel + psi)
+        target = g.rotate_about(h_ref, t1, rel + psi)
+    # Turn from the exact axis towards the target as far as the tolerance allows.
     sin_max = tol / np.maximum(l2 * sinb, 1e-300)
     phi_max = np.where(sin_max >= 1.0, np.pi, np.arcsin(np.minimum(sin_max, 1.0)))
-    phi = np.clip(g.signed_angle(ns, a_int, t1), -phi_max, phi_max)
+    if smooth_frames > 0:
+        # noisy targets: where the plane is not trustworthy the lateral offset is within a few noise
+        # levels anyway, so follow the smooth target fully
+        phi_max = np.where(trusted | flexing, phi_max, np.pi)
+    phi = np.clip(g.signed_angle(ns, target, t1), -phi_max, phi_max)
     a = g.rotate_about(ns, t1, phi)
     L1 = g.matmul(g.frame(t1, a), g.frame(d1, h).T)
     theta = g.signed_angle(g.matvec(L1, d2), t2, a)

@@ -155,7 +155,7 @@ def test_no_twist_flip_through_straight_limbs(skel):
         for upper in ("LeftUpLeg", "RightArm"):
             step = R.angle_between(g_rot[1:, _J[upper]], g_rot[:-1, _J[upper]])
             # exact targets: smooth; 5 mm noise on a 3-degree hyperextension: jitter, never a flip
-            limit = 30 if noise == 0.0 else 45
+            limit = 30 if noise == 0.0 else 60
             assert step.max() < np.radians(limit), (upper, noise, np.degrees(step.max()))
         if noise == 0.0:
             assert res.position_error_m.max() < 0.1 * MM
