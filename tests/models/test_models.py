@@ -35,9 +35,13 @@ def test_wgan_gp_layers_follow_the_report():
     G, D = net.generator, net.critic
     print(f"\nwgan-gp parameters: generator {_count(G):,}, critic {_count(D):,}")
     assert G.fc.weight.shape == (15 * 128, 512)
-    up1, up2 = G.ups
-    assert isinstance(up1, torch.nn.ConvTranspose1d) and up1.weight.shape == (128, 64, 15) and up1.stride == (4,)
-    assert isinstance(up2, torch.nn.ConvTranspose1d) and up2.weight.shape == (64, 58, 15) and up2.stride == (2,)
+    (u1, up1), (u2, up2) = G.ups  # x4 nearest + conv k15 (64), x2 nearest + conv k15 (58)
+    assert isinstance(u1, torch.nn.Upsample) and u1.scale_factor == 4 and up1.weight.shape == (64, 128, 15)
+    assert isinstance(u2, torch.nn.Upsample) and u2.scale_factor == 2 and up2.weight.shape == (58, 64, 15)
+    t1, t2 = WGANGP(cfg.replace(upsample="transpose")).generator.ups
+    assert isinstance(t1, torch.nn.ConvTranspose1d) and t1.weight.shape == (128, 64, 15) and t1.stride == (4,)
+    assert isinstance(t2, torch.nn.ConvTranspose1d) and t2.weight.shape == (64, 58, 15) and t2.stride == (2,)
+    assert t1(torch.zeros(1, 128, 15)).shape == (1, 64, 60) and t2(torch.zeros(1, 64, 60)).shape == (1, 58, 120)
     assert isinstance(G.norms[0], torch.nn.BatchNorm1d) and G.norms[0].num_features == 64
     c1, c2 = D.convs[0], D.convs[3]
     assert c1.weight.shape == (64, 58, 15) and c1.stride == (2,)
@@ -47,7 +51,7 @@ def test_wgan_gp_layers_follow_the_report():
     assert D.fc.weight.shape == (1, 15 * 128)
     z = torch.rand(3, 512) * 2 - 1
     h = G.act(G.fc(z)).view(3, 128, 15)
-    assert up1(h).shape == (3, 64, 60)
+    assert G.ups[0](h).shape == (3, 64, 60)
     x = G.eval()(z)
     assert x.shape == (3, 120, 58) and x.abs().max() <= cfg.output_scale
     assert D.convs[:3](x.transpose(1, 2)).shape == (3, 64, 60)

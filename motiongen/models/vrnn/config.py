@@ -21,7 +21,7 @@ class VRNNConfig(ConfigMixin):
     decoder_h: bool = True              # decoder p(x_t | z_t, h_{t-1}) as in Chung et al.; False: z_t only (report Fig. 8)
     min_std: float = 1e-4               # floor added to the sigmoid standard deviations
     # loss: Gaussian NLL of x_t with fixed std `recon_std` (z-score units) + KL(q || p), per frame
-    recon_std: float = 0.2
+    recon_std: float = 0.5
     # training (report: Adam, batch 1600, 2000 epochs)
     epochs: int = 2000
     batch_size: int = 1600

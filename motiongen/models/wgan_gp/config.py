@@ -22,7 +22,7 @@ class WGANGPConfig(ConfigMixin):
     dropout: float = 0.25
     gen_channels: tuple[int, ...] = (128, 64)       # FC -> 15x128, conv -> 60x64, conv -> 120x58
     gen_upsample: tuple[int, ...] = (4, 2)
-    upsample: str = "transpose"        # "transpose" (ConvTranspose1d, the critic's inverse) or "nearest" (+ Conv1d)
+    upsample: str = "nearest"          # "nearest" (x s nearest upsampling + Conv1d) or "transpose" (ConvTranspose1d)
     slope: float = 0.2                 # LeakyReLU negative slope
     output_scale: float = 4.0          # G(z) = output_scale * tanh(.) in z-score units
     # training (report: batch 100, 200 epochs, Adam; Gulrajani et al.: lambda 10, n_critic 5, Adam 1e-4 (0.5, 0.9))

@@ -8,12 +8,15 @@ Shapes for the defaults (B = batch), features as channels of a Conv1d over time:
                FC 1920 -> 1                        (no sigmoid: a Wasserstein critic)
     Generator  z (B, 512) ~ U(-1, 1)
                FC 512 -> 1920 -> (B, 128, 15)      LeakyReLU(0.2)
-               convT k15 x4, 64  -> (B, 64, 60)   BatchNorm, LeakyReLU(0.2)
-               convT k15 x2, 58  -> (B, 58, 120)  4 * tanh  -> (B, 120, 58) z-scores
+               x4 nearest, conv k15, 64  -> (B, 64, 60)   BatchNorm, LeakyReLU(0.2)
+               x2 nearest, conv k15, 58  -> (B, 58, 120)  4 * tanh  -> (B, 120, 58) z-scores
 
 The report's Conv2D with a 58-wide kernel and stride 58 over the feature axis is exactly a Conv1d
-with the 58 features as input channels. "Convolution + ×4 upsampling" is a transposed convolution
-with stride 4 (the critic's inverse); ``upsample="nearest"`` swaps in nearest upsampling + Conv1d.
+with the 58 features as input channels. The report's "convolution (kernel 15) with ×4 temporal
+upsampling" is read as nearest-neighbour upsampling followed by a 'same' convolution (default,
+``upsample="nearest"``); ``upsample="transpose"`` is the other reading, a stride-4 transposed
+convolution (the critic's inverse), which in our runs left a period-4 checkerboard ripple in the
+motion (MODELS.md).
 """
 
 from __future__ import annotations
