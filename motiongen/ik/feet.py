@@ -109,9 +109,9 @@ def _runs(mask: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 def pinned_targets(positions: np.ndarray, contact: np.ndarray, blend_frames: int) -> tuple[np.ndarray, np.ndarray]:
     """(targets (T, K, 3), weights (T, K)): each contact's mean position as the target, with weights
-    ramping linearly from 0 to 1 over the first and last ``blend_frames`` frames *inside* the contact, so
-    the foot leaves and meets the solved motion exactly at the contact's ends (no pops, and an airborne
-    foot is never dragged towards a future pin)."""
+    ramping linearly from 0 (the contact's first and last frame) to 1 over ``blend_frames`` frames
+    *inside* the contact, so the foot meets and leaves the solved motion exactly at the contact's ends
+    (no pops, and an airborne foot is never dragged towards a future pin)."""
     T, K = contact.shape
     targets = positions.copy()
     weights = np.zeros((T, K))
@@ -119,7 +119,10 @@ def pinned_targets(positions: np.ndarray, contact: np.ndarray, blend_frames: int
         starts, ends = _runs(contact[:, k])
         for s, e in zip(starts, ends):
             t = np.arange(s, e + 1)
-            w = np.minimum(1.0, np.minimum(t - s + 1, e - t + 1) / (blend_frames + 1.0))
+            # no ramp where the contact runs to the clip's start or end (nothing to blend with there)
+            d_in = t - s if s > 0 else np.full(t.shape, blend_frames)
+            d_out = e - t if e < T - 1 else np.full(t.shape, blend_frames)
+            w = np.clip(np.minimum(d_in, d_out) / float(max(blend_frames, 1)), 0.0, 1.0)
             pin = positions[s:e + 1, k].mean(axis=0)
             weights[s:e + 1, k] = w
             targets[s:e + 1, k] = (1.0 - w[:, None]) * positions[s:e + 1, k] + w[:, None] * pin

@@ -3,7 +3,9 @@
 Starting from the closed form, each non-leaf joint's local rotation becomes ``q0 * exp(delta)`` and the
 offsets ``delta`` (T, J, 3, radians, in the joint's own frame) minimise, over the whole clip at once:
 
-* position error: ``mean_t sum_j |FK_j - target_j|^2 / (1 cm)^2`` over the 19 feature joints;
+* position error: ``mean_t sum_j |FK_j - target_j|^2 / sigma^2`` over the 19 feature joints, with
+  ``sigma`` the targets' estimated noise (:func:`motiongen.ik.estimate_noise`), at least 1 mm: exact
+  targets are held tightly, noisy ones loosely (a maximum a posteriori fit under Gaussian noise);
 * temporal smoothness: ``refine_smoothness * mean_t sum_j |a_j|^2 / (50 rad/s^2)^2`` with ``a_j`` the
   angular acceleration of each local rotation (second differences of the sign-continuous quaternions,
   times fps^2, so the weight does not depend on the frame rate);
@@ -28,7 +30,7 @@ from motiongen.errors import IKError
 from motiongen.mocap.canonical import FEATURE_IN_EXPORT
 
 _LEAVES = ("LeftToeBase", "RightToeBase", "Head", "LeftHand", "RightHand")
-_SIGMA_M = 0.01
+_NOISE_FLOOR_M = 1e-3
 _ALPHA_REF = 50.0
 _DELTA_REF = 0.1
 
@@ -94,8 +96,10 @@ def _fk(q, parents, offsets, root):
     return torch.stack(g_pos, dim=1)
 
 
-def refine(motion: Motion, targets: np.ndarray, config) -> tuple[Motion, dict]:
-    """Refine a closed-form motion against ``targets`` (T, 19, 3); returns (motion, stats)."""
+def refine(motion: Motion, targets: np.ndarray, config, noise_m: float = 0.01) -> tuple[Motion, dict]:
+    """Refine a closed-form motion against ``targets`` (T, 19, 3); returns (motion, stats).
+
+    ``noise_m`` is the targets' estimated noise (sets the position term's scale, floored at 1 mm)."""
     try:
         import torch
     except ImportError:  # pragma: no cover - torch is a dependency
@@ -115,6 +119,7 @@ def refine(motion: Motion, targets: np.ndarray, config) -> tuple[Motion, dict]:
     T = q0.shape[0]
     delta = torch.zeros((T, opt.numel(), 3), dtype=dt, device=device, requires_grad=True)
     acc_scale = (2.0 * motion.fps**2 / _ALPHA_REF) ** 2
+    sigma = max(float(noise_m), _NOISE_FLOOR_M)
 
     def rotations(d):
         q = q0.clone()
@@ -124,7 +129,7 @@ def refine(motion: Motion, targets: np.ndarray, config) -> tuple[Motion, dict]:
     def losses(d):
         q = rotations(d)
         X = _fk(q, sk.parents, offsets, root)
-        pos = ((X[:, fidx] - P) ** 2).sum(-1).sum(-1).mean() / _SIGMA_M**2
+        pos = ((X[:, fidx] - P) ** 2).sum(-1).sum(-1).mean() / sigma**2
         if T >= 3:
             acc = q[2:] - 2.0 * q[1:-1] + q[:-2]
             smooth = (acc * acc).sum(-1).sum(-1).mean() * acc_scale
@@ -149,7 +154,14 @@ def refine(motion: Motion, targets: np.ndarray, config) -> tuple[Motion, dict]:
         return loss
 
     if config.refine_iterations > 0:
-        optimizer.step(closure)
+        # L-BFGS steps on nearly-met targets produce subnormal floats, which are ~10x slower on CPUs;
+        # flush them to zero while optimising (restored to torch's default afterwards).
+        flushed = torch.set_flush_denormal(True)
+        try:
+            optimizer.step(closure)
+        finally:
+            if flushed:
+                torch.set_flush_denormal(False)
     with torch.no_grad():
         after = [float(v) for v in losses(delta)]
         q = rotations(delta)
@@ -161,8 +173,8 @@ def refine(motion: Motion, targets: np.ndarray, config) -> tuple[Motion, dict]:
         "refine_device": str(device),
         "refine_seconds": time.perf_counter() - start,
         "refine_evaluations": int(optimizer.state[optimizer._params[0]].get("func_evals", 0)),
-        "refine_position_rms_m_before": float(np.sqrt(before[0] / 19.0)) * _SIGMA_M,
-        "refine_position_rms_m_after": float(np.sqrt(after[0] / 19.0)) * _SIGMA_M,
+        "refine_position_rms_m_before": float(np.sqrt(before[0] / 19.0)) * sigma,
+        "refine_position_rms_m_after": float(np.sqrt(after[0] / 19.0)) * sigma,
         "refine_smoothness_before": before[1],
         "refine_smoothness_after": after[1],
     }

@@ -512,7 +512,7 @@ def solve(targets, skeleton: Skeleton, fps: float, config: IKConfig | None = Non
     if config.refine:
         from motiongen.ik.refine import refine
 
-        motion, refine_stats = refine(motion, P, config)
+        motion, refine_stats = refine(motion, P, config, noise)
         stats.update(refine_stats)
     if config.clean_feet:
         from motiongen.ik.feet import clean_feet
