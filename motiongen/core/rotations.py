@@ -79,10 +79,15 @@ def apply(q, v) -> np.ndarray:
     """Rotate vectors ``v (..., 3)`` by unit quaternions ``q (..., 4)``; shapes broadcast."""
     q = _as_float(q)
     v = _as_float(v)
-    u = q[..., :3]
-    w = q[..., 3:4]
-    t = 2.0 * np.cross(u, v)
-    return v + w * t + np.cross(u, t)
+    qx, qy, qz, qw = q[..., 0], q[..., 1], q[..., 2], q[..., 3]
+    vx, vy, vz = v[..., 0], v[..., 1], v[..., 2]
+    # t = 2 u x v;  v' = v + w t + u x t  (written out: np.cross is slow on small batches)
+    tx = 2.0 * (qy * vz - qz * vy)
+    ty = 2.0 * (qz * vx - qx * vz)
+    tz = 2.0 * (qx * vy - qy * vx)
+    return np.stack([vx + qw * tx + (qy * tz - qz * ty),
+                     vy + qw * ty + (qz * tx - qx * tz),
+                     vz + qw * tz + (qx * ty - qy * tx)], axis=-1)
 
 
 def to_matrix(q) -> np.ndarray:
