@@ -1,7 +1,9 @@
 """Optional IK refinement (``IKConfig(refine=True)``): a few L-BFGS steps on local rotation offsets, torch.
 
-Starting from the closed form, each non-leaf joint's local rotation becomes ``q0 * exp(delta)`` and the
-offsets ``delta`` (T, J, 3, radians, in the joint's own frame) minimise, over the whole clip at once:
+Starting from the closed form, each non-leaf joint's local rotation becomes ``q0 * inc(delta)`` (``inc``:
+the rotation by ``2 atan(|delta| / 2)`` about ``delta``, i.e. ``exp(delta)`` to second order) and the
+offsets ``delta`` (J, 3, T, radians for small angles, in the joint's own frame) minimise, over the whole
+clip at once:
 
 * position error: ``mean_t sum_j |FK_j - target_j|^2 / sigma^2`` over the 19 feature joints, with
   ``sigma`` the targets' estimated noise (:func:`motiongen.ik.estimate_noise`), at least 1 mm: exact
@@ -49,51 +51,52 @@ def resolve_device(device: str):
     return dev
 
 
-def _qmul(a, b):
-    ax, ay, az, aw = a.unbind(-1)
-    bx, by, bz, bw = b.unbind(-1)
-    import torch
+# Quaternions and vectors are tuples of (T,) tensors (components first): per-component arithmetic keeps
+# autograd's bookkeeping small (slicing joints out of one (T, J, 4) tensor costs a full-size gradient
+# buffer per slice in the backward pass).
 
-    return torch.stack([
-        aw * bx + ax * bw + ay * bz - az * by,
-        aw * by - ax * bz + ay * bw + az * bx,
-        aw * bz + ax * by - ay * bx + az * bw,
-        aw * bw - ax * bx - ay * by - az * bz,
-    ], dim=-1)
+
+def _qmul(a, b):
+    ax, ay, az, aw = a
+    bx, by, bz, bw = b
+    return (aw * bx + ax * bw + ay * bz - az * by,
+            aw * by - ax * bz + ay * bw + az * bx,
+            aw * bz + ax * by - ay * bx + az * bw,
+            aw * bw - ax * bx - ay * by - az * bz)
 
 
 def _qrot(q, v):
+    """Rotate the constant vector ``v`` (3 floats) by quaternions ``q``."""
+    x, y, z, w = q
+    vx, vy, vz = v
+    tx = 2.0 * (y * vz - z * vy)
+    ty = 2.0 * (z * vx - x * vz)
+    tz = 2.0 * (x * vy - y * vx)
+    return (vx + w * tx + (y * tz - z * ty), vy + w * ty + (z * tx - x * tz), vz + w * tz + (x * ty - y * tx))
+
+
+def _increment(dx, dy, dz):
+    """Unit quaternion of the increment ``d`` (Gibbs vector / 2: rotation by 2 atan(|d| / 2) about d).
+
+    Equal to exp(d) to second order, smooth everywhere, and free of trigonometric functions (float64
+    sin/cos are ~1000x slower than arithmetic in some CPU builds of torch).
+    """
     import torch
 
-    u = q[..., :3]
-    w = q[..., 3:]
-    t = 2.0 * torch.cross(u, v.expand_as(u), dim=-1)
-    return v + w * t + torch.cross(u, t, dim=-1)
-
-
-def _expmap(d):
-    import torch
-
-    th2 = (d * d).sum(-1, keepdim=True)
-    small = th2 < 1e-10
-    th = torch.sqrt(torch.where(small, torch.ones_like(th2), th2))
-    k = torch.where(small, 0.5 - th2 / 48.0, torch.sin(0.5 * th) / th)
-    w = torch.where(small, 1.0 - th2 / 8.0, torch.cos(0.5 * th))
-    return torch.cat([d * k, w], dim=-1)
+    r = torch.rsqrt(1.0 + 0.25 * (dx * dx + dy * dy + dz * dz))
+    return (0.5 * dx * r, 0.5 * dy * r, 0.5 * dz * r, r)
 
 
 def _fk(q, parents, offsets, root):
-    """Global positions (T, J, 3) of local rotations q (T, J, 4)."""
-    J = q.shape[1]
-    g_rot = [q[:, 0]]
+    """Global positions (list of (x, y, z) tuples) of local rotations ``q`` (list of quaternion tuples)."""
+    g_rot = [q[0]]
     g_pos = [root]
-    for j in range(1, J):
+    for j in range(1, len(q)):
         p = int(parents[j])
-        g_rot.append(_qmul(g_rot[p], q[:, j]))
-        g_pos.append(g_pos[p] + _qrot(g_rot[p], offsets[j]))
-    import torch
-
-    return torch.stack(g_pos, dim=1)
+        g_rot.append(_qmul(g_rot[p], q[j]))
+        r = _qrot(g_rot[p], offsets[j])
+        g_pos.append(tuple(a + b for a, b in zip(g_pos[p], r)))
+    return g_pos
 
 
 def refine(motion: Motion, targets: np.ndarray, config, noise_m: float = 0.01) -> tuple[Motion, dict]:
@@ -110,32 +113,43 @@ def refine(motion: Motion, targets: np.ndarray, config, noise_m: float = 0.01) -
     device = resolve_device(config.refine_device)
     sk = motion.skeleton
     dt = torch.float64
-    q0 = torch.tensor(np.array(motion.rotations), dtype=dt, device=device)
-    P = torch.tensor(np.array(targets), dtype=dt, device=device)
-    offsets = torch.tensor(np.array(sk.offsets), dtype=dt, device=device)
-    root = torch.tensor(np.array(motion.root_positions), dtype=dt, device=device)
-    fidx = torch.as_tensor(FEATURE_IN_EXPORT, device=device)
-    opt = torch.as_tensor([j for j, n in enumerate(sk.names) if n not in _LEAVES], device=device)
-    T = q0.shape[0]
-    delta = torch.zeros((T, opt.numel(), 3), dtype=dt, device=device, requires_grad=True)
+    T = motion.num_frames
+    J = sk.num_joints
+    q0 = torch.tensor(np.moveaxis(np.array(motion.rotations), 0, -1), dtype=dt, device=device)  # (J, 4, T)
+    q0 = [tuple(q0[j].unbind(0)) for j in range(J)]
+    P = torch.tensor(np.moveaxis(np.array(targets), 0, -1), dtype=dt, device=device)  # (19, 3, T)
+    P = [tuple(P[f].unbind(0)) for f in range(P.shape[0])]
+    offsets = [tuple(float(c) for c in o) for o in sk.offsets]
+    root = torch.tensor(np.array(motion.root_positions).T, dtype=dt, device=device)
+    root = tuple(root.unbind(0))
+    opt = [j for j, n in enumerate(sk.names) if n not in _LEAVES]
+    # one leaf tensor per joint and component: no gradient buffers the size of all parameters per slice
+    delta = [torch.zeros(T, dtype=dt, device=device, requires_grad=True) for _ in range(3 * len(opt))]
     acc_scale = (2.0 * motion.fps**2 / _ALPHA_REF) ** 2
     sigma = max(float(noise_m), _NOISE_FLOOR_M)
 
     def rotations(d):
-        q = q0.clone()
-        q[:, opt] = _qmul(q0[:, opt], _expmap(d))
+        q = list(q0)
+        for i, j in enumerate(opt):
+            q[j] = _qmul(q0[j], _increment(d[3 * i], d[3 * i + 1], d[3 * i + 2]))
         return q
 
     def losses(d):
         q = rotations(d)
         X = _fk(q, sk.parents, offsets, root)
-        pos = ((X[:, fidx] - P) ** 2).sum(-1).sum(-1).mean() / sigma**2
+        pos = 0.0
+        for f, j in enumerate(FEATURE_IN_EXPORT):
+            for a, b in zip(X[int(j)], P[f]):
+                pos = pos + ((a - b) ** 2).sum()
+        pos = pos / (T * sigma**2)
+        smooth = torch.zeros((), dtype=dt, device=device)
         if T >= 3:
-            acc = q[2:] - 2.0 * q[1:-1] + q[:-2]
-            smooth = (acc * acc).sum(-1).sum(-1).mean() * acc_scale
-        else:
-            smooth = torch.zeros((), dtype=dt, device=device)
-        prior = (d * d).sum(-1).sum(-1).mean() / _DELTA_REF**2
+            for j in opt:
+                for c in q[j]:
+                    acc = c[2:] - 2.0 * c[1:-1] + c[:-2]
+                    smooth = smooth + (acc * acc).sum()
+            smooth = smooth * acc_scale / (T - 2)
+        prior = sum((c * c).sum() for c in d) / (T * _DELTA_REF**2)
         return pos, smooth, prior
 
     def total(d):
@@ -144,7 +158,7 @@ def refine(motion: Motion, targets: np.ndarray, config, noise_m: float = 0.01) -
 
     with torch.no_grad():
         before = [float(v) for v in losses(delta)]
-    optimizer = torch.optim.LBFGS([delta], lr=1.0, max_iter=int(config.refine_iterations), history_size=20,
+    optimizer = torch.optim.LBFGS(delta, lr=1.0, max_iter=int(config.refine_iterations), history_size=20,
                                   tolerance_grad=1e-10, tolerance_change=1e-14, line_search_fn="strong_wolfe")
 
     def closure():
@@ -164,8 +178,9 @@ def refine(motion: Motion, targets: np.ndarray, config, noise_m: float = 0.01) -
                 torch.set_flush_denormal(False)
     with torch.no_grad():
         after = [float(v) for v in losses(delta)]
-        q = rotations(delta)
-        q = q / q.norm(dim=-1, keepdim=True)
+        q = torch.stack([torch.stack(c) for c in rotations(delta)])  # (J, 4, T)
+        q = q / q.norm(dim=1, keepdim=True)
+        q = q.permute(2, 0, 1)
     q = R.make_continuous(q.cpu().numpy(), axis=0)
     if not np.all(np.isfinite(q)):
         raise IKError("IK refinement diverged (non-finite rotations); run without refine")
@@ -175,6 +190,7 @@ def refine(motion: Motion, targets: np.ndarray, config, noise_m: float = 0.01) -
         "refine_evaluations": int(optimizer.state[optimizer._params[0]].get("func_evals", 0)),
         "refine_position_rms_m_before": float(np.sqrt(before[0] / 19.0)) * sigma,
         "refine_position_rms_m_after": float(np.sqrt(after[0] / 19.0)) * sigma,
+        "refine_frames_per_second": T / (time.perf_counter() - start),
         "refine_smoothness_before": before[1],
         "refine_smoothness_after": after[1],
     }

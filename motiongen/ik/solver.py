@@ -80,7 +80,7 @@ class IKConfig:
     nan_policy: str = "raise"
 
     refine: bool = False
-    refine_iterations: int = 60
+    refine_iterations: int = 25
     refine_lr: float = 0.02
     refine_smoothness: float = 0.05
     refine_prior: float = 1e-3
