@@ -4,7 +4,7 @@
 
 For each model (default config) it times training steps on the real training windows (or random
 z-scores when the dataset is absent) and counts the FLOPs of a step with
-``torch.utils.flop_counter.FlopCounterMode`` (matmuls and convolutions, forward, backward and the
+the formulas of ``torch.utils.flop_counter`` (matmuls and convolutions, forward, backward and the
 gradient penalty's double backward; elementwise work is not counted). The machine's fp32 rate is a
 2048x2048 ``torch.matmul`` measured in the same run with the same thread count.
 
@@ -23,7 +23,8 @@ from pathlib import Path
 from types import SimpleNamespace
 
 import torch
-from torch.utils.flop_counter import FlopCounterMode
+from torch.utils._python_dispatch import TorchDispatchMode
+from torch.utils.flop_counter import flop_registry
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
@@ -31,6 +32,24 @@ from motiongen.models.vrnn import train as vrnn_train  # noqa: E402
 from motiongen.models.vrnn.config import VRNNConfig  # noqa: E402
 from motiongen.models.wgan_gp import train as wgan_train  # noqa: E402
 from motiongen.models.wgan_gp.config import WGANGPConfig  # noqa: E402
+
+
+class FlopCount(TorchDispatchMode):
+    """FLOPs of the aten ops torch's FlopCounterMode knows (mm, addmm, bmm, convolution and their
+    backward), counted at dispatch. FlopCounterMode itself cannot be used here: its module hooks break
+    the double backward (``autograd.grad``) of the gradient penalty."""
+
+    def __init__(self):
+        super().__init__()
+        self.flops = 0
+
+    def __torch_dispatch__(self, func, types, args=(), kwargs=None):
+        kwargs = kwargs or {}
+        out = func(*args, **kwargs)
+        formula = flop_registry.get(func._overloadpacket)
+        if formula is not None:
+            self.flops += formula(*args, **kwargs, out_val=out)
+        return out
 
 
 def matmul_gflops(n: int = 2048, reps: int = 10) -> float:
@@ -59,10 +78,10 @@ def bench_wgan(x: torch.Tensor, steps: int) -> dict:
     batches = [x[torch.randint(0, x.shape[0], (cfg.batch_size,))] for _ in range(cfg.n_critic)]
     for b in batches:  # warm-up (one generator step included)
         tr.train_step(b)
-    with FlopCounterMode(display=False) as fc:
+    with FlopCount() as fc:
         for b in batches:
             tr.train_step(b)
-    flops = fc.get_total_flops() / cfg.n_critic
+    flops = fc.flops / cfg.n_critic
     n = max(1, steps // cfg.n_critic) * cfg.n_critic
     t0 = time.perf_counter()
     for i in range(n):
@@ -76,9 +95,9 @@ def bench_vrnn(x: torch.Tensor, steps: int) -> dict:
     cfg = VRNNConfig()
     tr = vrnn_train.Trainer(cfg, SimpleNamespace(train=x, val=x[:10]), torch.device("cpu"))
     tr.train_epoch(0)
-    with FlopCounterMode(display=False) as fc:
+    with FlopCount() as fc:
         tr.train_epoch(0)
-    flops = fc.get_total_flops()
+    flops = fc.flops
     steps = max(1, steps // 2)
     t0 = time.perf_counter()
     for _ in range(steps):

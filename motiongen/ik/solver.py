@@ -190,6 +190,8 @@ def estimate_noise(P: np.ndarray, skeleton: Skeleton) -> float:
     ``P`` is (T, 19, 3). 0 for targets made by FK on the same skeleton; about the noise level otherwise.
     """
     lengths = skeleton.bone_lengths()
+    if P.shape[0] > 2000:  # a median over 2000 evenly spread frames is plenty
+        P = P[np.linspace(0, P.shape[0] - 1, 2000).astype(int)]
     errs = [np.abs(np.linalg.norm(P[:, c] - P[:, p], axis=-1) - lengths[FEATURE_IN_EXPORT[c]]) for c, p in _RIGID_FEATURE_BONES]
     return float(np.median(np.stack(errs)))
 
@@ -523,28 +525,37 @@ def solve(targets, skeleton: Skeleton, fps: float, config: IKConfig | None = Non
 
 
 def _result(motion: Motion, P: np.ndarray, skeleton: Skeleton, stats: dict, X: np.ndarray | None = None) -> IKResult:
-    """Residuals of a motion against the targets; ``X`` (T, 23, 3) are its joint positions if known."""
+    """Residuals of a motion against the targets; ``X`` (3, 23, T) are its joint positions if known."""
     if X is None:
         from motiongen.core.kinematics import positions
 
-        X = positions(motion)
-    err = np.linalg.norm(X[:, FEATURE_IN_EXPORT] - P, axis=-1)
+        X = g.soa(positions(motion)).transpose(1, 0, 2)
+    Ps = g.soa(P).transpose(1, 0, 2)  # (19, 3, T)
+    diff = X[:, FEATURE_IN_EXPORT] - Ps
+    err = np.sqrt((diff * diff).sum(axis=0)).T  # (T, 19)
     stats = dict(stats)
     stats["max_position_error_m"] = float(err.max())
     stats["mean_position_error_m"] = float(err.mean())
-    return IKResult(motion, err, bone_length_error(P, X, skeleton), stats)
+    return IKResult(motion, err, _bone_length_error(Ps, X, skeleton), stats)
 
 
 def bone_length_error(P: np.ndarray, X: np.ndarray, skeleton: Skeleton) -> np.ndarray:
-    """(19,) mean over frames of | |target_j - solved parent_j| - rest length_j | (0 for the root)."""
+    """(19,) mean over frames of | |target_j - solved parent_j| - rest length_j | (0 for the root).
+
+    ``P`` (T, 19, 3) targets, ``X`` (T, 23, 3) solved export-joint positions."""
+    return _bone_length_error(g.soa(P).transpose(1, 0, 2), g.soa(X).transpose(1, 0, 2), skeleton)
+
+
+def _bone_length_error(Ps: np.ndarray, Xs: np.ndarray, skeleton: Skeleton) -> np.ndarray:
     lengths = skeleton.bone_lengths()
     j = FEATURE_IN_EXPORT[1:]
-    d = np.linalg.norm(P[:, 1:] - X[:, _EXPORT_PARENTS[j]], axis=-1)
-    return np.concatenate([[0.0], np.mean(np.abs(d - lengths[j]), axis=0)])
+    diff = Ps[:, 1:] - Xs[:, _EXPORT_PARENTS[j]]
+    d = np.sqrt((diff * diff).sum(axis=0))  # (18, T)
+    return np.concatenate([[0.0], np.mean(np.abs(d - lengths[j][:, None]), axis=1)])
 
 
 def closed_form(P: np.ndarray, skeleton: Skeleton, config: IKConfig, noise: float = 0.0):
-    """The closed-form solve without checks: (positions (T, 23, 3), rotations (T, 23, 4), info dict).
+    """The closed-form solve without checks: (positions (3, 23, T), rotations (T, 23, 4), info dict).
 
     ``P`` (T, 19, 3) must be finite; see :func:`solve` for the method.
     """
@@ -667,6 +678,6 @@ def closed_form(P: np.ndarray, skeleton: Skeleton, config: IKConfig, noise: floa
     eye = g.eye(T)
     Lm = np.stack([eye if m is None else m for m in L], axis=2)  # (3, 3, 23, T)
     Q = g.continuous(g.to_quat(Lm))  # (4, 23, T)
-    Xa = np.moveaxis(np.stack(X, axis=0), -1, 0)  # (T, 23, 3)
-    return Xa, np.ascontiguousarray(np.moveaxis(Q, 0, -1).transpose(1, 0, 2)), {
+    Xs = np.stack(X, axis=1)  # (3, 23, T)
+    return Xs, np.ascontiguousarray(np.moveaxis(Q, 0, -1).transpose(1, 0, 2)), {
         "coincident_frames": coincident, "straight_fraction": straight, "hinge_tolerance_m": tol}
