@@ -67,14 +67,13 @@ def read_bvh(path: str | Path, *, fps: float | None = None, scale: float | None 
     m_motion = re.search(r"^\s*MOTION\s*$", text, re.MULTILINE)
     if not re.match(r"\s*HIERARCHY\b", text):
         raise MotionFormatError("expected 'HIERARCHY' at the start of a BVH file", path, 1)
-    if m_motion is None:
-        raise MotionFormatError("no MOTION section (truncated file?)", path, text.count("\n") + 1)
     names: list[str] = []
     parents: list[int] = []
     offsets: list[np.ndarray] = []
     channels: list[list[str]] = []
     end_sites: dict[str, list[float]] = {}
-    toks = list(_tokens_with_lines(text, m_motion.start()))
+    # Without MOTION, parse the hierarchy to the end first: an error in it is the more precise report.
+    toks = list(_tokens_with_lines(text, m_motion.start() if m_motion is not None else len(text)))
     i = 1  # after HIERARCHY
     stack: list[int] = []  # joint indices; -2 marks an End Site block
     pending: tuple[str, int, int] | None = None  # (kind, parent, line) awaiting '{'
@@ -166,6 +165,8 @@ def read_bvh(path: str | Path, *, fps: float | None = None, scale: float | None 
             i += 2 + n
         else:
             raise MotionFormatError(f"unexpected token {tok!r} in the hierarchy", path, ln)
+    if m_motion is None:
+        raise MotionFormatError("no MOTION section (truncated file?)", path, text.count("\n") + 1)
     if stack or pending is not None:
         raise MotionFormatError("hierarchy ends with an unclosed block (missing '}')", path, last_line)
     if not names:
