@@ -60,33 +60,33 @@ def scale(v, s):
     return v * s
 
 
+# Products go through einsum: several times faster than per-entry numpy arithmetic on (T,) rows.
+
+
 def matvec(m, v) -> np.ndarray:
-    """``m @ v`` per frame; ``v`` may be a constant (3,)."""
-    return np.array([m[i, 0] * v[0] + m[i, 1] * v[1] + m[i, 2] * v[2] for i in range(3)])
+    """``m @ v`` per frame; either may be a constant ((3, 3) / (3,))."""
+    m = np.asarray(m)
+    v = np.asarray(v)
+    return np.einsum("ik...,k...->i..." if m.ndim > 2 or v.ndim > 1 else "ik,k->i", m, v)
 
 
 def tmatvec(m, v) -> np.ndarray:
     """``m.T @ v`` per frame (the inverse rotation)."""
-    return np.array([m[0, i] * v[0] + m[1, i] * v[1] + m[2, i] * v[2] for i in range(3)])
-
-
-def _as_batch_matrix(m):
-    m = np.asarray(m, dtype=np.float64)
-    return m[..., None] if m.ndim == 2 else m
+    m = np.asarray(m)
+    v = np.asarray(v)
+    return np.einsum("ki...,k...->i..." if m.ndim > 2 or v.ndim > 1 else "ki,k->i", m, v)
 
 
 def matmul(a, b) -> np.ndarray:
     """``a @ b`` per frame; either may be a constant (3, 3)."""
-    a = _as_batch_matrix(a)
-    b = _as_batch_matrix(b)
-    return a[:, 0, None] * b[0][None] + a[:, 1, None] * b[1][None] + a[:, 2, None] * b[2][None]
+    a = np.asarray(a)
+    b = np.asarray(b)
+    return np.einsum("ik...,kj...->ij...", a, b)
 
 
 def tmatmul(a, b) -> np.ndarray:
     """``a.T @ b`` per frame."""
-    a = _as_batch_matrix(a)
-    b = _as_batch_matrix(b)
-    return a[0][:, None] * b[0][None] + a[1][:, None] * b[1][None] + a[2][:, None] * b[2][None]
+    return np.einsum("ki...,kj...->ij...", np.asarray(a), np.asarray(b))
 
 
 def perpendicular(a) -> np.ndarray:

@@ -154,6 +154,8 @@ def _check_targets(targets, config: IKConfig) -> np.ndarray:
         raise IKError("targets must be a numeric array of shape (T, 19, 3)") from None
     if P.ndim != 3 or P.shape[1:] != (len(FEATURE_JOINTS), 3) or P.shape[0] == 0:
         raise IKError(f"targets must have shape (T, {len(FEATURE_JOINTS)}, 3) in FEATURE_JOINTS order, got {P.shape}")
+    if np.isfinite(P.sum()):
+        return P
     bad = ~np.all(np.isfinite(P), axis=-1)
     if bad.any():
         if config.nan_policy == "interpolate":
@@ -292,12 +294,16 @@ def _hinge(Gp, X0, P1, P2, o1, o2, flex, straight_rad, tol, eps, smooth_frames=0
         return g.rotate_about(h_ref, t1, tau)
 
     # Pass 1: interpolate between clearly flexed frames; it signs runs that have no flexed neighbour.
-    a_int = interpolated_axis(reliable, np.ones(T))
+    # (computed only when some frame needs it: the common all-flexed / all-trusted clip skips both passes)
     trusted = bent & (3.0 * tol < l2 * sinb)
-    s = _hinge_signs(beta, n_hat, a_int, flexing, trusted)
+    s = _hinge_signs(beta, n_hat, lambda: interpolated_axis(reliable, np.ones(T)), flexing, trusted)
     # Pass 2: every frame with a trustworthy normal anchors the interpolation used at the straightest ones.
-    a_int = interpolated_axis(trusted | reliable, s)
-    s = np.where(trusted | flexing, s, np.where(g.dot(n_hat, a_int) >= 0, 1.0, -1.0))
+    anchors = trusted | reliable
+    if anchors.all():
+        a_int = axis_for(s)  # the interpolation would return the anchors themselves
+    else:
+        a_int = interpolated_axis(anchors, s)
+        s = np.where(trusted | flexing, s, np.where(g.dot(n_hat, a_int) >= 0, 1.0, -1.0))
     ns = axis_for(s)  # the exact axis for the chosen sign
     target = a_int
     if smooth_frames > 0 and T > 2:
@@ -326,7 +332,7 @@ def _hinge(Gp, X0, P1, P2, o1, o2, flex, straight_rad, tol, eps, smooth_frames=0
         L2 = g.fill_invalid(L2, ok1, g.EYE)
     G1 = g.matmul(Gp, L1)
     X1 = X0 + g.matvec(G1, o1)
-    X2 = X1 + g.matvec(g.matmul(G1, L2), o2)
+    X2 = X1 + g.matvec(G1, g.matvec(L2, o2))
     return L1, L2, X1, X2, ~reliable, ok1
 
 
@@ -351,11 +357,14 @@ def _hinge_signs(beta, n_hat, a_int, flexing, trusted) -> np.ndarray:
     between frames means the limb passed through straight), chained from the left neighbour up to the
     run's straightest frame and from the right one after it; a run without flexing neighbours is chained
     from its most bent frame, signed there by the interpolated axis. Other frames: the sign agreeing with
-    the interpolated axis ``a_int``.
+    the interpolated axis ``a_int`` (a callable returning it, evaluated only if needed).
     """
     T = beta.shape[0]
-    s = np.where(flexing | (g.dot(n_hat, a_int) >= 0), 1.0, -1.0)
     chain = trusted & ~flexing
+    if flexing.all():
+        return np.ones(T)
+    a_int = a_int()  # a callable: computed here, where it is needed
+    s = np.where(flexing | (g.dot(n_hat, a_int) >= 0), 1.0, -1.0)
     if not chain.any():
         return s
     c = np.ones(T)
@@ -647,7 +656,7 @@ def closed_form(P: np.ndarray, skeleton: Skeleton, config: IKConfig, noise: floa
     G_n = g.matmul(G_s1, L[j["Neck"]])
     X[j["Neck1"]] = X[j["Neck"]] + g.matvec(G_n, o[j["Neck1"]])
     L[j["Neck1"]] = aim("Neck1", G_n, "Head")
-    X[j["Head"]] = X[j["Neck1"]] + g.matvec(g.matmul(G_n, L[j["Neck1"]]), o[j["Head"]])
+    X[j["Head"]] = X[j["Neck1"]] + g.matvec(G_n, g.matvec(L[j["Neck1"]], o[j["Head"]]))
 
     straight_rad = np.radians(config.straight_limb_deg)
     tol = max(config.hinge_tolerance_m, config.noise_factor * noise)
@@ -673,11 +682,13 @@ def closed_form(P: np.ndarray, skeleton: Skeleton, config: IKConfig, noise: floa
             coincident[upl] = int((~ok1).sum())
         G_leg = g.matmul(g.matmul(Gh, L[j[upl]]), L[j[leg]])
         L[j[foot]] = aim(foot, G_leg, toe)
-        X[j[toe]] = X[j[foot]] + g.matvec(g.matmul(G_leg, L[j[foot]]), o[j[toe]])
+        X[j[toe]] = X[j[foot]] + g.matvec(G_leg, g.matvec(L[j[foot]], o[j[toe]]))
 
-    eye = g.eye(T)
-    Lm = np.stack([eye if m is None else m for m in L], axis=2)  # (3, 3, 23, T)
-    Q = g.continuous(g.to_quat(Lm))  # (4, 23, T)
+    solved = [k for k, m in enumerate(L) if m is not None]  # leaves keep identity
+    Q = np.zeros((4, 23, T))
+    Q[3] = 1.0
+    Q[:, solved] = g.to_quat(np.stack([L[k] for k in solved], axis=2))
+    Q = g.continuous(Q)  # (4, 23, T)
     Xs = np.stack(X, axis=1)  # (3, 23, T)
     return Xs, np.ascontiguousarray(np.moveaxis(Q, 0, -1).transpose(1, 0, 2)), {
         "coincident_frames": coincident, "straight_fraction": straight, "hinge_tolerance_m": tol}
