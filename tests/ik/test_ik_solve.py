@@ -234,3 +234,31 @@ def test_solve_has_a_contract_docstring():
     doc = solve.__doc__
     for word in ("Preconditions", "cannot be recovered", "Degenerate", "twist", "NaN"):
         assert word in doc
+
+
+def test_pelvis_fit_with_spine_direction(skel):
+    """hips_spine_weight > 0 adds the Hips->Spine direction to the pelvis fit (SVD path): still valid, and
+    on noisy targets the pelvis turns less from frame to frame."""
+    rng = np.random.default_rng(8)
+    m = random_motion(skel, 120, rng)
+    P = features(m) + rng.normal(scale=0.01, size=(120, 19, 3))
+    plain = solve(P, skel, m.fps)
+    spine = solve(P, skel, m.fps, IKConfig(hips_spine_weight=1.0))
+    assert np.isfinite(spine.motion.rotations).all()
+    assert spine.stats["mean_position_error_m"] < 2 * plain.stats["mean_position_error_m"]
+    jitter = lambda q: R.angle_between(q[1:, 0], q[:-1, 0]).mean()  # noqa: E731
+    assert jitter(spine.motion.rotations) < jitter(plain.motion.rotations)
+
+
+def test_noise_estimate_and_bone_length_error(skel):
+    from motiongen.ik import bone_length_error, estimate_noise
+
+    m = random_motion(skel, 50, np.random.default_rng(9))
+    P = features(m)
+    assert estimate_noise(P, skel) < 1e-9
+    assert 0.003 < estimate_noise(P + np.random.default_rng(0).normal(scale=0.005, size=P.shape), skel) < 0.01
+    X = positions(m)
+    assert np.allclose(bone_length_error(P, X, skel), 0.0, atol=1e-9)
+    longer = skel.with_offsets(skel.offsets * 1.1)
+    ble = bone_length_error(features(m.replace(skeleton=longer)), positions(m.replace(skeleton=longer)), skel)
+    assert ble[FEATURE_JOINTS.index("LeftLeg")] == pytest.approx(0.1 * np.linalg.norm(skel.offsets[_J["LeftLeg"]]), rel=1e-6)
