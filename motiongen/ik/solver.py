@@ -45,23 +45,28 @@ class IKConfig:
         straight_limb_deg: knees and elbows bent less than this are "nearly straight": their bend plane
             (hence the thigh's / upper arm's twist) comes from the neighbouring bent frames.
         hinge_tolerance_m: how far (meters, at the ankle / wrist) a nearly straight limb may miss its target
-            to keep the interpolated bend plane; the solver raises it to ``noise_factor`` times the
-            targets' estimated noise (rigid-bone length scatter), so noisy limbs do not twist-jitter;
-            on noisy targets the bend plane's twist is also averaged over +-``hinge_smooth_frames``.
+            to keep the interpolated bend plane (5e-5: exact targets stay exact to 0.05 mm).
+        noise_factor, hinge_smooth_frames: on noisy targets the tolerance rises to ``noise_factor`` times
+            the targets' estimated noise (median scatter of the rigid bones' lengths, 0 for FK targets), and
+            the bend plane's twist is averaged over +-``hinge_smooth_frames``, so noisy, nearly straight
+            limbs do not twist-jitter or flip.
         knee_flexion, elbow_flexion: rest-pose direction the foot / hand moves when the knee / elbow
             flexes (CMU: knees bend backward; elbows forward and 30 degrees up, the CMU ASF hinge axes).
-        thorax_iterations, thorax_damping: Gauss-Newton steps placing the thorax (Spine1's rotation) so
-            the rigid neck and clavicle bones reach Neck1 and both arms; damping (m^2 per rad^2) keeps it near
-            the best-fit rotation where the targets leave it free, raised with the estimated noise.
+        thorax_iterations, thorax_damping, thorax_noise_damping, thorax_linear_damping: placing the thorax
+            (Spine1's rotation) so the rigid neck and clavicle bones reach Neck1 and both arms: a damped
+            linear solve for the thorax point (``thorax_linear_damping * noise^2``) and Gauss-Newton steps
+            (damping ``thorax_damping + thorax_noise_damping * noise^2``, m^2 per rad^2) that keep it near
+            the best fit where the targets leave it free.
         eps_m: joints closer than this are coincident (no direction): see :func:`solve`.
         nan_policy: "raise" (IKError naming frames and joints) or "interpolate" (linear in time per joint;
             a joint with no finite frame at all still raises).
     Refinement (``refine=True``, torch; see :mod:`motiongen.ik.refine`):
-        refine_iterations, refine_lr, refine_smoothness, refine_prior, refine_device ("auto": CUDA if
+        refine_iterations (L-BFGS), refine_smoothness, refine_prior, refine_device ("auto": CUDA if
         available, else CPU).
     Foot cleanup (``clean_feet=True``, see :mod:`motiongen.ik.feet`):
         contact_height_m (ankle, toe), contact_speed_mps, contact_hysteresis, contact_min_frames,
-        contact_blend_s; skating is measured with skate_height_m / skate_speed_mps.
+        contact_max_drift_m (split a contact that wanders), contact_smooth_s (detection on smoothed
+        positions), contact_blend_s; skating is measured with skate_height_m / skate_speed_mps.
     """
 
     hips_spine_weight: float = 0.0
@@ -81,7 +86,6 @@ class IKConfig:
 
     refine: bool = False
     refine_iterations: int = 25
-    refine_lr: float = 0.02
     refine_smoothness: float = 0.05
     refine_prior: float = 1e-3
     refine_device: str = "auto"
@@ -96,6 +100,12 @@ class IKConfig:
     contact_blend_s: float = 0.1
     skate_height_m: float = 0.05
     skate_speed_mps: float = 0.5
+
+    def __post_init__(self):
+        if self.nan_policy not in ("raise", "interpolate"):
+            raise IKError(f"nan_policy must be 'raise' or 'interpolate', got {self.nan_policy!r}")
+        if len(self.spine_twist_split) != 2 or sum(self.spine_twist_split) > 1.0 + 1e-9 or min(self.spine_twist_split) < 0:
+            raise IKError(f"spine_twist_split must be two non-negative shares summing to at most 1, got {self.spine_twist_split}")
 
     def replace(self, **changes) -> "IKConfig":
         return replace(self, **changes)
@@ -468,15 +478,18 @@ def solve(targets, skeleton: Skeleton, fps: float, config: IKConfig | None = Non
     * Back: LowerBack aims its Spine offset at the Spine target, Spine its Spine1 offset at Spine1, each
       with minimal swing; the twist about the spine that positions cannot see is then spread over
       LowerBack, Spine and Spine1 (``spine_twist_split``).
-    * Spine1 (thorax): best-fit rotation of the shoulder line and the neck direction (closed form), then a
-      few damped Gauss-Newton steps so that the rigid Neck, LeftShoulder and RightShoulder bones can reach
-      Neck1 and the two arms; Neck and the clavicles then aim at those targets (minimal twist), which is
-      where shrugs and neck bends go.
+    * Spine1 (thorax): best-fit rotation of the shoulder line and the neck direction (closed form); then
+      the thorax point where Neck and both clavicles start is placed at the rigid distances from Spine1,
+      Neck1 and both arm targets (four spheres, a damped linear solve: exact for consistent targets) and
+      Spine1 turned minimally to point at it, polished by two damped Gauss-Newton steps; Neck and the
+      clavicles then aim at Neck1 / the arms (minimal twist): that is where neck bends and shrugs go.
     * Legs and arms: the upper joint aims at the knee / elbow; its twist is fixed by the bend plane, and the
-      knee / elbow is a hinge about one rest axis (perpendicular to the bone and the flexion direction),
-      bent by the signed angle. Where the limb is nearly straight the plane is unreliable: the twist is
-      interpolated from the neighbouring bent frames and turned towards the bend plane only as far as the
-      hinge tolerance requires, so there are no 180-degree flips; bent frames are flexion-positive.
+      knee / elbow is a hinge about one rest axis (upper bone x flexion direction), bent by the signed
+      angle. Runs of frames that bend past ``straight_limb_deg`` are flexion (positive angle); through
+      nearly straight frames the bend normal's sign is followed continuously (so slight hyperextension is
+      read as such, not as a 180-degree twist), and where even the normal is unreliable the twist is
+      interpolated in time relative to the hinge axis parallel-transported along the upper bone's path;
+      the axis is turned away from the exact bend normal only as far as the hinge tolerance allows.
     * Feet aim at the toes, Neck1 at the Head (minimal twist); leaves (toes, head, hands) keep identity.
     * Quaternion signs are made continuous over time.
 
@@ -489,8 +502,9 @@ def solve(targets, skeleton: Skeleton, fps: float, config: IKConfig | None = Non
         twist of the forearms, shins, feet and neck about their bones; rotations of the leaves (toes, head,
         hands keep identity); how back twist is shared between LowerBack, Spine and Spine1; the upper
         arm's / thigh's twist on frames where that limb is straight (interpolated from bent frames);
-        Spine1's forward lean versus the clavicles' and neck's (a second-order effect on positions: kept near
-        the best fit); knee or elbow hyperextension beyond ``straight_limb_deg`` (read as flexion).
+        Spine1's forward lean versus the clavicles' and neck's (second order in the positions: exact for
+        consistent targets, held near the best fit when noisy); knee or elbow hyperextension beyond
+        ``straight_limb_deg`` (read as flexion with the thigh / upper arm turned 180 degrees).
 
     Degenerate input:
         NaN/inf targets raise :class:`~motiongen.errors.IKError` naming the frames and joints (or are
