@@ -93,8 +93,8 @@ def command(inp, out, skeleton_spec, refine, clean_feet, device, fps):
         click.echo(prefix + res.summary())
     if len(results) > 1:
         err = np.stack([r.position_error_m for r in results])
-        click.echo(f"all {len(results)} clips: position error max {err.max() * 1000:.3f} mm, mean {err.mean() * 1000:.3f} mm; "
-                   f"bone length error max {max(float(r.bone_length_error_m.max()) for r in results) * 1000:.3f} mm")
+        click.echo(f"all {len(results)} clips: position error max {err.max() * 1000:.4g} mm, mean {err.mean() * 1000:.4g} mm; "
+                   f"bone length error max {max(float(r.bone_length_error_m.max()) for r in results) * 1000:.4g} mm")
 
     def stack(get):
         arr = np.stack([get(r) for r in results])

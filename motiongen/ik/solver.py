@@ -133,8 +133,8 @@ class IKResult:
 
     def summary(self) -> str:
         s = self.stats
-        text = (f"position error max {s['max_position_error_m'] * 1000:.3f} mm, mean {s['mean_position_error_m'] * 1000:.3f} mm; "
-                f"bone length error max {float(np.max(self.bone_length_error_m)) * 1000:.3f} mm")
+        text = (f"position error max {s['max_position_error_m'] * 1000:.4g} mm, mean {s['mean_position_error_m'] * 1000:.4g} mm; "
+                f"bone length error max {float(np.max(self.bone_length_error_m)) * 1000:.4g} mm")
         if "foot_skating_before" in s:
             text += f"; foot skating {s['foot_skating_before']:.3f} -> {s['foot_skating_after']:.3f}"
         return text
