@@ -89,7 +89,7 @@ def main(argv=None):
         times.append(time.perf_counter() - t)
     t_cf = float(np.median(times))
     print(f"closed form : {len(P) / t_cf:12,.0f} frames/s  (median of {args.repeats}: {t_cf * 1e3:.1f} ms)  "
-          f"max error {res.stats['max_position_error_m'] * 1e3:.4f} mm, mean {res.stats['mean_position_error_m'] * 1e3:.5f} mm")
+          f"max error {res.stats['max_position_error_m'] * 1e3:.3g} mm, mean {res.stats['mean_position_error_m'] * 1e3:.3g} mm")
 
     if not args.skip_refine:
         t = time.perf_counter()

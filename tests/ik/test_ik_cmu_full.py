@@ -83,7 +83,7 @@ def test_every_trial_own_skeleton(trials):
         ours = R.angle_between(q[1:], q[:-1]).max(axis=0)
         gt = R.angle_between(truth.rotations[1:], truth.rotations[:-1]).max(axis=0)
         excess = np.maximum(excess, ours - gt)
-    print(f"\n{len(trials)} trials, {frames} frames at 30 fps; max position error {worst * 1e3:.4f} mm")
+    print(f"\n{len(trials)} trials, {frames} frames at 30 fps; max position error {worst * 1e3:.3g} mm")
     for n, v in obs_err.items():
         v = np.degrees(np.concatenate(v))
         print(f"  observable {n:13s} mean {v.mean():.2e} deg  max {v.max():.2e} deg")
