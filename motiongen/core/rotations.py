@@ -293,14 +293,18 @@ def between_vectors(a, b) -> np.ndarray:
     cross = np.cross(a, b)
     dot = np.sum(a * b, axis=-1, keepdims=True)
     q = np.concatenate([cross, 1.0 + dot], axis=-1)
-    opposite = (1.0 + dot[..., 0]) < 1e-9
+    # Nearly opposite vectors: 1 + dot loses its digits to cancellation. Turn a by pi about an axis
+    # perpendicular to it (onto -a), then take the well-conditioned short arc from -a to b.
+    opposite = (1.0 + dot[..., 0]) < 1e-6
     if np.any(opposite):
-        # Perpendicular axis: cross with the world axis least aligned with a.
-        ao = a[opposite]
+        ao, bo = a[opposite], b[opposite]
         helper = np.where(np.abs(ao[:, :1]) < 0.9, np.array([1.0, 0.0, 0.0]), np.array([0.0, 1.0, 0.0]))
         axis = np.cross(ao, helper)
         axis /= np.linalg.norm(axis, axis=-1, keepdims=True)
-        q[opposite] = np.concatenate([axis, np.zeros_like(axis[:, :1])], axis=-1)
+        flip = np.concatenate([axis, np.zeros_like(axis[:, :1])], axis=-1)
+        short = np.concatenate([np.cross(-ao, bo), 1.0 + np.sum(-ao * bo, axis=-1, keepdims=True)], axis=-1)
+        short /= np.linalg.norm(short, axis=-1, keepdims=True)
+        q[opposite] = multiply(short, flip)
     return q / np.linalg.norm(q, axis=-1, keepdims=True)
 
 

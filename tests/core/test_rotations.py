@@ -120,3 +120,10 @@ def test_unwrap_euler_is_continuous():
 def test_zero_vector_rejected():
     with pytest.raises(Exception):
         R.between_vectors([0, 0, 0], [1, 0, 0])
+
+
+def test_between_nearly_opposite_vectors_is_exact():
+    a = np.array([0.0, 1.0, 1.0])
+    b = np.array([6.10351562e-05, -1.0, -1.0])  # found by hypothesis: 1 + cos = 9e-10
+    q = R.between_vectors(a, b)
+    np.testing.assert_allclose(R.apply(q, a / np.linalg.norm(a)), b / np.linalg.norm(b), atol=1e-12)
