@@ -2,7 +2,16 @@
 
 from pathlib import Path
 
+import os
+
 import pytest
+from hypothesis import settings
+
+# Shared, noisy machines: no per-example deadlines. CI explores a fixed set of examples
+# (derandomize) so a landing never depends on luck; local runs keep exploring new ones.
+settings.register_profile("default", deadline=None)
+settings.register_profile("ci", deadline=None, derandomize=True)
+settings.load_profile("ci" if os.environ.get("CI") else "default")
 
 ROOT = Path(__file__).resolve().parents[1]
 DATA = ROOT / "tests" / "data" / "cmu"
