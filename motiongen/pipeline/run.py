@@ -258,7 +258,7 @@ def process_chunk(job: Job, chunk: Chunk, out_dir: str, skip: frozenset[str], ho
                               fps=motion.fps, ik=residuals, sha256=mf.sha256_file(path), bytes=path.stat().st_size)
             rec_dict = guarded(lambda: run_stage(hooks, "after_export", rec.model_dump(mode="json"), asset=asset.path), asset.path)
             if rec_dict is not None:
-                extra = {k2: v for k2, v in rec_dict.items() if k2 not in rec.model_fields}
+                extra = {k2: v for k2, v in rec_dict.items() if k2 not in AssetRecord.model_fields}
                 extra.update(rec_dict.get("extra", {}))
                 rec = rec.model_copy(update={"extra": extra})
             records.append(rec)
