@@ -88,16 +88,29 @@ def evaluate(models: list[str], data: str | Path, *, n: int = 1000, repeats: int
     extractor = load_extractor()
     test_pos = real_windows(ds, 2, hop=15)
     train_pos = real_windows(ds, 0, hop=60)
-    test_feat = extractor.features(windows_to_features(test_pos))
-    train_feat = extractor.features(windows_to_features(train_pos))
-    test_hand = M.kinetic_geometric_features(test_pos, FPS)
+    # Extractor features are z-scored with the real training windows' statistics, so every feature
+    # dimension counts alike in FID/KID/precision-recall and the numbers have a readable scale.
+    raw_train = extractor.features(windows_to_features(train_pos))
+    f_mean, f_std = raw_train.mean(axis=0), raw_train.std(axis=0) + 1e-6
+
+    def features_of(pos):
+        return (extractor.features(windows_to_features(pos)) - f_mean) / f_std
+
+    test_feat = features_of(test_pos)
+    hand_train = M.kinetic_geometric_features(train_pos, FPS)
+    h_mean, h_std = hand_train.mean(axis=0), hand_train.std(axis=0) + 1e-6
+
+    def hand_of(pos):
+        return (M.kinetic_geometric_features(pos, FPS) - h_mean) / h_std
+
+    test_hand = hand_of(test_pos)
     train_vec = M.pose_sequence_vectors(train_pos)
     info = {"test_windows": len(test_pos), "train_windows": len(train_pos), "extractor_sha256": extractor.sha256, "n": n, "repeats": repeats}
     rng = np.random.default_rng(seed)
     rows = []
 
     def score(row: RowResult, pos: np.ndarray, *, is_real: bool):
-        feat = extractor.features(windows_to_features(pos))
+        feat = features_of(pos)
         row.add("fid", M.fid(feat, test_feat))
         row.add("kid", M.kid(feat, test_feat, seed=seed))
         p, r = M.precision_recall(test_feat, feat)
@@ -112,7 +125,7 @@ def evaluate(models: list[str], data: str | Path, *, n: int = 1000, repeats: int
         row.add("ik_residual", ik_residual_m(pos))
         vec = M.pose_sequence_vectors(pos)
         row.add("nn_dist", float(np.median(M.nearest_distances(vec, train_vec, exclude_self=is_real))))
-        row.add("fid_hand", M.fid(M.kinetic_geometric_features(pos, FPS), test_hand))
+        row.add("fid_hand", M.fid(hand_of(pos), test_hand))
 
     from tqdm import tqdm
 
