@@ -31,7 +31,9 @@ test-slow: $(STAMP) $(NODE_VALIDATOR)
 	$(PY) -m pytest -m slow
 
 bench: $(STAMP)
-	for b in benchmarks/*.py; do echo "== $$b"; $(PY) $$b || exit 1; done
+	@if [ ! -f data/cmu30.npz ] && [ -f ../shared/data/cmu/cmu-mocap.zip ]; then \
+		$(VENV)/bin/motiongen data prepare --source ../shared/data/cmu/cmu-mocap.zip --out data/cmu30.npz; fi
+	for b in benchmarks/[a-z]*.py; do echo "== $$b"; $(PY) $$b || exit 1; done
 
 clean:
 	rm -rf $(VENV) node_modules demo-out .pytest_cache

@@ -25,5 +25,6 @@ def machine() -> str:
 def require_shared() -> Path:
     zip_path = SHARED_CMU / "cmu-mocap.zip"
     if not zip_path.is_file():
-        raise SystemExit(f"needs the shared CMU data at {zip_path}")
+        print(f"skipped: needs the shared CMU data at {zip_path}")
+        raise SystemExit(0)
     return zip_path
