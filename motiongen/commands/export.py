@@ -12,7 +12,7 @@ from motiongen.schemas.job import FORMATS
 @click.command(name="export")
 @click.option("--format", "formats", type=click.Choice(FORMATS, case_sensitive=False), multiple=True, default=("usda",),
               show_default=True, help="Asset format; repeat for several (usd = .usd crate/ascii by USD's default, usda, usdc, usdz, gltf, glb, bvh).")
-@click.option("--model", default="default", show_default=True, help="'vrnn', 'wgan-gp', 'default' (the shipped default) or a checkpoint path.")
+@click.option("--model", default="default", show_default=True, help="'wgan-gp', 'vrnn', 'default' (the shipped default, wgan-gp) or a checkpoint path.")
 @click.option("--count", default=8, show_default=True, type=click.IntRange(1, 1_000_000), help="Number of clips.")
 @click.option("--seconds", default=4.0, show_default=True, type=click.FloatRange(0, 600, min_open=True), help="Length of each clip.")
 @click.option("--seed", default=0, show_default=True, type=click.IntRange(0), help="Seed of clip 0; clip i uses seed + i.")

@@ -25,7 +25,9 @@ from motiongen.pipeline import manifest as mf
 from motiongen.pipeline.hooks import document_callback, load_hooks, run_stage
 from motiongen.schemas.job import FORMAT_EXTENSIONS, AssetGroup, AssetRecord, IKResiduals, Job
 
-DEFAULT_MODEL = "vrnn"
+# The shipped default: WGAN-GP (2000 epochs) has the better FID, recall and pose plausibility in
+# EVALUATION.md; the VRNN drifts into implausible poses over a 4-s free-running clip.
+DEFAULT_MODEL = "wgan-gp"
 
 
 @dataclass(frozen=True)
