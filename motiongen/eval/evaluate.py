@@ -49,6 +49,13 @@ class RowResult:
         return f"{fmt.format(mean)} ± {fmt.format(half)}"
 
 
+def _floored_std(x: np.ndarray) -> np.ndarray:
+    """Per-dimension std, floored at 1 % of the largest: a ReLU unit that is never active on real
+    windows (std 0) must not turn a generated clip's small activation into a huge z-score."""
+    std = x.std(axis=0)
+    return np.maximum(std, 0.01 * float(std.max()) + 1e-12)
+
+
 def real_windows(dataset, split: int, hop: int) -> np.ndarray:
     """Feature positions (N, 120, 19, 3) of every window of a split's (non-mirrored) trials at ``hop``."""
     pos = dataset["positions"]
@@ -91,14 +98,14 @@ def evaluate(models: list[str], data: str | Path, *, n: int = 1000, repeats: int
     # Extractor features are z-scored with the real training windows' statistics, so every feature
     # dimension counts alike in FID/KID/precision-recall and the numbers have a readable scale.
     raw_train = extractor.features(windows_to_features(train_pos))
-    f_mean, f_std = raw_train.mean(axis=0), raw_train.std(axis=0) + 1e-6
+    f_mean, f_std = raw_train.mean(axis=0), _floored_std(raw_train)
 
     def features_of(pos):
         return (extractor.features(windows_to_features(pos)) - f_mean) / f_std
 
     test_feat = features_of(test_pos)
     hand_train = M.kinetic_geometric_features(train_pos, FPS)
-    h_mean, h_std = hand_train.mean(axis=0), hand_train.std(axis=0) + 1e-6
+    h_mean, h_std = hand_train.mean(axis=0), _floored_std(hand_train)
 
     def hand_of(pos):
         return (M.kinetic_geometric_features(pos, FPS) - h_mean) / h_std

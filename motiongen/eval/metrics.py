@@ -132,19 +132,20 @@ def nearest_distances(queries: np.ndarray, references: np.ndarray, *, exclude_se
 
 
 def fid(a: np.ndarray, b: np.ndarray) -> float:
-    """Fréchet distance between Gaussians fitted to feature sets a (N, D) and b (M, D)."""
-    from scipy import linalg
+    """Fréchet distance between Gaussians fitted to feature sets a (N, D) and b (M, D).
 
+    tr((Ca Cb)^½) is computed as Σ √λ of the symmetric PSD matrix Ca^½ Cb Ca^½ (eigendecompositions),
+    which stays stable where scipy's general sqrtm returns garbage for near-singular covariances.
+    """
     a = np.asarray(a, dtype=np.float64)
     b = np.asarray(b, dtype=np.float64)
     mu_a, mu_b = a.mean(0), b.mean(0)
-    ca, cb = np.cov(a, rowvar=False), np.cov(b, rowvar=False)
-    covmean = linalg.sqrtm(ca @ cb)
-    if not np.all(np.isfinite(covmean)):
-        eps = np.eye(ca.shape[0]) * 1e-6
-        covmean = linalg.sqrtm((ca + eps) @ (cb + eps))
-    covmean = np.real(covmean)
-    return float(max(0.0, np.sum((mu_a - mu_b) ** 2) + np.trace(ca) + np.trace(cb) - 2 * np.trace(covmean)))
+    ca, cb = np.atleast_2d(np.cov(a, rowvar=False)), np.atleast_2d(np.cov(b, rowvar=False))
+    w, v = np.linalg.eigh(ca)
+    sqrt_ca = (v * np.sqrt(np.maximum(w, 0.0))) @ v.T
+    m = sqrt_ca @ cb @ sqrt_ca
+    tr_covmean = float(np.sum(np.sqrt(np.maximum(np.linalg.eigvalsh((m + m.T) / 2), 0.0))))
+    return float(max(0.0, np.sum((mu_a - mu_b) ** 2) + np.trace(ca) + np.trace(cb) - 2 * tr_covmean))
 
 
 def kid(a: np.ndarray, b: np.ndarray, *, subsets: int = 20, subset_size: int = 200, seed: int = 0) -> float:
