@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import hashlib
 import os
 import urllib.error
 import urllib.request
@@ -20,11 +19,9 @@ class DownloadError(MotiongenError):
 
 
 def _sha256(path: Path) -> str:
-    h = hashlib.sha256()
-    with open(path, "rb") as f:
-        for block in iter(lambda: f.read(1 << 20), b""):
-            h.update(block)
-    return h.hexdigest()
+    from motiongen.fileio import sha256_file
+
+    return sha256_file(path)
 
 
 def download(url: str, dest: str | Path, *, sha256: str | None = None, timeout: float = 30.0, progress: bool = True) -> Path:

@@ -21,9 +21,7 @@ unpickled is refused by torch's restricted unpickler before anything executes, a
 
 from __future__ import annotations
 
-import hashlib
 import os
-import tempfile
 from pathlib import Path
 from typing import Any
 
@@ -38,11 +36,9 @@ REQUIRED = ("generator", "config", "skeleton", "layout", "normalizer", "state_di
 
 
 def file_sha256(path: str | Path) -> str:
-    h = hashlib.sha256()
-    with open(path, "rb") as f:
-        for chunk in iter(lambda: f.read(1 << 20), b""):
-            h.update(chunk)
-    return h.hexdigest()
+    from motiongen.fileio import sha256_file
+
+    return sha256_file(path)
 
 
 def _cpu(obj):
@@ -81,16 +77,10 @@ def save_checkpoint(path: str | Path, *, generator: str, config: dict, skeleton:
     if training is not None:
         payload["training"] = _cpu(training)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=path.name + ".", suffix=".tmp", dir=path.parent)
-    os.close(fd)
-    try:
+    from motiongen.fileio import atomic_output
+
+    with atomic_output(path) as tmp:
         torch.save(payload, tmp)
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
     return path
 
 

@@ -22,8 +22,6 @@ from __future__ import annotations
 import csv
 import io
 import json
-import os
-import tempfile
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -70,16 +68,9 @@ class TrainData:
 
 
 def _atomic_write_bytes(path: Path, data: bytes):
-    fd, tmp = tempfile.mkstemp(prefix=path.name + ".", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "wb") as f:
-            f.write(data)
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+    from motiongen.fileio import atomic_write_bytes
+
+    atomic_write_bytes(path, data)
 
 
 def write_metrics_csv(path: Path, rows: list[dict]):

@@ -2,30 +2,19 @@
 
 from __future__ import annotations
 
-import hashlib
 import json
 import os
 import re
-import tempfile
 from pathlib import Path
 
 from motiongen import __version__
 from motiongen.errors import JobError, MotiongenError
+from motiongen.fileio import TEMP_PREFIX, atomic_write_text, sha256_file  # noqa: F401 (re-exported)
 from motiongen.schemas.job import AssetRecord, Manifest
 
 MANIFEST_NAME = "manifest.json"
 LOCK_NAME = ".motiongen.lock"
-# Temp files of motiongen writers start with this prefix, so cleanup never touches other files.
-TEMP_PREFIX = ".motiongen-tmp-"
 _EXPORTER_TEMP = re.compile(r"^\..*\.[A-Za-z0-9_]{8}\.tmp(\.[A-Za-z0-9]+)?$")
-
-
-def sha256_file(path: str | Path) -> str:
-    h = hashlib.sha256()
-    with open(path, "rb") as f:
-        for block in iter(lambda: f.read(1 << 20), b""):
-            h.update(block)
-    return h.hexdigest()
 
 
 def manifest_name(shard: tuple[int, int] | None) -> str:
@@ -83,21 +72,6 @@ def write_manifest(out_dir: Path, records: list[AssetRecord], job_sha256: str, s
     path = out_dir / manifest_name(shard)
     atomic_write_text(path, json.dumps(m.model_dump(mode="json"), indent=1, sort_keys=False) + "\n")
     return path
-
-
-def atomic_write_text(path: Path, text: str):
-    fd, tmp = tempfile.mkstemp(prefix=TEMP_PREFIX, dir=path.parent)
-    try:
-        with os.fdopen(fd, "w") as f:
-            f.write(text)
-            f.flush()
-            os.fsync(f.fileno())
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
 
 
 def clean_temp_files(out_dir: Path) -> int:

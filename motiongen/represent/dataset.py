@@ -19,8 +19,6 @@ from __future__ import annotations
 
 import hashlib
 import json
-import os
-import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -167,18 +165,10 @@ def prepare(source: str | Path, out: str | Path, *, index: str | Path | None = N
 
 
 def _atomic_savez(out: str | Path, arrays: dict):
-    out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=out.name + ".", suffix=".tmp.npz", dir=out.parent)
-    os.close(fd)
-    try:
+    from motiongen.fileio import atomic_output
+
+    with atomic_output(out, suffix=".npz") as tmp:
         np.savez(tmp, **arrays)
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, out)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
 
 
 class Dataset:
