@@ -63,6 +63,8 @@ def validate_usd(path: Path) -> list[str]:
 
     registry = UsdValidation.ValidationRegistry()
     names = [md.name for md in registry.GetAllValidatorMetadata() if USD_VALIDATOR_KEYWORDS & set(md.GetKeywords())]
+    if len(names) < 10:  # an empty registry would make every file look clean
+        raise RuntimeError(f"expected the standard usdchecker validators in pxr.UsdValidation, found {names}")
     validators = registry.GetOrLoadValidatorsByName(names)
     stage = Usd.Stage.Open(str(path))
     issues = UsdValidation.ValidationContext(validators).Validate(stage)

@@ -2,9 +2,7 @@
 
 from __future__ import annotations
 
-import json
 import shutil
-import subprocess
 from pathlib import Path
 
 import numpy as np
@@ -116,22 +114,10 @@ GLTF_VALIDATOR = REPO / "node_modules" / "gltf-validator"
 
 
 # --------------------------------------------------------------------------------------------------
-# Khronos glTF-Validator (node)
+# Khronos glTF-Validator (node) and the OpenUSD validation framework: the package's own runners
 
-_NODE_SCRIPT = r"""
-const v = require(process.argv[1]);
-const fs = require('fs');
-const paths = JSON.parse(fs.readFileSync(0, 'utf8'));
-(async () => {
-  const out = {};
-  for (const p of paths) {
-    const r = await v.validateBytes(new Uint8Array(fs.readFileSync(p)), {maxIssues: 100});
-    out[p] = {errors: r.issues.numErrors, warnings: r.issues.numWarnings,
-              messages: r.issues.messages.filter(m => m.severity <= 1).map(m => `${m.code} ${m.pointer || ''}: ${m.message}`)};
-  }
-  process.stdout.write(JSON.stringify(out));
-})().catch(e => { console.error(String(e)); process.exit(2); });
-"""
+from motiongen.pipeline.validate import validate_gltf as _validate_gltf  # noqa: E402
+from motiongen.pipeline.validate import validate_usd  # noqa: E402,F401
 
 
 def gltf_validator_missing() -> str | None:
@@ -144,30 +130,4 @@ def gltf_validator_missing() -> str | None:
 
 def validate_gltf(paths: list[Path]) -> dict[str, dict]:
     """Khronos validator reports {path: {errors, warnings, messages}} for the files (one node run)."""
-    paths = [str(p) for p in paths]
-    proc = subprocess.run(["node", "-e", _NODE_SCRIPT, str(GLTF_VALIDATOR)], input=json.dumps(paths),
-                          capture_output=True, text=True, timeout=300)
-    if proc.returncode != 0:
-        raise RuntimeError(f"glTF validator failed: {proc.stderr}")
-    return json.loads(proc.stdout)
-
-
-# --------------------------------------------------------------------------------------------------
-# OpenUSD validation framework (what usdchecker runs)
-
-USD_VALIDATOR_KEYWORDS = {"UsdCoreValidators", "UsdGeomValidators", "UsdSkelValidators", "UsdUtilsValidators",
-                          "UsdzValidators"}
-
-
-def validate_usd(path: Path) -> list[str]:
-    """Errors and warnings of the core, UsdGeom, UsdSkel, UsdUtils and usdz validators."""
-    from pxr import Usd, UsdValidation
-
-    registry = UsdValidation.ValidationRegistry()
-    names = [md.name for md in registry.GetAllValidatorMetadata() if USD_VALIDATOR_KEYWORDS & set(md.GetKeywords())]
-    assert len(names) >= 10, f"expected the standard validators, found {names}"
-    validators = registry.GetOrLoadValidatorsByName(names)
-    stage = Usd.Stage.Open(str(path))
-    errors = UsdValidation.ValidationContext(validators).Validate(stage)
-    bad = (UsdValidation.ValidationErrorType.Error, UsdValidation.ValidationErrorType.Warn)
-    return [f"{e.GetName()}: {e.GetMessage()}" for e in errors if e.GetType() in bad]
+    return _validate_gltf(paths, GLTF_VALIDATOR)
