@@ -49,6 +49,19 @@ def main():
               f"{frames / dt:,.0f} frames/s, {mb / dt:.1f} MiB/s")
         for m, e in failures:
             print(f"  FAILED {m}: {e}")
+    # Memory of one parse: the README's "about 20x the file" (run in a fresh process per file).
+    import subprocess
+
+    largest = max(amcs, key=lambda m: len(blobs[m]))
+    code = (
+        "import zipfile\nfrom motiongen.mocap.asfamc import read_amc, read_asf\n"
+        f"z = zipfile.ZipFile({str(src.path)!r}); amc = z.read({largest!r}); asf = read_asf('a', data=z.read({asfs[Path(largest).stem.split('_')[0]]!r}))\n"
+        "import tracemalloc\ntracemalloc.start()\nread_amc('m', asf, data=amc)\n"
+        "print(tracemalloc.get_traced_memory()[1] / 2**20)\n"
+    )
+    grew = float(subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.strip())
+    size = len(blobs[largest]) / 2**20
+    print(f"largest file {largest}: {size:.1f} MiB, peak Python allocations {grew:.0f} MiB while parsing it ({grew / size:.0f}x the file)")
 
 
 if __name__ == "__main__":

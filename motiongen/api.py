@@ -21,29 +21,24 @@ def generate(model: str = "default", *, count: int = 8, seconds: float = 4.0, se
     Clip i uses seed ``seed + i`` and equals the clip ``motiongen export`` writes for the same model,
     seed and chunk size. IK residuals are in each Motion's ``meta["ik"]``.
     """
-    import numpy as np
-
     from motiongen.errors import ValidationError
-    from motiongen.ik import IKConfig, solve
-    from motiongen.pipeline.run import _export_skeleton, _generator, model_label, sample_clips
+    from motiongen.ik import IKConfig
+    from motiongen.pipeline.run import _generator, model_label, sample_clips, solve_clip
 
     if count < 1:
         raise ValidationError(f"count must be at least 1, got {count}")
     gen = _generator(model)
-    skel = _export_skeleton()
     label = model_label(model)
     cfg = IKConfig(refine=refine, clean_feet=clean_feet)
     motions = []
     for start in range(0, count, chunk_size):
         seeds = [seed + i for i in range(start, min(start + chunk_size, count))]
         batch = sample_clips(gen, seeds, seconds)
-        for k, s in enumerate(seeds):
-            res = solve(batch.positions[k], skel, batch.fps, cfg)
-            meta = dict(res.motion.meta)
-            meta.update({"generator": batch.generator, "seed": s, "checkpoint_sha256": batch.meta.get("checkpoint_sha256", ""),
-                         "ik": {"max_position_error_m": float(np.max(res.position_error_m)),
-                                "mean_position_error_m": float(np.mean(res.position_error_m))}})
-            motions.append(res.motion.replace(name=f"{label}_{s}_{start + k:04d}", meta=meta))
+        for k in range(len(seeds)):
+            motion, residuals = solve_clip(batch, k, start + k, label, cfg)
+            meta = dict(motion.meta)
+            meta["ik"] = residuals.model_dump()
+            motions.append(motion.replace(meta=meta))
     return motions
 
 
@@ -66,7 +61,7 @@ def export(motions: Motion | list[Motion], path: str | Path, format: str | None 
     written = []
     for m in motions:
         p = path / f"{m.name}{ext}"
-        export_motion(m, p, format={"usda": "usd", "usdc": "usd"}.get(fmt, fmt), mesh=mesh, overwrite=overwrite, metadata=metadata or {})
+        export_motion(m, p, format=fmt, mesh=mesh, overwrite=overwrite, metadata=metadata or {})
         written.append(p)
     return written
 

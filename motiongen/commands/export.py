@@ -52,8 +52,6 @@ def command(formats, model, count, seconds, seed, out, name, fps, mesh, clean_fe
                        fps=fps, mesh=mesh, ik=IKOptions(refine=refine, clean_feet=clean_feet))
     job = Job(output=str(out), assets=[group])
     if overwrite:
-        from motiongen.pipeline.manifest import manifest_name
-
         for p in Path(out).glob("manifest*.json"):
             p.unlink()
     summary = run_job(job, out=out, shard=parse_shard(shard), workers=workers, executor=executor, ray_address=ray_address,

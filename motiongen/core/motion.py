@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -112,13 +113,8 @@ class Motion:
         return Motion(self.skeleton, self.fps, self.rotations[start:stop], self.root_positions[start:stop], self.name, self.meta, tr)
 
     def replace(self, **changes) -> "Motion":
-        values = {
-            "skeleton": self.skeleton, "fps": self.fps, "rotations": self.rotations,
-            "root_positions": self.root_positions, "name": self.name, "meta": self.meta,
-            "joint_translations": self.joint_translations,
-        }
-        values.update(changes)
-        return Motion(**values)
+        """A copy with some fields changed (validated like a new Motion)."""
+        return dataclasses.replace(self, **changes)
 
 
 @dataclass(frozen=True, eq=False)

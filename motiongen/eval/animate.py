@@ -6,9 +6,7 @@ as lines, a floor grid at y = 0 and the root's trajectory projected on the floor
 
 from __future__ import annotations
 
-import os
 import shutil
-import tempfile
 from pathlib import Path
 
 import numpy as np
@@ -81,15 +79,12 @@ def animate(positions: np.ndarray, parents, path: str | Path, *, fps: float = 30
         return artists
 
     anim = animation.FuncAnimation(fig, draw, frames=T, interval=1000 * stride / fps, blit=False)
-    fd, tmp = tempfile.mkstemp(prefix=".motiongen-tmp-", suffix=ext, dir=path.parent)
-    os.close(fd)
+    from motiongen.fileio import atomic_output
+
     try:
         writer = animation.PillowWriter(fps=fps / stride) if ext == ".gif" else animation.FFMpegWriter(fps=fps / stride)
-        anim.save(tmp, writer=writer)
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
+        with atomic_output(path, suffix=ext) as tmp:
+            anim.save(tmp, writer=writer)
     finally:
         plt.close(fig)
-        if os.path.exists(tmp):
-            os.unlink(tmp)
     return path

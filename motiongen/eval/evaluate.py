@@ -117,6 +117,7 @@ def evaluate(models: list[str], data: str | Path, *, n: int = 1000, repeats: int
     rows = []
 
     def score(row: RowResult, pos: np.ndarray, *, is_real: bool):
+        """Every metric of one set of clips; the real row's memorisation figure is set once below."""
         feat = features_of(pos)
         row.add("fid", M.fid(feat, test_feat))
         row.add("kid", M.kid(feat, test_feat, seed=seed))
@@ -130,8 +131,8 @@ def evaluate(models: list[str], data: str | Path, *, n: int = 1000, repeats: int
         row.add("floating", M.foot_floating_m(pos))
         row.add("bone_std", M.bone_length_std_m(pos))
         row.add("ik_residual", ik_residual_m(pos))
-        vec = M.pose_sequence_vectors(pos)
-        row.add("nn_dist", float(np.median(M.nearest_distances(vec, train_vec, exclude_self=is_real))))
+        if not is_real:
+            row.add("nn_dist", float(np.median(M.nearest_distances(M.pose_sequence_vectors(pos), train_vec))))
         row.add("fid_hand", M.fid(hand_of(pos), test_hand))
 
     from tqdm import tqdm
@@ -144,7 +145,7 @@ def evaluate(models: list[str], data: str | Path, *, n: int = 1000, repeats: int
         score(real, train_pos[idx], is_real=True)
     real.seconds = time.perf_counter() - t0
     # The memorisation reference for real data: test windows to their nearest training window.
-    real.values["nn_dist"] = [float(np.median(M.nearest_distances(M.pose_sequence_vectors(test_pos), train_vec)))] * repeats
+    real.add("nn_dist", float(np.median(M.nearest_distances(M.pose_sequence_vectors(test_pos), train_vec))))
     rows.append(real)
     from motiongen.models import load as load_model
 

@@ -163,9 +163,8 @@ def train_extractor(dataset_path: str | Path, out: str | Path, cfg: ExtractorCon
         "weights": {k: v.detach().clone() for k, v in net.state_dict().items()},
         "history": json.dumps(history),
     }
-    out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_name("." + out.name + ".tmp")
-    torch.save(state, tmp)
-    tmp.replace(out)
+    from motiongen.fileio import atomic_output
+
+    with atomic_output(out) as tmp:
+        torch.save(state, tmp)
     return history[-1]

@@ -30,36 +30,6 @@ class PositionSource:
     label: str
 
 
-def _parents_from_paths(paths: list[str]) -> np.ndarray:
-    index = {p: i for i, p in enumerate(paths)}
-    parents = []
-    for p in paths:
-        parent = p.rsplit("/", 1)[0] if "/" in p else None
-        parents.append(index.get(parent, -1) if parent else -1)
-    return np.array(parents)
-
-
-def _usd_parents(path: Path) -> np.ndarray:
-    from pxr import Usd, UsdSkel
-
-    stage = Usd.Stage.Open(str(path))
-    skel = next(p for p in stage.Traverse() if p.IsA(UsdSkel.Skeleton))
-    return _parents_from_paths([str(t) for t in UsdSkel.Skeleton(skel).GetJointsAttr().Get()])
-
-
-def _gltf_parents(path: Path, names: tuple[str, ...]) -> np.ndarray:
-    import pygltflib
-
-    gltf = pygltflib.GLTF2().load(str(path))
-    joints = list(gltf.skins[0].joints) if gltf.skins else [i for i, n in enumerate(gltf.nodes) if n.mesh is None]
-    parent_node = {}
-    for i, n in enumerate(gltf.nodes):
-        for c in n.children or []:
-            parent_node[c] = i
-    where = {node: k for k, node in enumerate(joints)}
-    return np.array([where.get(parent_node.get(node, -1), -1) for node in joints])
-
-
 def read_positions(source: str | Path) -> PositionSource:
     """Positions of any supported source; raises ValidationError / MotionFormatError naming it."""
     text = str(source)
@@ -109,12 +79,12 @@ def read_positions(source: str | Path) -> PositionSource:
         from motiongen.exporters.readback import read_usd
 
         rb = read_usd(path)
-        return PositionSource(rb.positions[None], _usd_parents(path), rb.names, rb.fps, path.name)
+        return PositionSource(rb.positions[None], rb.parents, rb.names, rb.fps, path.name)
     if ext in GLTF_EXTENSIONS:
         from motiongen.exporters.readback import read_gltf
 
         rb = read_gltf(path)
-        return PositionSource(rb.positions[None], _gltf_parents(path, rb.names), rb.names, rb.fps, path.name)
+        return PositionSource(rb.positions[None], rb.parents, rb.names, rb.fps, path.name)
     raise MotionFormatError(f"cannot preview {ext or 'a file without extension'}; expected .npz, .bvh, .amc, "
                             f"{', '.join(USD_EXTENSIONS + GLTF_EXTENSIONS)}", path)
 

@@ -198,11 +198,16 @@ def export(
 
 
 def apply_hook(doc, on_document):
-    """Run the ``on_document`` hook: its return value replaces ``doc`` unless it is None."""
+    """Run the ``on_document`` hook: its return value replaces ``doc`` unless it is None; a value of
+    another type than ``doc`` raises ExportError (the writer could not write it)."""
     if on_document is None:
         return doc
     result = on_document(doc)
-    return doc if result is None else result
+    if result is None:
+        return doc
+    if not isinstance(result, type(doc)):
+        raise ExportError(f"on_document must return a {type(doc).__module__}.{type(doc).__name__} or None, got {type(result).__name__}")
+    return result
 
 
 __all__ = ["FormatSpec", "FORMATS", "formats", "format_for_path", "get_format", "known_extensions", "export"]

@@ -19,6 +19,7 @@ import numpy as np
 
 from motiongen.core.motion import Motion
 from motiongen.errors import ExportError
+from motiongen.fileio import TEMP_PREFIX
 
 # The process umask, read once at import (os.umask can only be read by setting it): temporary files
 # are created 0600 by mkstemp; the final file gets the mode a plain open() would give it.
@@ -59,7 +60,8 @@ def atomic_path(path: str | os.PathLike, overwrite: bool) -> Iterator[Path]:
     path = check_destination(path, overwrite)
     suffix = "".join(path.suffixes[-1:])
     try:
-        fd, tmp_name = tempfile.mkstemp(prefix=f".{path.stem}.", suffix=".tmp" + suffix, dir=path.parent)
+        # The shared motiongen temp prefix: the pipeline removes such leftovers after a killed run.
+        fd, tmp_name = tempfile.mkstemp(prefix=TEMP_PREFIX + path.stem + ".", suffix=suffix, dir=path.parent)
     except OSError as e:
         raise ExportError(f"cannot write {path}: {e.strerror or e}") from None
     os.close(fd)

@@ -252,8 +252,6 @@ def export(
     _io.check_destination(path, overwrite)
     doc = gather_document(motion, scale=scale)
     doc = apply_hook(doc, on_document)
-    if not isinstance(doc, BVHDocument):
-        raise ExportError(f"on_document must return a BVHDocument or None, got {type(doc).__name__}")
     text = doc.to_text()
     return _io.write_atomically(path, lambda tmp: tmp.write_text(text, encoding="ascii", newline="\n"), overwrite)
 

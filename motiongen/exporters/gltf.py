@@ -79,8 +79,6 @@ def export(
     _io.check_destination(path, overwrite)
     gltf = gather_gltf(motion, mesh=mesh, metadata=metadata)
     gltf = apply_hook(gltf, on_document)
-    if not isinstance(gltf, GLTF2):
-        raise ExportError(f"on_document must return a pygltflib.GLTF2 or None, got {type(gltf).__name__}")
     return write_gltf(gltf, path, overwrite=overwrite)
 
 

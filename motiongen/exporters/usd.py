@@ -73,8 +73,6 @@ def export(
     _io.check_destination(path, overwrite)
     stage = gather_stage(motion, mesh=mesh, metadata=metadata)
     stage = apply_hook(stage, on_document)
-    if not isinstance(stage, Usd.Stage):
-        raise ExportError(f"on_document must return a Usd.Stage or None, got {type(stage).__name__}")
     return write_stage(stage, path, overwrite=overwrite)
 
 

@@ -130,8 +130,8 @@ def mean_export_skeleton(skeletons: list[Skeleton]) -> Skeleton:
     """Mean rest offsets over several subjects' export skeletons (DESIGN §4's default)."""
     if not skeletons:
         raise ValidationError("need at least one skeleton to average")
-    offs = np.mean([export_skeleton_from(s).offsets if s.names != EXPORT_JOINTS else s.offsets for s in skeletons], axis=0)
-    return Skeleton(EXPORT_JOINTS, export_skeleton_from(skeletons[0]).parents if skeletons[0].names != EXPORT_JOINTS else skeletons[0].parents, offs)
+    exports = [s if s.names == EXPORT_JOINTS else export_skeleton_from(s) for s in skeletons]
+    return exports[0].with_offsets(np.mean([s.offsets for s in exports], axis=0))
 
 
 def default_export_skeleton() -> Skeleton:

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import json
 import os
-import re
 from pathlib import Path
 
 from motiongen import __version__
@@ -14,7 +13,6 @@ from motiongen.schemas.job import AssetRecord, Manifest
 
 MANIFEST_NAME = "manifest.json"
 LOCK_NAME = ".motiongen.lock"
-_EXPORTER_TEMP = re.compile(r"^\..*\.[A-Za-z0-9_]{8}\.tmp(\.[A-Za-z0-9]+)?$")
 
 
 def manifest_name(shard: tuple[int, int] | None) -> str:
@@ -75,7 +73,8 @@ def write_manifest(out_dir: Path, records: list[AssetRecord], job_sha256: str, s
 
 
 def clean_temp_files(out_dir: Path) -> int:
-    """Remove temp files that a killed run left behind (only motiongen's own, by prefix)."""
+    """Remove temp files that a killed run left behind: only motiongen's own, which all carry
+    :data:`motiongen.fileio.TEMP_PREFIX` (exporters, manifests, checkpoints, previews alike)."""
     n = 0
     for p in out_dir.rglob(TEMP_PREFIX + "*"):
         try:
@@ -83,14 +82,6 @@ def clean_temp_files(out_dir: Path) -> int:
             n += 1
         except OSError:
             pass
-    for p in out_dir.rglob(".*.tmp*"):
-        # The exporters' temp files: ".<stem>.<8 random chars>.tmp<.ext>" (motiongen.exporters._io).
-        if _EXPORTER_TEMP.match(p.name):
-            try:
-                p.unlink()
-                n += 1
-            except OSError:
-                pass
     return n
 
 

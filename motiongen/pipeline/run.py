@@ -56,10 +56,6 @@ class RunSummary:
     manifest: Path | None = None
     interrupted: bool = False
 
-    @property
-    def records(self) -> list[AssetRecord]:
-        return self.written
-
     def table(self) -> str:
         """A human summary: files, frames, IK residuals, time."""
         rows = [("format", "files", "frames", "IK max err (mm)", "IK mean err (mm)", "MB")]
@@ -172,19 +168,36 @@ def _export_skeleton():
     return _MODEL_CACHE["__export_skeleton__"]
 
 
-def _mesh_for(skeleton):
-    from motiongen.exporters.mesh import body_mesh
+def solve_clip(batch, k: int, index: int, label: str, cfg):
+    """Clip ``k`` of a PositionBatch -> (Motion on the export skeleton, IKResiduals).
 
-    return body_mesh(skeleton)  # cached per skeleton by the mesh module
+    The one place a generated clip becomes a Motion: name ``{label}_{seed}_{index:04d}`` and
+    provenance in ``meta`` (generator, seed, checkpoint SHA-256); used by jobs and ``motiongen.generate``.
+    """
+    import numpy as np
+
+    from motiongen.ik import solve
+
+    seed = int(batch.seeds[k])
+    result = solve(batch.positions[k], _export_skeleton(), batch.fps, cfg)
+    meta = dict(result.motion.meta)
+    meta.update({"generator": batch.generator, "seed": seed, "checkpoint_sha256": str(batch.meta.get("checkpoint_sha256", ""))})
+    residuals = IKResiduals(
+        max_position_error_m=float(np.max(result.position_error_m)),
+        mean_position_error_m=float(np.mean(result.position_error_m)),
+        max_bone_length_error_m=float(np.max(result.bone_length_error_m)),
+        foot_skating_before=result.stats.get("foot_skating_before"),
+        foot_skating_after=result.stats.get("foot_skating_after"),
+    )
+    return result.motion.replace(name=f"{label}_{seed}_{index:04d}", meta=meta), residuals
 
 
 def process_chunk(job: Job, chunk: Chunk, out_dir: str, skip: frozenset[str], hooks=None) -> tuple[list[AssetRecord], list[str]]:
     """Sample, solve and write one chunk; returns the records of the assets written and failures."""
-    import numpy as np
-
     from motiongen.core.motion import PositionBatch
     from motiongen.exporters import export as export_motion
-    from motiongen.ik import IKConfig, solve
+    from motiongen.exporters.mesh import body_mesh
+    from motiongen.ik import IKConfig
     from motiongen.mocap.resample import resample
 
     out = Path(out_dir)
@@ -212,7 +225,6 @@ def process_chunk(job: Job, chunk: Chunk, out_dir: str, skip: frozenset[str], ho
         return records, failures
     if not isinstance(batch, PositionBatch):
         raise HookError(f"after_sample hooks must return a PositionBatch, got {type(batch).__name__}")
-    skel = _export_skeleton()
     cfg = IKConfig(refine=group.ik.refine, clean_feet=group.ik.clean_feet)
     for k, clip_index in enumerate(chunk.indices):
         planned = chunk.assets[k]
@@ -220,19 +232,7 @@ def process_chunk(job: Job, chunk: Chunk, out_dir: str, skip: frozenset[str], ho
         if not todo:
             continue
         asset_name = f"{group.group}[{clip_index}]"
-        result = solve(batch.positions[k], skel, batch.fps, cfg)
-        motion = result.motion.replace(name=f"{label}_{chunk.seeds[k]}_{clip_index:04d}")
-        meta = dict(motion.meta)
-        meta.update({"generator": batch.generator, "seed": int(chunk.seeds[k]), "checkpoint_sha256": ckpt_sha})
-        motion = motion.replace(meta=meta)
-        stats = getattr(result, "stats", {}) or {}
-        residuals = IKResiduals(
-            max_position_error_m=float(np.max(result.position_error_m)),
-            mean_position_error_m=float(np.mean(result.position_error_m)),
-            max_bone_length_error_m=float(np.max(result.bone_length_error_m)),
-            foot_skating_before=stats.get("foot_skating_before"),
-            foot_skating_after=stats.get("foot_skating_after"),
-        )
+        motion, residuals = solve_clip(batch, k, clip_index, label, cfg)
         motion = guarded(lambda: run_stage(hooks, "after_ik", motion, asset=asset_name), asset_name)
         if motion is None:
             continue
@@ -241,20 +241,16 @@ def process_chunk(job: Job, chunk: Chunk, out_dir: str, skip: frozenset[str], ho
             continue
         if abs(motion.fps - group.fps) > 1e-9:
             motion = resample(motion, group.fps)
-        mesh = _mesh_for(motion.skeleton) if group.mesh else None
+        mesh = body_mesh(motion.skeleton) if group.mesh else None  # cached per skeleton
         for asset in todo:
             path = out / asset.path
-            path.parent.mkdir(parents=True, exist_ok=True)
             metadata = {"generator": batch.generator, "seed": int(chunk.seeds[k]), "checkpoint_sha256": ckpt_sha,
                         "model": label, "clip_index": int(clip_index)}
-            try:
-                export_motion(motion, path, format=_exporter_format(asset.format), mesh=mesh, overwrite=True,
-                              metadata=metadata, on_document=document_callback(hooks, asset.path))
-            except HookError as e:
-                if job.on_error == "warn":
-                    failures.append(f"{asset.path}: {e}")
-                    continue
-                raise
+            # The exporter registry resolves usda/usdc to the USD writer by extension.
+            written = guarded(lambda: export_motion(motion, path, format=asset.format, mesh=mesh, overwrite=True, metadata=metadata,
+                                                    on_document=document_callback(hooks, asset.path)), asset.path)
+            if written is None:
+                continue
             rec = AssetRecord(path=asset.path, format=asset.format, group=group.group, index=int(clip_index),
                               seed=int(chunk.seeds[k]), model=label, checkpoint_sha256=ckpt_sha, frames=motion.num_frames,
                               fps=motion.fps, ik=residuals, sha256=mf.sha256_file(path), bytes=path.stat().st_size)
@@ -267,11 +263,6 @@ def process_chunk(job: Job, chunk: Chunk, out_dir: str, skip: frozenset[str], ho
             if _STOP["requested"]:
                 return records, failures
     return records, failures
-
-
-def _exporter_format(fmt: str) -> str:
-    """Job format names -> exporter registry names (usd/usda/usdc share the USD writer)."""
-    return {"usda": "usd", "usdc": "usd"}.get(fmt, fmt)
 
 
 def sample_clips(gen, seeds: list[int], seconds: float):

@@ -40,7 +40,8 @@ def test_job_writes_valid_assets_and_manifest(tiny_model, tmp_path):
         assert sha256_file(out / r.path) == r.sha256
         assert r.frames == 30 and r.fps == 30.0 and r.checkpoint_sha256 == sha256_file(tiny_model)
         assert r.ik.max_position_error_m >= r.ik.mean_position_error_m >= 0
-    assert [r.path for r in m.assets][:2] == ["vrnn-tiny_0000.usda", "vrnn-tiny_0000.glb"] or [r.index for r in m.assets] == sorted(r.index for r in m.assets)
+    # Records are sorted by group, clip, then format in FORMAT_EXTENSIONS order (usda before glb).
+    assert [r.path for r in m.assets][:4] == ["vrnn-tiny_0000.usda", "vrnn-tiny_0000.glb", "vrnn-tiny_0001.usda", "vrnn-tiny_0001.glb"]
     from motiongen.pipeline.validate import gltf_validator_dir, validate_gltf, validate_usd
 
     assert validate_usd(out / "vrnn-tiny_0000.usda") == []
