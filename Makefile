@@ -21,7 +21,7 @@ $(NODE_VALIDATOR): package.json
 
 install: $(STAMP)
 
-demo: $(STAMP)
+demo: $(STAMP) $(NODE_VALIDATOR)
 	$(VENV)/bin/motiongen demo --out demo-out
 
 test: $(STAMP) $(NODE_VALIDATOR)
