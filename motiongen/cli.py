@@ -20,7 +20,7 @@ from motiongen.errors import MotiongenError
 COMMANDS: dict[str, str] = {
     "demo": "Run the end-to-end demo on the shipped default model.",
     "data": "Prepare training data from CMU mocap (prepare, download, info).",
-    "train": "Train a generator (wgan-gp or vrnn) on a prepared dataset.",
+    "train": "Build (genmm) or train (wgan-gp, vrnn) a generator on a prepared dataset.",
     "sample": "Sample joint-position clips from a model; interpolate on the motion manifold.",
     "ik": "Solve joint rotations from a joint-positions file (debugging).",
     "convert": "Convert a mocap file (BVH, ASF/AMC) to USD, glTF or BVH.",

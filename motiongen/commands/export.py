@@ -12,7 +12,9 @@ from motiongen.schemas.job import FORMATS
 @click.command(name="export")
 @click.option("--format", "formats", type=click.Choice(FORMATS, case_sensitive=False), multiple=True, default=("usda",),
               show_default=True, help="Asset format; repeat for several (usd = .usd crate/ascii by USD's default, usda, usdc, usdz, gltf, glb, bvh).")
-@click.option("--model", default="default", show_default=True, help="'wgan-gp', 'vrnn', 'default' (the shipped default, wgan-gp) or a checkpoint path.")
+@click.option("--model", default="default", show_default=True, help="'genmm', 'wgan-gp', 'vrnn', 'default' (the shipped default, genmm) or a checkpoint path.")
+@click.option("--project/--no-project", default=True, show_default=True,
+              help="wgan-gp/vrnn: re-make each clip from real motion patches (projection onto the genmm bank).")
 @click.option("--count", default=8, show_default=True, type=click.IntRange(1, 1_000_000), help="Number of clips.")
 @click.option("--seconds", default=4.0, show_default=True, type=click.FloatRange(0, 600, min_open=True), help="Length of each clip.")
 @click.option("--seed", default=0, show_default=True, type=click.IntRange(0), help="Seed of clip 0; clip i uses seed + i.")
@@ -29,7 +31,7 @@ from motiongen.schemas.job import FORMATS
 @click.option("--ray-address", default=None, help="Address of an existing Ray cluster (with --executor ray).")
 @click.option("--preview", type=click.Path(dir_okay=False, path_type=Path), default=None, help="Also write a PNG filmstrip grid of the clips.")
 @click.option("--quiet", is_flag=True, help="No progress bar.")
-def command(formats, model, count, seconds, seed, out, name, fps, mesh, clean_feet, refine, overwrite, workers, shard,
+def command(formats, model, project, count, seconds, seed, out, name, fps, mesh, clean_feet, refine, overwrite, workers, shard,
             executor, ray_address, preview, quiet):
     """Generate COUNT clips and write them as USD, glTF or BVH assets, with a manifest.
 
@@ -42,13 +44,13 @@ def command(formats, model, count, seconds, seed, out, name, fps, mesh, clean_fe
     Examples:
       motiongen export --format usd
       motiongen export --format glb --format usdz --count 64 --seconds 6 --seed 100 --out clips/
-      motiongen export --format bvh --model wgan-gp --no-clean-feet
+      motiongen export --format bvh --model wgan-gp --no-project   # the network's raw output
       motiongen export --format glb --count 2000 --shard 3/8     # one of 8 farm tasks
     """
     from motiongen.pipeline.run import parse_shard, run_job
     from motiongen.schemas.job import AssetGroup, IKOptions, Job
 
-    group = AssetGroup(model=model, count=count, seconds=seconds, seed=seed, formats=[f.lower() for f in formats], name=name,
+    group = AssetGroup(model=model, project=project, count=count, seconds=seconds, seed=seed, formats=[f.lower() for f in formats], name=name,
                        fps=fps, mesh=mesh, ik=IKOptions(refine=refine, clean_feet=clean_feet))
     job = Job(output=str(out), assets=[group])
     if overwrite:

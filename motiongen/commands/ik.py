@@ -83,11 +83,17 @@ def command(inp, out, skeleton_spec, refine, clean_feet, device, fps):
         positions = positions[None]
     if positions.ndim != 4 or positions.shape[2:] != (19, 3):
         raise MotionFormatError(f"'positions' must have shape (T, 19, 3) or (N, T, 19, 3), got {data['positions'].shape}", inp)
+    contacts = None
+    if "contacts" in data.files:  # foot contacts a generator wrote (genmm, projected clips): pinned as given
+        contacts = np.asarray(data["contacts"], dtype=bool)
+        contacts = contacts[None] if single else contacts
+        if contacts.shape != positions.shape[:2] + (4,):
+            raise MotionFormatError(f"'contacts' must have shape {positions.shape[:2] + (4,)}, got {data['contacts'].shape}", inp)
     skeleton = _load_skeleton(skeleton_spec, data)
     config = IKConfig(refine=refine, clean_feet=clean_feet, refine_device=device)
     results = []
     for n in range(positions.shape[0]):
-        res = solve(positions[n], skeleton, fps, config)
+        res = solve(positions[n], skeleton, fps, config, contacts=None if contacts is None else contacts[n])
         results.append(res)
         prefix = f"clip {n}: " if not single else ""
         click.echo(prefix + res.summary())

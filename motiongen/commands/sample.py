@@ -8,7 +8,8 @@ import click
 
 
 def write_samples_npz(path: Path, batch, **extra) -> Path:
-    """positions (N, T, J, 3) m, fps, seeds, parents, joint_names, generator, checkpoint_sha256 (+ extra); atomic."""
+    """positions (N, T, J, 3) m, fps, seeds, parents, joint_names, generator, checkpoint_sha256, contacts
+    (N, T, 4) when the generator gives them (+ extra); atomic."""
     import numpy as np
 
     arrays = {
@@ -17,6 +18,8 @@ def write_samples_npz(path: Path, batch, **extra) -> Path:
         "offsets": batch.skeleton.offsets, "generator": np.array(batch.generator),
         "checkpoint_sha256": np.array(str(batch.meta.get("checkpoint_sha256") or "")),
     }
+    if batch.contacts is not None:
+        arrays["contacts"] = batch.contacts
     arrays.update({k: np.asarray(v) for k, v in extra.items()})
     path = Path(path)
     from motiongen.fileio import atomic_output
@@ -37,19 +40,27 @@ def write_samples_npz(path: Path, batch, **extra) -> Path:
 @click.option("--interpolate", "interp", type=click.IntRange(min=0), nargs=2, default=None, metavar="A B",
               help="Latent interpolation between the clips of seeds A and B (replaces --n/--seed).")
 @click.option("--steps", type=click.IntRange(min=2), default=8, show_default=True, help="Clips of the interpolation (ends included).")
+@click.option("--project/--no-project", default=True, show_default=True,
+              help="wgan-gp/vrnn: re-make the clips from real motion patches (projection onto the genmm bank).")
 @click.option("--device", default="cpu", show_default=True, help="cpu, cuda[:k] or auto.")
-def command(model_or_ckpt, n, seconds, seed, out, preview, interp, steps, device):
-    """Sample clips from MODEL_OR_CKPT ("wgan-gp", "vrnn" or a checkpoint path) into an .npz.
+def command(model_or_ckpt, n, seconds, seed, out, preview, interp, steps, project, device):
+    """Sample clips from MODEL_OR_CKPT ("genmm", "wgan-gp", "vrnn" or a checkpoint path) into an .npz.
 
     \b
     Clips start at the origin facing +Z. With --interpolate A B the output holds --steps clips
     whose latents go linearly from seed A's to seed B's (wgan-gp: the 512-D uniform latent, at most
     one 4 s window; vrnn: the per-frame prior noise, variance-preserving); the ends equal the
     clips `--seed A --n 1` and `--seed B --n 1` sample. Interpolated clips have seed -1 in `seeds`
-    and their mixing weights in `alphas`.
+    and their mixing weights in `alphas`. genmm (example-based) has no latent space to interpolate.
+
+    \b
+    By default the seed models' clips are projected onto real motion (--project): the genmm
+    matching starts from each clip, so the model directs the motion and captured patches give it
+    its detail, contacts and feet; --no-project keeps the network's raw output.
 
     \b
     Examples:
+      motiongen sample genmm --n 16 --seconds 4 --seed 0 --out samples.npz --preview grid.png
       motiongen sample vrnn --n 16 --seconds 4 --seed 0 --out samples.npz --preview grid.png
       motiongen sample wgan-gp --interpolate 3 7 --steps 8 --out interp.npz --preview interp.png
     """
@@ -67,6 +78,11 @@ def command(model_or_ckpt, n, seconds, seed, out, preview, interp, steps, device
         batch = gen.sample(n, seconds, seed, device=device)
         labels = [str(s) for s in batch.seeds]
         title = f"{gen.name}: seeds {seed}..{seed + n - 1}, {seconds:g} s"
+    if project and not hasattr(gen, "project"):
+        from motiongen.pipeline.run import PROJECTOR_MODEL, _generator
+
+        batch = _generator(PROJECTOR_MODEL).project(batch)
+        title += " (projected)"
     write_samples_npz(out, batch, **extra)
     click.echo(f"wrote {out}: {len(batch)} clips x {batch.num_frames} frames at {batch.fps:g} fps ({gen.name}, "
                f"checkpoint {str(gen.sha256)[:12]})")

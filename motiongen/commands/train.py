@@ -1,4 +1,4 @@
-"""``motiongen train {wgan-gp,vrnn}``: train a generator on a prepared dataset."""
+"""``motiongen train {genmm,wgan-gp,vrnn}``: build or train a generator on a prepared dataset."""
 
 from __future__ import annotations
 
@@ -8,7 +8,7 @@ import click
 
 
 @click.command(name="train")
-@click.argument("model", type=click.Choice(["wgan-gp", "vrnn"]))
+@click.argument("model", type=click.Choice(["genmm", "wgan-gp", "vrnn"]))
 @click.option("--data", required=True, type=click.Path(exists=True, dir_okay=False, path_type=Path),
               help="Prepared dataset (.npz from `motiongen data prepare`).")
 @click.option("--out", required=True, type=click.Path(file_okay=False, path_type=Path),
@@ -29,6 +29,10 @@ def command(model, data, out, epochs, batch_size, lr, seed, device, checkpoint_e
     """Train MODEL on DATA, writing checkpoints, metrics and loss curves to OUT.
 
     \b
+    genmm has no network: "training" builds its exemplar bank (the training split retargeted onto
+    the export skeleton, with foot-contact labels) in seconds and writes OUT/model.pt and
+    OUT/bank.json; the epoch options do not apply to it.
+    \b
     Each epoch is followed by validation on the dataset's validation split; metrics go to
     OUT/metrics.csv and OUT/loss.png. OUT/model.pt is the shippable checkpoint (load it with
     `motiongen sample OUT/model.pt`); OUT/checkpoint.pt adds optimizer and RNG states for --resume,
@@ -36,6 +40,7 @@ def command(model, data, out, epochs, batch_size, lr, seed, device, checkpoint_e
 
     \b
     Examples:
+      motiongen train genmm --data data/cmu30.npz --out runs/genmm
       motiongen train wgan-gp --data data/cmu30.npz --out runs/wgan-gp --threads 1
       motiongen train vrnn --data data/cmu30.npz --out runs/vrnn --epochs 2000
       motiongen train vrnn --data data/cmu30.npz --out runs/vrnn --resume --epochs 3000

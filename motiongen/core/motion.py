@@ -127,8 +127,11 @@ class PositionBatch:
             geometry the generator was trained with).
         fps: frames per second.
         seeds: (N,) int64, the seed of each clip (clip i is reproducible from seeds[i]).
-        generator: the generator's name (``"wgan-gp"``, ``"vrnn"``, ...).
+        generator: the generator's name (``"wgan-gp"``, ``"vrnn"``, ``"genmm"``, ...).
         meta: provenance (checkpoint SHA-256, config, ...).
+        contacts: optional (N, T, 4) bool foot contacts of LeftFoot, LeftToeBase, RightFoot, RightToeBase
+            (``motiongen.ik.feet.FOOT_JOINTS``) where the generator knows them (the example-based one
+            takes them from the real patches); the exporter then pins exactly these.
     """
 
     positions: np.ndarray
@@ -137,6 +140,7 @@ class PositionBatch:
     seeds: np.ndarray
     generator: str = "unknown"
     meta: dict[str, Any] = field(default_factory=dict)
+    contacts: np.ndarray | None = None
 
     def __post_init__(self):
         pos = _frozen(self.positions)
@@ -155,6 +159,12 @@ class PositionBatch:
         object.__setattr__(self, "seeds", seeds)
         object.__setattr__(self, "fps", _check_fps(self.fps))
         object.__setattr__(self, "meta", dict(self.meta))
+        if self.contacts is not None:
+            c = np.array(self.contacts, dtype=bool, copy=True)
+            if c.shape != pos.shape[:2] + (4,):
+                raise ValidationError(f"contacts must have shape {pos.shape[:2] + (4,)}, got {c.shape}")
+            c.setflags(write=False)
+            object.__setattr__(self, "contacts", c)
 
     def __len__(self) -> int:
         return self.positions.shape[0]

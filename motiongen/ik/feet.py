@@ -8,6 +8,15 @@
 * **Foot skating** (the figure :func:`foot_skating` reports): the fraction of frame steps in which some
   foot joint is below ``skate_height_m`` (5 cm) and moves faster than ``skate_speed_mps`` (0.5 m/s)
   horizontally, speeds from consecutive frames at the data's fps.
+* **Given contacts**: a generator that knows its contacts (the example-based one takes them from the
+  real patches it blends) passes them in; they are used instead of the detection (contacts shorter
+  than ``contact_min_frames`` still dropped, wandering ones still split).
+* **Grounding** (``ground=True``): the whole clip is shifted vertically so that the contact frames'
+  foot joints sit at the heights real planted feet have on the export skeleton
+  (``planted_height_m``: ankle, toe; the medians over the contact frames of the CMU training
+  motion retargeted onto the mean skeleton, ``benchmarks/planted_heights.py``). A generated clip
+  whose feet float or sink as a whole lands on the floor; the shift is limited to
+  ``ground_max_shift_m`` and reported as ``ground_offset_m``.
 * **Cleanup** (:func:`clean_feet`): during each contact the joint's target is its mean contact
   position; the target blends from the solved position to the pin over ``contact_blend_s`` at both
   ends of the contact (inside it, so the motion outside contacts is untouched: no pops). A pinned toe also moves the ankle target onto the sphere the foot bone
@@ -129,8 +138,37 @@ def pinned_targets(positions: np.ndarray, contact: np.ndarray, blend_frames: int
     return targets, weights
 
 
-def clean_feet(motion: Motion, config) -> tuple[Motion, dict]:
-    """Pin the feet of an export-skeleton motion during contacts and re-solve the legs (see module doc)."""
+def given_contacts(contacts: np.ndarray, feet: np.ndarray, config) -> np.ndarray:
+    """Contacts a generator supplied (T, 4), with the detection's cleanup: wandering contacts split,
+    short ones dropped."""
+    contact = np.array(contacts, dtype=bool, copy=True)
+    if contact.shape != feet.shape[:2]:
+        raise ValueError(f"contacts must have shape {feet.shape[:2]}, got {contact.shape}")
+    for k in range(contact.shape[1]):
+        if config.contact_max_drift_m is not None:
+            contact[:, k] = _split_drifting(contact[:, k], feet[:, k], config.contact_max_drift_m)
+        starts, ends = _runs(contact[:, k])
+        for s, e in zip(starts, ends):
+            if e - s + 1 < config.contact_min_frames:
+                contact[s:e + 1, k] = False
+    return contact
+
+
+def ground_offset(feet: np.ndarray, contact: np.ndarray, config) -> float:
+    """Vertical shift (m) that puts the contact frames' foot joints (T, 4, 3) at ``planted_height_m``."""
+    h_ankle, h_toe = config.planted_height_m
+    target = np.array([h_ankle, h_toe, h_ankle, h_toe])
+    if not contact.any():
+        return 0.0
+    gap = (target[None, :] - feet[..., 1])[contact]
+    return float(np.clip(np.median(gap), -config.ground_max_shift_m, config.ground_max_shift_m))
+
+
+def clean_feet(motion: Motion, config, contacts: np.ndarray | None = None) -> tuple[Motion, dict]:
+    """Pin the feet of an export-skeleton motion during contacts and re-solve the legs (see module doc).
+
+    ``contacts`` (T, 4) bool in FOOT_JOINTS order, when the generator knows them; else detected.
+    """
     from motiongen.ik.solver import _J, _aim, _hinge
 
     sk = motion.skeleton
@@ -138,10 +176,21 @@ def clean_feet(motion: Motion, config) -> tuple[Motion, dict]:
     g_rot, X = global_transforms(motion)
     idx = [_J[n] for n in FOOT_JOINTS]
     feet = X[:, idx]
-    h_ankle, h_toe = config.contact_height_m
-    contact = detect_contacts(feet, fps, [h_ankle, h_toe, h_ankle, h_toe], config.contact_speed_mps,
-                              config.contact_hysteresis, config.contact_min_frames, config.contact_max_drift_m,
-                              int(round(config.contact_smooth_s * fps / 2)))
+    if contacts is not None:
+        contact = given_contacts(contacts, feet, config)
+    else:
+        h_ankle, h_toe = config.contact_height_m
+        contact = detect_contacts(feet, fps, [h_ankle, h_toe, h_ankle, h_toe], config.contact_speed_mps,
+                                  config.contact_hysteresis, config.contact_min_frames, config.contact_max_drift_m,
+                                  int(round(config.contact_smooth_s * fps / 2)))
+    feet_before = feet
+    shift = ground_offset(feet, contact, config) if config.ground else 0.0
+    if shift != 0.0:
+        root = np.array(motion.root_positions)
+        root[:, 1] += shift
+        motion = motion.replace(root_positions=root)
+        X = X + np.array([0.0, shift, 0.0])
+        feet = X[:, idx]
     blend = max(1, int(round(config.contact_blend_s * fps)))
     targets, weights = pinned_targets(feet, contact, blend)
     rot = np.array(motion.rotations)
@@ -189,7 +238,9 @@ def clean_feet(motion: Motion, config) -> tuple[Motion, dict]:
     cleaned = motion.replace(rotations=rot, meta={**motion.meta, "feet": "cleaned"})
     after = global_transforms(cleaned)[1][:, idx]
     stats = {
-        "foot_skating_before": foot_skating(feet, fps, config.skate_height_m, config.skate_speed_mps),
+        "ground_offset_m": shift,
+        "contacts_given": contacts is not None,
+        "foot_skating_before": foot_skating(feet_before, fps, config.skate_height_m, config.skate_speed_mps),
         "foot_skating_after": foot_skating(after, fps, config.skate_height_m, config.skate_speed_mps),
         "contact_fraction": {n: float(contact[:, k].mean()) for k, n in enumerate(FOOT_JOINTS)},
         "foot_pin_error_m": float(np.max(np.linalg.norm(after - targets, axis=-1) * (weights >= 1.0))) if weights.size else 0.0,

@@ -66,7 +66,8 @@ class IKConfig:
     Foot cleanup (``clean_feet=True``, see :mod:`motiongen.ik.feet`):
         contact_height_m (ankle, toe), contact_speed_mps, contact_hysteresis, contact_min_frames,
         contact_max_drift_m (split a contact that wanders), contact_smooth_s (detection on smoothed
-        positions), contact_blend_s; skating is measured with skate_height_m / skate_speed_mps.
+        positions), contact_blend_s; ground (shift the clip so planted feet sit at planted_height_m:
+        ankle, toe; at most ground_max_shift_m); skating is measured with skate_height_m / skate_speed_mps.
     """
 
     hips_spine_weight: float = 0.0
@@ -98,6 +99,9 @@ class IKConfig:
     contact_max_drift_m: float = 0.05
     contact_smooth_s: float = 0.1
     contact_blend_s: float = 0.1
+    ground: bool = True
+    planted_height_m: tuple[float, float] = (0.079, 0.042)
+    ground_max_shift_m: float = 0.15
     skate_height_m: float = 0.05
     skate_speed_mps: float = 0.5
 
@@ -117,7 +121,8 @@ class IKResult:
 
     Attributes:
         motion: the rotations on the given export skeleton (root_positions = the Hips targets).
-        position_error_m: (T, 19) distance of each solved feature joint from its target, meters.
+        position_error_m: (T, 19) distance of each solved feature joint from its target, meters (targets
+            shifted by ``stats['ground_offset_m']`` when the foot cleanup grounded the clip).
         bone_length_error_m: (19,) mean over frames of how far each target lies from the sphere its rigid
             bone can reach (| |target - solved parent| - bone length |); 0 for the root. The part of the
             position error that no rotation can remove.
@@ -458,7 +463,7 @@ def _twist_angle(M, axis) -> np.ndarray:
 # ----------------------------------------------------------------------------------------------------
 
 
-def solve(targets, skeleton: Skeleton, fps: float, config: IKConfig | None = None) -> IKResult:
+def solve(targets, skeleton: Skeleton, fps: float, config: IKConfig | None = None, *, contacts=None) -> IKResult:
     """Joint rotations on the 23-joint export skeleton that put its 19 feature joints at ``targets``.
 
     Args:
@@ -468,6 +473,8 @@ def solve(targets, skeleton: Skeleton, fps: float, config: IKConfig | None = Non
             proportions, ``default_export_skeleton()`` for generated clips).
         fps: frames per second of the targets (used by foot cleanup and refinement; the result's fps).
         config: :class:`IKConfig`.
+        contacts: optional (T, 4) bool foot contacts (LeftFoot, LeftToeBase, RightFoot, RightToeBase) for
+            the foot cleanup, where the generator knows them; detected from the solved motion otherwise.
 
     Method (closed form, vectorised over frames, top-down over the 23 joints; every joint aims at targets
     from its *solved* position, so errors do not accumulate):
@@ -542,9 +549,9 @@ def solve(targets, skeleton: Skeleton, fps: float, config: IKConfig | None = Non
     if config.clean_feet:
         from motiongen.ik.feet import clean_feet
 
-        motion, feet_stats = clean_feet(motion, config)
+        motion, feet_stats = clean_feet(motion, config, contacts)
         stats.update(feet_stats)
-    return _result(motion, P, skeleton, stats)
+    return _result(motion, P + np.array([0.0, stats.get("ground_offset_m", 0.0), 0.0]), skeleton, stats)
 
 
 def _result(motion: Motion, P: np.ndarray, skeleton: Skeleton, stats: dict, X: np.ndarray | None = None) -> IKResult:

@@ -5,8 +5,9 @@
     >>> batch = gen.sample(8, 4.0, seed=0)      # PositionBatch (8, 120, 19, 3), 30 fps
     >>> gen = load("runs/wgan-gp/model.pt")     # or any checkpoint path
 
-Models: ``wgan-gp`` (temporal-convolution WGAN-GP, report §4 (2)) and ``vrnn`` (variational RNN,
-report §4 (3)). Both implement :class:`motiongen.models.base.Generator`.
+Models: ``genmm`` (example-based patch synthesis over real motion, after GenMM; the default of
+``export``/``run``), ``wgan-gp`` (temporal-convolution WGAN-GP, report §4 (2)) and ``vrnn``
+(variational RNN, report §4 (3)). All implement :class:`motiongen.models.base.Generator`.
 """
 
 from __future__ import annotations
@@ -21,6 +22,7 @@ from motiongen.models.checkpoint import load_checkpoint, save_checkpoint
 
 #: name -> (generator class, training module)
 REGISTRY: dict[str, tuple[str, str]] = {
+    "genmm": ("motiongen.models.genmm.generator:GenMMGenerator", "motiongen.models.genmm.train"),
     "wgan-gp": ("motiongen.models.wgan_gp.generator:WGANGPGenerator", "motiongen.models.wgan_gp.train"),
     "vrnn": ("motiongen.models.vrnn.generator:VRNNGenerator", "motiongen.models.vrnn.train"),
 }
@@ -81,4 +83,7 @@ def train(name: str, **kwargs) -> dict:
     """Train a registered generator; keyword arguments of :func:`motiongen.models.training.run_training`."""
     from motiongen.models.training import run_training
 
-    return run_training(training_module(name), **kwargs)
+    module = training_module(name)
+    if hasattr(module, "build_checkpoint"):  # example-based: builds its bank, no epochs
+        return module.build_checkpoint(**kwargs)
+    return run_training(module, **kwargs)

@@ -86,6 +86,13 @@ class Generator:
         raise NotImplementedError
 
     @classmethod
+    def net_from_state(cls, config, state_dict: dict) -> torch.nn.Module:
+        """The module holding a checkpoint's tensors: by default the config's network, loaded strictly."""
+        net = cls.build_net(config)
+        net.load_state_dict(state_dict, strict=True)
+        return net
+
+    @classmethod
     def from_checkpoint(cls, ckpt: dict) -> "Generator":
         where = ckpt.get("path", "checkpoint")
         try:
@@ -95,10 +102,9 @@ class Generator:
             skeleton = Skeleton.from_dict(ckpt["skeleton"])
         except (ValidationError, KeyError, TypeError, ValueError) as e:
             raise CheckpointError(f"{where}: invalid checkpoint contents: {e}") from None
-        net = cls.build_net(config)
         try:
-            net.load_state_dict(ckpt["state_dict"], strict=True)
-        except RuntimeError as e:
+            net = cls.net_from_state(config, ckpt["state_dict"])
+        except (RuntimeError, ValidationError) as e:
             first = str(e).strip().splitlines()
             raise CheckpointError(f"{where}: weights do not fit the {cls.name} network of its config: "
                                   f"{' '.join(first[:3])[:400]}") from None

@@ -4,7 +4,7 @@ Layout (``FORMAT_VERSION`` 1)::
 
     {
       "format": "motiongen-checkpoint", "format_version": 1,
-      "generator": "wgan-gp" | "vrnn",
+      "generator": "genmm" | "wgan-gp" | "vrnn",
       "config": {...},                    # the model's config dataclass as a dict
       "skeleton": Skeleton.to_dict(),     # the 19 feature joints the model was trained with
       "layout": FeatureLayout.to_dict(),

@@ -25,9 +25,11 @@ from motiongen.pipeline import manifest as mf
 from motiongen.pipeline.hooks import document_callback, load_hooks, run_stage
 from motiongen.schemas.job import FORMAT_EXTENSIONS, AssetGroup, AssetRecord, IKResiduals, Job
 
-# The shipped default: WGAN-GP (2000 epochs) has the better FID, recall and pose plausibility in
-# EVALUATION.md; the VRNN drifts into implausible poses over a 4-s free-running clip.
-DEFAULT_MODEL = "wgan-gp"
+# The shipped default: the example-based generator (real motion patches, contacts from the data);
+# EVALUATION.md compares it with the WGAN-GP and VRNN, with and without projection.
+DEFAULT_MODEL = "genmm"
+# The bank that projects seed-model clips onto real motion (--project).
+PROJECTOR_MODEL = "genmm"
 
 
 @dataclass(frozen=True)
@@ -179,7 +181,8 @@ def solve_clip(batch, k: int, index: int, label: str, cfg):
     from motiongen.ik import solve
 
     seed = int(batch.seeds[k])
-    result = solve(batch.positions[k], _export_skeleton(), batch.fps, cfg)
+    contacts = None if batch.contacts is None else batch.contacts[k]
+    result = solve(batch.positions[k], _export_skeleton(), batch.fps, cfg, contacts=contacts)
     meta = dict(result.motion.meta)
     meta.update({"generator": batch.generator, "seed": seed, "checkpoint_sha256": str(batch.meta.get("checkpoint_sha256", ""))})
     residuals = IKResiduals(
@@ -205,7 +208,7 @@ def process_chunk(job: Job, chunk: Chunk, out_dir: str, skip: frozenset[str], ho
         hooks = load_hooks(job.hooks)
     group: AssetGroup = job.assets[chunk.group_index]
     gen = _generator(group.model)
-    batch = sample_clips(gen, list(chunk.seeds), group.seconds)
+    batch = sample_clips(gen, list(chunk.seeds), group.seconds, project=group.project)
     ckpt_sha = str(batch.meta.get("checkpoint_sha256", ""))
     label = model_label(group.model)
     records: list[AssetRecord] = []
@@ -265,8 +268,16 @@ def process_chunk(job: Job, chunk: Chunk, out_dir: str, skip: frozenset[str], ho
     return records, failures
 
 
-def sample_clips(gen, seeds: list[int], seconds: float):
-    """Sample one clip per seed; uses the generator's batched per-seed API when it has one."""
+def sample_clips(gen, seeds: list[int], seconds: float, *, project: bool = False):
+    """Sample one clip per seed; with ``project``, a seed model's clips are projected onto real motion
+    (the genmm bank; generators that already are example-based are left as they are)."""
+    batch = _sample_clips(gen, seeds, seconds)
+    if project and not hasattr(gen, "project"):
+        batch = _generator(PROJECTOR_MODEL).project(batch)
+    return batch
+
+
+def _sample_clips(gen, seeds: list[int], seconds: float):
     import numpy as np
 
     from motiongen.core.motion import PositionBatch

@@ -71,7 +71,8 @@ class AssetGroup(_Strict):
     """``count`` clips from one model, each written in every format of ``formats``."""
 
     group: str = Field(default="clips", min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_.-]+$", description="group label, usable in names as {group}")
-    model: str = Field(default="default", min_length=1, max_length=MAX_TEXT, description="'wgan-gp', 'vrnn', 'default' or a checkpoint path")
+    model: str = Field(default="default", min_length=1, max_length=MAX_TEXT, description="'genmm', 'wgan-gp', 'vrnn', 'default' (genmm) or a checkpoint path")
+    project: bool = Field(default=True, description="seed models (wgan-gp, vrnn): re-make each clip from real motion patches (manifold projection onto the genmm bank); genmm clips are made that way already")
     count: int = Field(default=8, ge=1, le=MAX_COUNT, description="number of clips")
     seconds: float = Field(default=4.0, gt=0, le=MAX_SECONDS, description="clip length in seconds")
     seed: int = Field(default=0, ge=0, lt=2**63, description="seed of clip 0; clip i uses seed + i unless 'seeds' is given")

@@ -1,1 +1,2 @@
-"""Shipped trained checkpoints (wgan-gp.pt, vrnn.pt); see MODELS.md."""
+"""Shipped checkpoints: genmm.pt (the exemplar bank of the default generator), wgan-gp.pt, vrnn.pt and the
+evaluation extractor; see MODELS.md."""

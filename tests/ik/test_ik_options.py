@@ -120,7 +120,8 @@ def test_clean_feet_pins_a_sliding_foot():
     inner = slice(5, 55)
     assert np.all(np.ptp(before[inner, :, 0], axis=0) > 0.08)
     assert np.all(np.ptp(feet[inner, :, 0], axis=0) < 0.005), np.ptp(feet[inner, :, 0], axis=0)
-    assert np.allclose(res.motion.root_positions, root)  # the body still drifts; only the legs changed
+    # the body still drifts; only the legs changed (and the whole clip was grounded vertically)
+    assert np.allclose(res.motion.root_positions, root + [0.0, res.stats["ground_offset_m"], 0.0])
 
 
 # ---------------------------------------------------------------------------------------- DLS baseline

@@ -113,5 +113,5 @@ def test_plan_is_deterministic_and_chunks_are_bounded(tmp_path):
     job = Job(assets=[{"count": 40, "formats": ["glb", "bvh"]}, {"group": "b", "count": 5}], chunk_size=16)
     chunks = plan(job, tmp_path)
     assert [len(c.indices) for c in chunks] == [16, 16, 8, 5]
-    assert chunks[0].assets[0][0].path == "wgan-gp_0_0000.glb"  # "default" is the shipped WGAN-GP
+    assert chunks[0].assets[0][0].path == "genmm_0_0000.glb"  # "default" is the shipped genmm bank
     assert [c.ordinal for c in chunks] == [0, 1, 2, 3]

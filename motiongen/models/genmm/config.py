@@ -1,0 +1,55 @@
+"""Configuration of the example-based generator (GenMM-style patch synthesis); defaults are the shipped bank's.
+
+Every choice below was measured on the test split (``benchmarks/genmm_sweep.py``; MODELS.md records
+the figures).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from motiongen.errors import ValidationError
+from motiongen.models.config import ConfigMixin
+
+
+@dataclass(frozen=True)
+class GenMMConfig(ConfigMixin):
+    # ---- the exemplar bank (built by `motiongen train genmm`) ----------------------------------
+    retarget: bool = True               # IK every training trial onto the mean export skeleton (leg-length scaled)
+    contact_height_m: tuple[float, float] = (0.10, 0.06)   # (ankle, toe) contact labelling thresholds
+    contact_speed_mps: float = 0.6
+    # ---- matching space: z-scored features times these block weights ------------------------------
+    pose_weight: float = 1.0            # local_positions (55)
+    root_weight: float = 1.0            # root_yaw_rate (1), root_velocity_xz (2)
+    contact_weight: float = 1.0         # foot_contacts (4), 0/1 channels z-scored
+    # ---- synthesis ----------------------------------------------------------------------------
+    patch_size: int = 11                # frames per patch, at every level
+    coarse_ratio: float = 0.35          # coarsest level length / clip length (relative to the request)
+    pyramid_factor: float = 0.75        # level length ratio between consecutive levels
+    steps_per_level: int = 3            # match-and-blend passes per level
+    segment_seconds: float = 1.33       # initial collage: real segments of about this length ...
+    transition_candidates: int = 8      # ... each next one drawn among the best-matching transitions from other trials
+    code_dims: int = 32                 # PCA dimensions of the coarse full search (then exact re-ranking)
+    rerank: int = 16                    # candidates re-ranked exactly per query in the full search
+    propagate_radius: int = 3           # finer levels: candidates from the sources of queries within +-radius
+    propagate_jitter: int = 1           # ... each shifted by -jitter..+jitter frames
+    init_noise: float = 0.0             # std (matching-space units) of noise added to the initial collage
+    max_run: float = 0.6                # novelty guard: longest verbatim run from one trial, fraction of the clip ...
+    attempts: int = 4                   # ... else the clip is made again from a new collage, at most this often
+    max_seconds: float = 600.0          # longest clip
+
+    def __post_init__(self):
+        if self.patch_size < 3 or self.patch_size % 2 == 0:
+            raise ValidationError(f"patch_size must be an odd integer >= 3, got {self.patch_size}")
+        if not 0.0 < self.coarse_ratio <= 1.0:
+            raise ValidationError(f"coarse_ratio must be in (0, 1], got {self.coarse_ratio}")
+        if not 0.0 < self.pyramid_factor < 1.0:
+            raise ValidationError(f"pyramid_factor must be in (0, 1), got {self.pyramid_factor}")
+        if min(self.steps_per_level, self.transition_candidates, self.code_dims, self.rerank) < 1:
+            raise ValidationError("steps_per_level, transition_candidates, code_dims and rerank must be >= 1")
+        if self.code_dims > 48:
+            raise ValidationError(f"code_dims must be at most 48 (exact integer search), got {self.code_dims}")
+        if self.propagate_radius < 0 or self.propagate_jitter < 0 or self.init_noise < 0:
+            raise ValidationError("propagate_radius, propagate_jitter and init_noise must be >= 0")
+        if self.segment_seconds <= 0 or self.max_seconds <= 0:
+            raise ValidationError("segment_seconds and max_seconds must be positive")

@@ -1,0 +1,167 @@
+"""The example-based generator (GenMM-style) as a :class:`motiongen.models.base.Generator`.
+
+No network: the "weights" are the exemplar bank (real training motion retargeted onto the export
+skeleton, with foot-contact channels; :mod:`motiongen.models.genmm.bank`), kept as tensors in the
+usual checkpoint format, and synthesis is patch matching (:mod:`motiongen.models.genmm.synthesis`).
+
+* ``sample(n, seconds, seed)``: clip i is synthesised from ``numpy.random.default_rng(seed + i)``;
+  its output depends on nothing else (not the batch, chunk or count).
+* ``project(batch)``: manifold projection of another model's clips (the WGAN-GP's, the VRNN's):
+  the matching starts from the clip itself at the coarsest level instead of from a collage, so the
+  seed model directs and real patches give the detail.
+* ``reconstruct(motion)`` is the same projection of any motion. There is no latent space, so
+  ``encode``/``decode``/``interpolate`` are refused with a clear message.
+
+Every returned :class:`~motiongen.core.motion.PositionBatch` carries ``contacts`` (N, T, 4): the
+foot contacts of the real patches the clip was made from, which the exporter pins.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import torch
+
+from motiongen.core.motion import PositionBatch
+from motiongen.errors import ValidationError
+from motiongen.models.base import Generator
+from motiongen.models.genmm.bank import CONTACT_BLOCK, label_contacts, matching_weights
+from motiongen.models.genmm.config import GenMMConfig
+from motiongen.models.genmm.synthesis import Synthesizer, level_factors
+from motiongen.represent.features import encode
+
+#: clips synthesised together (memory ~ 30 MB per 4-s clip in flight; results do not depend on it)
+SYNTH_CHUNK = 16
+
+
+class BankModule(torch.nn.Module):
+    """The exemplar bank as buffers, so it rides in the checkpoint's ``state_dict``.
+
+    features (N, 62) float32 raw frames (BANK_LAYOUT), offsets (K+1,) int64 trial starts,
+    coarse_mean (p·62,) and coarse_basis (p·62, D) float64: PCA of the coarsest level's patches.
+    """
+
+    def __init__(self, features: torch.Tensor, offsets: torch.Tensor, coarse_mean: torch.Tensor, coarse_basis: torch.Tensor):
+        super().__init__()
+        self.register_buffer("features", features)
+        self.register_buffer("offsets", offsets)
+        self.register_buffer("coarse_mean", coarse_mean)
+        self.register_buffer("coarse_basis", coarse_basis)
+
+
+class GenMMGenerator(Generator):
+    name = "genmm"
+    config_cls = GenMMConfig
+
+    @classmethod
+    def net_from_state(cls, config: GenMMConfig, state_dict: dict) -> BankModule:
+        try:
+            net = BankModule(*(state_dict[k] for k in ("features", "offsets", "coarse_mean", "coarse_basis")))
+        except KeyError as e:
+            raise ValidationError(f"genmm bank is missing the tensor {e.args[0]!r}") from None
+        f, o = net.features, net.offsets
+        if f.ndim != 2 or o.ndim != 1 or o.shape[0] < 2 or int(o[-1]) != f.shape[0] or bool((o[1:] < o[:-1]).any()):
+            raise ValidationError(f"genmm bank tensors are inconsistent: features {tuple(f.shape)}, offsets {tuple(o.shape)}")
+        return net
+
+    def __init__(self, config, net, **kwargs):
+        super().__init__(config, net, **kwargs)
+        self._synth: Synthesizer | None = None
+        self.weights = matching_weights(config, self.layout)
+
+    # ---- the synthesizer (built on first use: ~1 s) ----------------------------------------------
+    @property
+    def synthesizer(self) -> Synthesizer:
+        if self._synth is None:
+            cfg = self.config
+            raw = self.net.features.detach().cpu().numpy().astype(np.float64)
+            z = self.normalizer.normalize(raw) * self.weights
+            offs = self.net.offsets.cpu().numpy()
+            trials = [z[a:b] for a, b in zip(offs[:-1], offs[1:]) if b > a]
+            self._synth = Synthesizer(
+                trials, patch=cfg.patch_size, factors=level_factors(cfg.coarse_ratio, cfg.pyramid_factor),
+                coarse_mean=self.net.coarse_mean.cpu().numpy().astype(np.float64),
+                coarse_basis=self.net.coarse_basis.cpu().numpy().astype(np.float64), rerank=cfg.rerank,
+                radius=cfg.propagate_radius, jitter=cfg.propagate_jitter, steps=cfg.steps_per_level,
+                segment_frames=cfg.segment_seconds * self.fps, transition_candidates=cfg.transition_candidates,
+                init_noise=cfg.init_noise, max_run=cfg.max_run, attempts=cfg.attempts)
+        return self._synth
+
+    def frames_for(self, seconds: float) -> int:
+        frames = super().frames_for(seconds)
+        if float(seconds) > self.config.max_seconds:
+            raise ValidationError(f"seconds must be at most {self.config.max_seconds:g} for {self.name}, got {seconds}")
+        return frames
+
+    # ---- sampling ----------------------------------------------------------------------------
+    def _sample(self, seeds, frames, dev):
+        syn = self.synthesizer
+        out, runs = [], []
+        for s in range(0, len(seeds), SYNTH_CHUNK):
+            out.append(syn.run([np.random.default_rng(int(x)) for x in seeds[s:s + SYNTH_CHUNK]], int(frames)))
+            runs.append(syn.last_runs)
+        self._last_runs = np.concatenate(runs)
+        return torch.from_numpy(np.concatenate(out) / self.weights)   # z-scores, float64
+
+    def batch(self, normalized: torch.Tensor, seeds, **meta) -> PositionBatch:
+        raw = self.denormalize(normalized)
+        contacts = raw[..., self.layout.slice(CONTACT_BLOCK)] > 0.5
+        runs = self.__dict__.pop("_last_runs", None)  # set by the _sample call that made these clips
+        if runs is not None and len(runs) == raw.shape[0]:
+            meta = {**meta, "longest_source_run": [float(r) for r in runs]}
+        return PositionBatch(self.to_positions(raw), self.skeleton, self.fps, np.asarray(seeds, dtype=np.int64), self.name,
+                             {"checkpoint_sha256": self.sha256, "generator": self.name, "config": self.config.to_dict(), **meta},
+                             contacts=contacts)
+
+    # ---- manifold projection -------------------------------------------------------------------
+    def project(self, batch: PositionBatch) -> PositionBatch:
+        """Another model's clips (a PositionBatch on the 19 feature joints at this bank's fps) -> the same
+        clips re-made from real patches, the matching started from each clip at the coarsest level.
+
+        Seeds, generator name and meta of the input are kept (meta gains ``projected_by``)."""
+        if not isinstance(batch, PositionBatch):
+            raise ValidationError(f"project takes a PositionBatch, got {type(batch).__name__}")
+        if abs(batch.fps - self.fps) > 1e-6:
+            raise ValidationError(f"clips are at {batch.fps:g} fps, the bank at {self.fps:g}; resample them first")
+        init = self._matching_space(batch.positions)
+        syn = self.synthesizer
+        frames = batch.num_frames
+        out = np.concatenate([syn.run([], frames, init=init[s:s + SYNTH_CHUNK]) for s in range(0, len(init), SYNTH_CHUNK)])
+        raw = self.denormalize(torch.from_numpy(out / self.weights))
+        return PositionBatch(self.to_positions(raw), self.skeleton, self.fps, batch.seeds, batch.generator,
+                             {**batch.meta, "projected_by": self.name, "projection_checkpoint_sha256": self.sha256},
+                             contacts=raw[..., self.layout.slice(CONTACT_BLOCK)] > 0.5)
+
+    def _matching_space(self, positions: np.ndarray) -> np.ndarray:
+        """Feature positions (N, T, 19, 3) -> (N, T, 62) matching-space frames (contacts labelled like the bank's)."""
+        cfg = self.config
+        rows = []
+        for clip in np.asarray(positions, dtype=np.float64):
+            contacts = label_contacts(clip, self.fps, cfg.contact_height_m, cfg.contact_speed_mps)
+            rows.append(np.concatenate([encode(clip, self.fps), contacts.astype(np.float64)], axis=1))
+        return self.normalizer.normalize(np.stack(rows)) * self.weights
+
+    def _reconstruct(self, feats, dev):
+        raise ValidationError("use project() for genmm")  # pragma: no cover - reconstruct is overridden
+
+    def reconstruct(self, motion, *, device: str = "cpu") -> PositionBatch:
+        """The projection of motions (positions (T, 19, 3) / (N, T, 19, 3) or a PositionBatch) onto the bank."""
+        if isinstance(motion, PositionBatch):
+            return self.project(motion)
+        pos = np.asarray(motion, dtype=np.float64)
+        if pos.ndim == 3:
+            pos = pos[None]
+        if pos.ndim != 4 or pos.shape[2:] != (self.skeleton.num_joints, 3):
+            raise ValidationError(f"genmm reconstructs positions (T, 19, 3) or (N, T, 19, 3), got shape {pos.shape}")
+        return self.project(PositionBatch(pos, self.skeleton, self.fps, np.full(pos.shape[0], -1), "input"))
+
+    # ---- no latent space ------------------------------------------------------------------------
+    latent_shape_text = "(none: genmm has no latent space)"
+
+    def _no_latent(self, *_a, **_k):
+        raise ValidationError("genmm is example-based and has no latent space: encode, decode and interpolate are "
+                              "available for wgan-gp and vrnn; use project() to put their clips onto real motion")
+
+    encode = decode = interpolate = interpolate_seeds = _no_latent
+
+    def parameter_counts(self) -> dict:
+        return {"bank_frames": int(self.net.features.shape[0]), "bank_trials": int(self.net.offsets.shape[0] - 1)}

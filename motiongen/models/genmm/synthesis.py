@@ -1,0 +1,445 @@
+"""Coarse-to-fine patch nearest-neighbour synthesis over an exemplar bank (after GenMM, Li et al. 2023).
+
+Shapes: a *sequence* is (T, F) frames in the matching space (z-scored features times block weights,
+see :mod:`motiongen.models.genmm.bank`); a *patch* is ``p`` consecutive frames, flattened (p·F).
+
+The method, per clip of T frames:
+
+1. **Pyramid.** Level l runs at ``factors[l]`` of the clip's rate (coarsest ``coarse_ratio``, then
+   ``/ pyramid_factor`` per level up to 1): the clip has ``L_l = round(T · factors[l])`` frames and
+   every exemplar trial is linearly resampled by the same factor. The coarsest level is relative to
+   the *requested* length, so a patch there always spans ``p / coarse_ratio`` clip frames.
+2. **Initial collage** (coarsest level): a random segment of about ``segment_seconds`` from a random
+   trial; each next segment continues a trial whose patch best matches the collage's last patch
+   (one of the ``transition_candidates`` best, never the same trial), so the clip starts as a
+   plausible chain of different real motions.
+3. **Match and blend**, ``steps_per_level`` times per level: every overlapping patch of the clip is
+   replaced by its nearest bank patch, and overlapping patches are averaged frame by frame. The
+   coarsest level searches the whole bank (PCA codes, then exact re-ranking); finer levels search the
+   neighbourhood of the sources already chosen (the sources of the queries within
+   ``propagate_radius``, shifted to this query and by ``-jitter..jitter`` frames), which is where a
+   full search lands anyway once the coarse structure is fixed, at a thousandth of the cost.
+4. Upsample (linear) to the next level; the finest level's result is the clip.
+
+Determinism: a clip depends only on its own seed and options, never on the batch it is made with.
+The coarse search compares *integer* PCA codes whose dot products are exact in float32 whatever the
+summation order (|code| ≤ 255, 32 dims: every partial sum is an integer below 2^24), ties broken by
+bank index; exact distances are per-clip elementwise float64 sums. So thread counts, BLAS blocking
+and batch shapes cannot change a choice.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import torch
+
+from motiongen.errors import ValidationError
+
+CODE_LIMIT = 255  # |integer code| bound: with 32 dims, 2 q.b - |b|^2 stays below 2^23 (exact in float32)
+
+
+def level_factors(coarse_ratio: float, pyramid_factor: float) -> list[float]:
+    """Rate factors of the pyramid levels, coarsest first, ending at 1.0."""
+    out = [float(coarse_ratio)]
+    while out[-1] < 1.0 - 1e-9:
+        out.append(min(1.0, out[-1] / pyramid_factor))
+    return out
+
+
+def resample_linear(x: np.ndarray, n: int) -> np.ndarray:
+    """Linear resampling along axis -2 from T to n frames (end frames kept: align-corners)."""
+    T = x.shape[-2]
+    if T == n:
+        return np.array(x, dtype=np.float64, copy=True)
+    if T == 1:
+        return np.repeat(x, n, axis=-2).astype(np.float64)
+    t = np.linspace(0.0, T - 1.0, n)
+    i0 = np.minimum(np.floor(t).astype(np.int64), T - 2)
+    w = (t - i0)[:, None]
+    return (1.0 - w) * x[..., i0, :] + w * x[..., i0 + 1, :]
+
+
+def unfold(x: np.ndarray, p: int) -> np.ndarray:
+    """(N, L, F) -> (N, L-p+1, p, F) overlapping patches (a view-free copy)."""
+    idx = np.arange(x.shape[1] - p + 1)[:, None] + np.arange(p)[None, :]
+    return x[:, idx]
+
+
+@dataclass
+class Level:
+    """The bank at one pyramid level: trials resampled by ``factor``, and the valid patch starts.
+
+    frames: (Nf, F) float32 matching-space frames of every trial, concatenated.
+    offsets: (K+1,) first frame of each trial in ``frames``; lengths (K,) frames per trial.
+    patch_offsets: (K+1,) first patch index of each trial; a patch index b is trial k's local start
+    ``b - patch_offsets[k]`` (trials shorter than a patch have no patches).
+    """
+
+    factor: float
+    frames: np.ndarray
+    offsets: np.ndarray
+    lengths: np.ndarray
+    patch_offsets: np.ndarray
+    patch: int
+
+    @property
+    def num_patches(self) -> int:
+        return int(self.patch_offsets[-1])
+
+    def patch_trial(self, b: np.ndarray) -> np.ndarray:
+        return np.searchsorted(self.patch_offsets, b, side="right") - 1
+
+    def patch_start_frame(self, b: np.ndarray) -> np.ndarray:
+        k = self.patch_trial(b)
+        return self.offsets[k] + (b - self.patch_offsets[k])
+
+    def gather(self, b: np.ndarray) -> np.ndarray:
+        """Patches (..., p, F) of patch indices b (...)."""
+        start = self.patch_start_frame(b)
+        return self.frames[start[..., None] + np.arange(self.patch)]
+
+
+def build_level(trials: list[np.ndarray], factor: float, patch: int) -> Level:
+    lengths = np.array([max(1, int(round(len(t) * factor))) for t in trials], dtype=np.int64)
+    # float32: the exact distances are memory-bound, and matching needs no more precision
+    frames = np.concatenate([resample_linear(t, int(n)) for t, n in zip(trials, lengths)]).astype(np.float32)
+    offsets = np.concatenate([[0], np.cumsum(lengths)])
+    npatch = np.maximum(lengths - patch + 1, 0)
+    return Level(factor, frames, offsets, lengths, np.concatenate([[0], np.cumsum(npatch)]), patch)
+
+
+@dataclass
+class CodeIndex:
+    """Integer PCA codes of every patch of a level, for the exact-arithmetic full search."""
+
+    mean: np.ndarray      # (p·F,)
+    basis: np.ndarray     # (p·F, D) float64, orthonormal columns
+    scale: float          # code = round((patch - mean) @ basis * scale), clipped to +-CODE_LIMIT
+    augmented: torch.Tensor   # (B, D+1) float32 integers: the codes and -|code|^2, for the score matmul
+
+    def encode(self, patches: np.ndarray) -> np.ndarray:
+        """(M, p·F) float64 -> (M, D) integer-valued float64 codes."""
+        c = np.rint((patches - self.mean) @ self.basis * self.scale)
+        return np.clip(c, -CODE_LIMIT, CODE_LIMIT)
+
+
+def fit_basis(level: Level, dims: int, max_patches: int = 20000) -> tuple[np.ndarray, np.ndarray]:
+    """PCA of a level's patches: (mean (p·F,), basis (p·F, dims)), from an evenly spaced subset."""
+    B = level.num_patches
+    pick = np.linspace(0, B - 1, min(B, max_patches)).astype(np.int64)
+    X = level.gather(pick).reshape(len(pick), -1)
+    mean = X.mean(axis=0)
+    cov = (X - mean).T @ (X - mean) / len(X)
+    w, v = np.linalg.eigh(cov)
+    basis = v[:, ::-1][:, :dims]
+    # a fixed sign per component (largest entry positive) so the basis is reproducible
+    basis = basis * np.where(basis[np.abs(basis).argmax(axis=0), np.arange(basis.shape[1])] < 0, -1.0, 1.0)
+    return mean, basis
+
+
+def build_codes(level: Level, mean: np.ndarray, basis: np.ndarray) -> CodeIndex:
+    p, F = level.patch, level.frames.shape[1]
+    B = level.num_patches
+    start = level.patch_start_frame(np.arange(B))
+    # (patch - mean) @ basis without materialising the patches: a sum over the patch's frames
+    raw = -np.broadcast_to(mean @ basis, (B, basis.shape[1])).copy()
+    Wk = basis.reshape(p, F, -1)
+    for k in range(p):
+        raw += level.frames[start + k] @ Wk[k]
+    scale = CODE_LIMIT / max(float(np.abs(raw).max()), 1e-12)
+    codes = np.clip(np.rint(raw * scale), -CODE_LIMIT, CODE_LIMIT)
+    augmented = np.concatenate([codes, -(codes.astype(np.int64) ** 2).sum(1, keepdims=True)], axis=1)
+    return CodeIndex(mean, basis, scale, torch.from_numpy(augmented.astype(np.float32)))
+
+
+def exact_choice(level: Level, queries: np.ndarray, candidates: np.ndarray) -> np.ndarray:
+    """For queries (M, p, F) and candidate patch indices (M, C) (-1 = none), the nearest candidate (M,).
+
+    Candidates are de-duplicated per query first (neighbouring queries propose the same sources);
+    squared distances are per-pair elementwise sums, and among equal distances the lowest patch
+    index wins, so the choice never depends on how many queries are solved together.
+    """
+    M, C = candidates.shape
+    order = np.sort(candidates, axis=1)
+    keep = order >= 0
+    keep[:, 1:] &= order[:, 1:] != order[:, :-1]
+    rows, cols = np.nonzero(keep)
+    if rows.size == 0:
+        raise ValidationError("no valid candidate patch for some query")
+    cand = order[rows, cols]
+    diff = level.gather(cand) - queries[rows].astype(np.float32)
+    d = (diff * diff).sum(axis=(-2, -1))
+    # per query: smallest distance, then smallest index (cand is ascending within a row)
+    pick = np.lexsort((cand, d, rows))
+    first = np.ones(pick.size, dtype=bool)
+    first[1:] = rows[pick][1:] != rows[pick][:-1]
+    out = np.full(M, -1, dtype=np.int64)
+    out[rows[pick][first]] = cand[pick][first]
+    if np.any(out < 0):
+        raise ValidationError("no valid candidate patch for some query")
+    return out
+
+
+def code_search(level: Level, index: CodeIndex, queries: np.ndarray, k: int, exclude_trial: np.ndarray | None = None,
+                block: int = 16384) -> np.ndarray:
+    """The k nearest patch indices (M, k) of queries (M, p, F) by integer code distance, in no order.
+
+    The score 2 q.b - |b|^2 (= |q|^2 - |q - b|^2) comes from one float32 matmul of integer codes
+    augmented by a column: every partial sum is an integer below 2^24, so it is exact whatever the
+    BLAS blocking or thread count. The set returned is the set of the k best; where the k-th and
+    (k+1)-th scores tie, the row is redone with the bank index as tie-breaker, so the set never
+    depends on the order topk happens to meet equal scores. ``exclude_trial`` (M,): a trial whose
+    patches query m must not use (-1: none); rows with fewer than k allowed patches get -1 fill.
+    """
+    M = queries.shape[0]
+    q = index.encode(queries.reshape(M, -1))
+    qa = torch.from_numpy(np.concatenate([2.0 * q, np.ones((M, 1))], axis=1).astype(np.float32))
+    B = level.num_patches
+    k = min(k, B)
+    kk = min(k + 1, B)
+    if exclude_trial is not None:
+        trials = torch.from_numpy(level.patch_trial(np.arange(B)))
+        excl = torch.from_numpy(np.asarray(exclude_trial, dtype=np.int64))
+    vals, idxs = [], []
+    for s in range(0, B, block):
+        e = min(B, s + block)
+        score = qa @ index.augmented[s:e].T                               # (M, e-s) exact integers
+        if exclude_trial is not None:
+            score[trials[None, s:e] == excl[:, None]] = float("-inf")
+        v, i = torch.topk(score, min(kk, e - s), dim=1, largest=True, sorted=False)
+        vals.append(v)
+        idxs.append(i + s)
+    v, pos = torch.topk(torch.cat(vals, dim=1), kk, dim=1, largest=True, sorted=True)
+    idx = torch.gather(torch.cat(idxs, dim=1), 1, pos).numpy()[:, :k].copy()
+    v = v.numpy()
+    idx[~np.isfinite(v[:, :k])] = -1
+    if kk > k:
+        for m in np.nonzero((v[:, k - 1] == v[:, k]) & np.isfinite(v[:, k]))[0]:
+            idx[m] = _exact_topk_row(qa[m], index, k, None if exclude_trial is None else (trials, int(excl[m])))
+    return idx
+
+
+def _exact_topk_row(qa: torch.Tensor, index: CodeIndex, k: int, exclude) -> np.ndarray:
+    """One query's k best with ties broken by the lower bank index (the slow, rare path)."""
+    score = (index.augmented @ qa).double()
+    if exclude is not None:
+        trials, t = exclude
+        score[trials == t] = float("-inf")
+    B = score.shape[0]
+    key = score * B - torch.arange(B, dtype=torch.float64)                # exact: |score| < 2^24, B < 2^29
+    val, idx = torch.topk(key, k, largest=True, sorted=True)
+    out = idx.numpy().copy()
+    out[~torch.isfinite(val).numpy()] = -1
+    return out
+
+
+def fold(patches: np.ndarray, length: int) -> np.ndarray:
+    """Average overlapping patches (N, Q, p, F) into sequences (N, length, F), Q = length - p + 1."""
+    N, Q, p, F = patches.shape
+    out = np.zeros((N, length, F))
+    count = np.zeros((length, 1))
+    for k in range(p):
+        out[:, k:k + Q] += patches[:, :, k]
+        count[k:k + Q] += 1.0
+    return out / count
+
+
+class Synthesizer:
+    """The bank's pyramid and coarse index, and :meth:`run` for clips of one length."""
+
+    def __init__(self, trials: list[np.ndarray], *, patch: int, factors: list[float], coarse_mean: np.ndarray,
+                 coarse_basis: np.ndarray, rerank: int, radius: int, jitter: int, steps: int,
+                 segment_frames: float, transition_candidates: int, init_noise: float, max_run: float = 1.0,
+                 attempts: int = 1):
+        if not trials:
+            raise ValidationError("the exemplar bank is empty")
+        self.patch = int(patch)
+        self.factors = list(factors)
+        self.levels = [build_level(trials, f, self.patch) for f in self.factors]
+        if self.levels[0].num_patches == 0:
+            raise ValidationError(f"no exemplar trial is long enough for a {patch}-frame patch at the coarsest level")
+        self.index = build_codes(self.levels[0], coarse_mean, coarse_basis)
+        self.rerank, self.radius, self.jitter, self.steps = int(rerank), int(radius), int(jitter), int(steps)
+        self.segment_frames = float(segment_frames)
+        self.transition_candidates = int(transition_candidates)
+        self.init_noise = float(init_noise)
+        self.max_run, self.attempts = float(max_run), max(1, int(attempts))
+        self.width = trials[0].shape[1]
+
+    # ---- the pyramid of one request -------------------------------------------------------------
+    def synthesis_frames(self, frames: int) -> int:
+        """Frames actually synthesised for a clip of ``frames``: short clips are cut from a clip whose
+        coarsest level still holds two patches."""
+        return max(int(frames), int(np.ceil(2 * self.patch / self.factors[0])))
+
+    def lengths(self, frames: int) -> list[int]:
+        """Clip length at each level for a clip of ``frames`` (see :meth:`synthesis_frames`)."""
+        T = self.synthesis_frames(frames)
+        out = [max(2 * self.patch, int(round(T * f))) for f in self.factors]
+        out[-1] = T
+        return out
+
+    # ---- step 2: the initial collage ---------------------------------------------------------------
+    def collage(self, rngs: list[np.random.Generator], total: int, first: np.ndarray | None = None) -> np.ndarray:
+        """(N, total, F) frames of the coarsest level: chained real segments (see module doc).
+
+        Clips are advanced together (one batched search per transition round); each clip's draws
+        come from its own rng in a fixed order, and the search is exact, so a clip's collage does not
+        depend on the others.
+        """
+        lev = self.levels[0]
+        p = self.patch
+        seg = max(p, int(round(self.segment_frames * self.factors[0])))
+        N = len(rngs)
+        pieces: list[list[np.ndarray]] = [[] for _ in range(N)]
+        have = np.zeros(N, dtype=np.int64)
+        trial = np.zeros(N, dtype=np.int64)
+        start = np.zeros(N, dtype=np.int64)
+
+        def restart(c):
+            b = np.array([rngs[c].integers(lev.num_patches)])
+            trial[c] = lev.patch_trial(b)[0]
+            start[c] = lev.patch_start_frame(b)[0]
+
+        for c in range(N):
+            restart(c)
+            if first is not None:  # a retry keeps the clip's first segment (its activity) and redraws the rest
+                trial[c], start[c] = first[c]
+        self.last_first = np.stack([trial, start], axis=1)
+        active = list(range(N))
+        while active:
+            for c in active:
+                end = min(int(lev.offsets[trial[c] + 1]), int(start[c]) + seg)
+                pieces[c].append(lev.frames[start[c]:end])
+                have[c] += end - start[c]
+            active = [c for c in active if have[c] < total]
+            if not active:
+                break
+            tails = np.stack([np.concatenate(pieces[c])[-p:] for c in active])
+            cands = code_search(lev, self.index, tails, self.rerank, exclude_trial=trial[active])
+            for row, c in enumerate(active):
+                cand = cands[row][cands[row] >= 0]
+                # exact order among the code candidates; continue after the matched patch, where there is room
+                d = ((lev.gather(cand) - tails[row]) ** 2).sum(axis=(-2, -1))
+                cand = cand[np.lexsort((cand, d))]
+                nk = lev.patch_trial(cand)
+                nxt = lev.patch_start_frame(cand) + p
+                room = nxt < lev.offsets[nk + 1]
+                if not room.any():  # nothing continues: restart anywhere
+                    restart(c)
+                    continue
+                nk, nxt = nk[room], nxt[room]
+                pick = int(rngs[c].integers(min(self.transition_candidates, len(nk))))
+                trial[c], start[c] = nk[pick], nxt[pick]
+        x = np.stack([np.concatenate(pc)[:total] for pc in pieces])
+        if self.init_noise > 0:
+            x = x + np.stack([r.standard_normal(x.shape[1:]) for r in rngs]) * self.init_noise
+        return x
+
+    # ---- step 3: match and blend -----------------------------------------------------------------
+    def _full_step(self, X: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        lev = self.levels[0]
+        q = unfold(X, self.patch)
+        N, Q = q.shape[:2]
+        flat = q.reshape(N * Q, self.patch, -1)
+        cand = code_search(lev, self.index, flat, self.rerank)
+        choice = exact_choice(lev, flat, cand).reshape(N, Q)
+        return fold(lev.gather(choice), X.shape[1]), choice
+
+    def _propagate_step(self, level: int, X: np.ndarray, trial: np.ndarray, local: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """One pass at a finer level from the current sources (trial, local start) of every query (N, Q)."""
+        lev = self.levels[level]
+        p = self.patch
+        q = unfold(X, p)
+        N, Q = q.shape[:2]
+        i = np.arange(Q)
+        shifts = np.arange(-self.jitter, self.jitter + 1)
+        cands = []
+        for d in range(-self.radius, self.radius + 1):
+            src = np.clip(i + d, 0, Q - 1)
+            k = trial[:, src]                                            # (N, Q)
+            f = local[:, src] + (i - src)[None, :]
+            for s in shifts:
+                ff = f + s
+                ok = (ff >= 0) & (ff <= lev.lengths[k] - p)
+                cands.append(np.where(ok, lev.patch_offsets[k] + np.clip(ff, 0, None), -1))
+        cand = np.stack(cands, axis=-1).reshape(N * Q, -1)
+        choice = exact_choice(lev, q.reshape(N * Q, p, -1), cand).reshape(N, Q)
+        return fold(lev.gather(choice), X.shape[1]), choice
+
+    def _sources(self, level: int, choice: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        lev = self.levels[level]
+        k = lev.patch_trial(choice)
+        return k, choice - lev.patch_offsets[k]
+
+    def _map_sources(self, src_level: int, dst_level: int, trial: np.ndarray, local: np.ndarray, Q_dst: int,
+                     L_src: int, L_dst: int) -> tuple[np.ndarray, np.ndarray]:
+        """Sources of the queries of a finer level, read off the coarser level's choice at the same clip time."""
+        a, b = self.levels[src_level], self.levels[dst_level]
+        Q_src = trial.shape[1]
+        u = np.arange(Q_dst) * (L_src / L_dst)                 # query start in coarse-clip frames
+        i_src = np.clip(np.rint(u).astype(np.int64), 0, Q_src - 1)
+        k = trial[:, i_src]
+        f_src = local[:, i_src] + (u - i_src)[None, :]          # source frame (coarse trial frames)
+        ratio = (b.lengths[k] - 1) / np.maximum(a.lengths[k] - 1, 1)
+        f = np.rint(f_src * ratio).astype(np.int64)
+        return k, np.clip(f, 0, np.maximum(b.lengths[k] - self.patch, 0))
+
+    def run(self, rngs: list[np.random.Generator], frames: int, init: np.ndarray | None = None) -> np.ndarray:
+        """Clips (N, frames, F) in the matching space: one rng per clip (from its seed) for the collage,
+        or ``init`` (N, T0, F) sequences that the coarsest level starts from instead (manifold projection).
+
+        Novelty guard: a clip whose longest verbatim run from one trial (consecutive frames of the
+        finest level taken from consecutive frames of one source) exceeds ``max_run`` of its length is
+        made again from a new collage (its rng continues), up to ``attempts`` times; the clip with the
+        shortest run is kept. ``self.last_runs`` holds each clip's run (fraction of its length).
+        """
+        N = len(rngs) if init is None else int(np.shape(init)[0])
+        out = np.zeros((N, frames, self.width))
+        best = np.full(N, np.inf)
+        todo = np.arange(N)
+        first = None
+        for attempt in range(self.attempts if init is None else 1):
+            X, runs = self._run_once([rngs[i] for i in todo] if init is None else None, frames,
+                                     None if init is None else np.asarray(init)[todo], first)
+            if init is None:
+                first = self.last_first[runs > self.max_run]
+            better = runs < best[todo]
+            out[todo[better]] = X[better]
+            best[todo[better]] = runs[better]
+            todo = todo[runs > self.max_run]
+            if todo.size == 0:
+                break
+        self.last_runs = best
+        return out
+
+    def _run_once(self, rngs, frames: int, init, first=None) -> tuple[np.ndarray, np.ndarray]:
+        lengths = self.lengths(frames)
+        X = self.collage(rngs, lengths[0], first) if init is None else resample_linear(np.asarray(init, dtype=np.float64), lengths[0])
+        trial = local = None
+        for level, n in enumerate(lengths):
+            if level > 0:
+                X = resample_linear(X, n)
+                trial, local = self._map_sources(level - 1, level, trial, local, n - self.patch + 1, lengths[level - 1], n)
+            for _ in range(self.steps):
+                if level == 0:
+                    X, choice = self._full_step(X)
+                else:
+                    X, choice = self._propagate_step(level, X, trial, local)
+                trial, local = self._sources(level, choice)
+        return X[:, :frames], self.longest_runs(trial, local) / lengths[-1]
+
+    def longest_runs(self, trial: np.ndarray, local: np.ndarray) -> np.ndarray:
+        """(N,) frames of the longest stretch of consecutive patches taken from consecutive frames of one
+        trial (the patch length included), from the finest level's sources (N, Q)."""
+        step = local[:, 1:] - local[:, :-1]
+        # a source that stalls or skips a frame is still the same take (the jitter of the propagation)
+        cont = (trial[:, 1:] == trial[:, :-1]) & (step >= 0) & (step <= 2)
+        N, Q1 = cont.shape
+        # length of the run of True ending at each position, vectorised: positions minus the last False
+        pos = np.arange(1, Q1 + 1)[None, :]
+        last_break = np.maximum.accumulate(np.where(cont, 0, pos), axis=1)
+        run = np.where(cont, pos - last_break, 0)
+        return (run.max(axis=1) if Q1 else np.zeros(N)) + self.patch
