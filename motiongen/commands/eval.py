@@ -9,8 +9,10 @@ import click
 
 
 @click.group(name="eval", invoke_without_command=True)
-@click.option("--models", "models", multiple=True, default=("wgan-gp", "vrnn"), show_default=True,
+@click.option("--models", "models", multiple=True, default=("genmm", "wgan-gp", "vrnn"), show_default=True,
               help="Models to evaluate (names or checkpoint paths); repeat the option.")
+@click.option("--projection", type=click.Choice(["both", "on", "off"]), default="both", show_default=True,
+              help="Seed models (wgan-gp, vrnn): rows without and/or with projection onto the genmm bank.")
 @click.option("--data", type=click.Path(dir_okay=False, path_type=Path), default=Path("data/cmu30.npz"), show_default=True,
               help="Prepared dataset (motiongen data prepare) with the real train/test windows.")
 @click.option("--n", default=1000, show_default=True, type=click.IntRange(10), help="Clips per model per repeat.")
@@ -18,9 +20,11 @@ import click
 @click.option("--seed", default=0, show_default=True, help="Seed of the first repeat.")
 @click.option("--out", type=click.Path(dir_okay=False, path_type=Path), default=None, help="Write the table (Markdown) here.")
 @click.pass_context
-def command(ctx, models, data, n, repeats, seed, out):
-    """Measure generated motion against real CMU motion: FID, KID, precision/recall, diversity, APD,
-    foot skating/penetration/floating, bone-length std, IK residual, memorisation, hand-crafted FID.
+def command(ctx, models, data, n, repeats, seed, projection, out):
+    """Measure generated motion, as exported, against real CMU motion: FID, KID, precision/recall,
+    diversity, APD, hand-crafted FID; jitter and jerk, foot skating, toe contact, penetration,
+    floating, bone-length std, IK residual; distance to the training set, near copies and the
+    longest run taken verbatim from one training trial.
 
     \b
     Example:
@@ -33,11 +37,14 @@ def command(ctx, models, data, n, repeats, seed, out):
     from motiongen.eval.evaluate import evaluate, table_markdown
 
     t0 = time.perf_counter()
-    rows, info = evaluate(list(models), data, n=n, repeats=repeats, seed=seed)
+    modes = {"both": (False, True), "on": (True,), "off": (False,)}[projection]
+    rows, info = evaluate(list(models), data, n=n, repeats=repeats, seed=seed, projection=modes)
     table = table_markdown(rows)
     wall = time.perf_counter() - t0
-    cmd = f"motiongen eval --data {data} --n {n} --repeats {repeats} --seed {seed}" + "".join(f" --models {m}" for m in models)
+    cmd = (f"motiongen eval --data {data} --n {n} --repeats {repeats} --seed {seed} --projection {projection}"
+           + "".join(f" --models {m}" for m in models))
     text = (f"{table}\n\n_{cmd}_ — {info['test_windows']} real test windows (hop 15), {info['train_windows']} training windows, "
+            f"near-copy threshold {info['copy_threshold_m']:.2f} m over {info['copy_windows']} retargeted training windows, "
             f"extractor sha256 {info['extractor_sha256'][:12]}, {wall:.0f} s.\n")
     click.echo(text)
     if out is not None:

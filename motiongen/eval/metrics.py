@@ -97,19 +97,7 @@ def diversity(features: np.ndarray, *, pairs: int = 2000, seed: int = 0) -> floa
     return float(np.linalg.norm(f[a] - f[b], axis=-1).mean())
 
 
-def pose_sequence_vectors(positions: np.ndarray, *, stride: int = 4) -> np.ndarray:
-    """Flattened root-relative, heading-free pose sequences (N, D) for nearest-neighbour distances."""
-    from motiongen.represent.features import heading_angles
-
-    p = np.asarray(positions, dtype=np.float64)
-    out = []
-    for clip in p:
-        th = heading_angles(clip[:1])[0]
-        c, s = np.cos(-th), np.sin(-th)
-        rot = np.array([[c, 0, s], [0, 1, 0], [-s, 0, c]])
-        rel = clip - clip[:1, :1] * np.array([1, 0, 1])
-        out.append((rel[::stride] @ rot.T).reshape(-1))
-    return np.stack(out)
+from motiongen.represent.similarity import pose_sequence_vectors  # noqa: E402 - one definition, shared with genmm
 
 
 def nearest_distances(queries: np.ndarray, references: np.ndarray, *, exclude_self: bool = False) -> np.ndarray:
@@ -209,3 +197,77 @@ def kinetic_geometric_features(positions: np.ndarray, fps: float) -> np.ndarray:
     extent = (rel.max(axis=2) - rel.min(axis=2)).mean(axis=1)  # (N, 3)
     contact = (p[:, :, FOOT_JOINTS, 1] < SKATE_HEIGHT_M).mean(axis=(1, 2))
     return np.concatenate([feats[0], feats[1], root_speed[:, None], np.array(yaw)[:, None], extent, contact[:, None]], axis=1)
+
+
+# ------------------------------------------------------------------------------------------------
+# Smoothness and contact (the figures an animator sees first)
+
+
+def mean_joint_acceleration(positions: np.ndarray, fps: float) -> float:
+    """Mean over clips, frames and joints of |second difference| · fps² (m/s²): the jitter figure."""
+    p = np.asarray(positions, dtype=np.float64)
+    return float(np.linalg.norm(np.diff(p, n=2, axis=1), axis=-1).mean() * fps ** 2)
+
+
+def mean_joint_jerk(positions: np.ndarray, fps: float) -> float:
+    """Mean |third difference| · fps³ (m/s³)."""
+    p = np.asarray(positions, dtype=np.float64)
+    return float(np.linalg.norm(np.diff(p, n=3, axis=1), axis=-1).mean() * fps ** 3)
+
+
+TOE_JOINTS = tuple(FEATURE_JOINTS.index(n) for n in ("LeftToeBase", "RightToeBase"))
+
+
+def toe_contact_share(positions: np.ndarray, *, height_m: float = SKATE_HEIGHT_M) -> float:
+    """Share of toe-joint frames (LeftToeBase, RightToeBase) below ``height_m``: how often feet are down."""
+    p = np.asarray(positions, dtype=np.float64)
+    return float((p[:, :, TOE_JOINTS, 1] < height_m).mean())
+
+
+# ------------------------------------------------------------------------------------------------
+# Copying: runs taken verbatim from one training trial
+
+
+VERBATIM_TOLERANCE_M = 0.03
+
+
+def local_poses(positions: np.ndarray, fps: float) -> np.ndarray:
+    """(N, T, 55) heading-frame, floor-projected-root-relative poses (the 58-D frame's pose block)."""
+    from motiongen.represent.features import SEED_LAYOUT, encode
+
+    return np.stack([encode(clip, fps)[:, SEED_LAYOUT.slice("local_positions")] for clip in np.asarray(positions, dtype=np.float64)])
+
+
+def longest_verbatim_runs(poses: np.ndarray, ref_poses: np.ndarray, ref_trial: np.ndarray, ref_frame: np.ndarray, *,
+                          tolerance_m: float = VERBATIM_TOLERANCE_M, chunk: int = 4096) -> np.ndarray:
+    """(N,) frames of each clip's longest run taken verbatim from one training trial.
+
+    ``poses`` (N, T, 55) clips and ``ref_poses`` (R, 55) training frames (:func:`local_poses`), with
+    each reference frame's trial (R,) and frame index (R,). A clip frame is *taken* from its nearest
+    training frame when their RMS per-joint distance is below ``tolerance_m``; consecutive clip
+    frames continue a run when they are taken from the same trial 0 to 2 frames apart (a copy may
+    stall or skip a frame). A clip that takes no frame has run 0.
+    """
+    import torch
+
+    q = torch.from_numpy(np.asarray(poses, dtype=np.float32).reshape(-1, poses.shape[-1]))
+    r = torch.from_numpy(np.asarray(ref_poses, dtype=np.float32))
+    r2 = (r * r).sum(1)
+    idx = np.empty(q.shape[0], dtype=np.int64)
+    dist = np.empty(q.shape[0])
+    for s in range(0, q.shape[0], chunk):
+        qq = q[s:s + chunk]
+        d2 = (qq * qq).sum(1)[:, None] + r2[None, :] - 2.0 * qq @ r.T
+        v, i = d2.min(dim=1)
+        idx[s:s + chunk] = i.numpy()
+        dist[s:s + chunk] = np.sqrt(np.maximum(v.numpy().astype(np.float64), 0.0) / (poses.shape[-1] / 3.0))
+    N, T = poses.shape[:2]
+    idx, dist = idx.reshape(N, T), dist.reshape(N, T)
+    taken = dist < tolerance_m
+    trial, frame = ref_trial[idx], ref_frame[idx]
+    step = frame[:, 1:] - frame[:, :-1]
+    cont = taken[:, 1:] & taken[:, :-1] & (trial[:, 1:] == trial[:, :-1]) & (step >= 0) & (step <= 2)
+    pos = np.arange(1, T)[None, :]
+    last_break = np.maximum.accumulate(np.where(cont, 0, pos), axis=1)
+    run = np.where(cont, pos - last_break, 0)
+    return np.where(taken.any(axis=1), run.max(axis=1) + 1, 0)

@@ -96,7 +96,7 @@ class IKConfig:
     contact_speed_mps: float = 0.6
     contact_hysteresis: float = 1.25
     contact_min_frames: int = 3
-    contact_max_drift_m: float = 0.05
+    contact_max_drift_m: float = 0.02
     contact_smooth_s: float = 0.1
     contact_blend_s: float = 0.1
     ground: bool = True

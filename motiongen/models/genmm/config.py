@@ -36,6 +36,7 @@ class GenMMConfig(ConfigMixin):
     init_noise: float = 0.0             # std (matching-space units) of noise added to the initial collage
     max_run: float = 0.6                # novelty guard: longest verbatim run from one trial, fraction of the clip ...
     attempts: int = 4                   # ... else the clip is made again from a new collage, at most this often
+    novelty_filter: bool = True         # also remake clips nearer to a training window than held-out motion comes (novelty.py)
     max_seconds: float = 600.0          # longest clip
 
     def __post_init__(self):

@@ -13,7 +13,8 @@ usual checkpoint format, and synthesis is patch matching (:mod:`motiongen.models
   ``encode``/``decode``/``interpolate`` are refused with a clear message.
 
 Every returned :class:`~motiongen.core.motion.PositionBatch` carries ``contacts`` (N, T, 4): the
-foot contacts of the real patches the clip was made from, which the exporter pins.
+foot contacts of the real patches the clip was made from, which the exporter pins; the root path is
+re-integrated from the planted feet (:mod:`motiongen.models.genmm.feet`), so they do not slide.
 """
 
 from __future__ import annotations
@@ -26,6 +27,7 @@ from motiongen.errors import ValidationError
 from motiongen.models.base import Generator
 from motiongen.models.genmm.bank import CONTACT_BLOCK, label_contacts, matching_weights
 from motiongen.models.genmm.config import GenMMConfig
+from motiongen.models.genmm.feet import lock_root_to_contacts
 from motiongen.models.genmm.synthesis import Synthesizer, level_factors
 from motiongen.represent.features import encode
 
@@ -66,6 +68,7 @@ class GenMMGenerator(Generator):
     def __init__(self, config, net, **kwargs):
         super().__init__(config, net, **kwargs)
         self._synth: Synthesizer | None = None
+        self._novelty = None
         self.weights = matching_weights(config, self.layout)
 
     # ---- the synthesizer (built on first use: ~1 s) ----------------------------------------------
@@ -92,12 +95,37 @@ class GenMMGenerator(Generator):
             raise ValidationError(f"seconds must be at most {self.config.max_seconds:g} for {self.name}, got {seconds}")
         return frames
 
+    @property
+    def novelty_threshold_m(self) -> float | None:
+        """The near-copy distance of the novelty filter (from the bank's build), or None when it is off."""
+        t = self.meta.get("novelty_threshold_m")
+        return float(t) if (t is not None and self.config.novelty_filter) else None
+
+    def novelty_index(self):
+        if self._novelty is None:
+            from motiongen.models.genmm.novelty import NoveltyIndex
+
+            self._novelty = NoveltyIndex(self.bank_positions())
+        return self._novelty
+
+    def bank_positions(self) -> list[np.ndarray]:
+        """Feature positions (T_k, 19, 3) of every bank trial (decoded from its own features)."""
+        raw = self.net.features.detach().cpu().numpy().astype(np.float64)
+        offs = self.net.offsets.cpu().numpy()
+        return [self.to_positions(raw[a:b]) for a, b in zip(offs[:-1], offs[1:]) if b - a >= 2]
+
+    def _is_copy(self, X: np.ndarray) -> np.ndarray:
+        """The synthesizer's reject test: matching-space clips -> near copies of a training window."""
+        raw = self.normalizer.denormalize(X / self.weights)
+        return self.novelty_index().is_copy(self.to_positions(raw), self.novelty_threshold_m)
+
     # ---- sampling ----------------------------------------------------------------------------
     def _sample(self, seeds, frames, dev):
         syn = self.synthesizer
+        reject = self._is_copy if self.novelty_threshold_m is not None else None
         out, runs = [], []
         for s in range(0, len(seeds), SYNTH_CHUNK):
-            out.append(syn.run([np.random.default_rng(int(x)) for x in seeds[s:s + SYNTH_CHUNK]], int(frames)))
+            out.append(syn.run([np.random.default_rng(int(x)) for x in seeds[s:s + SYNTH_CHUNK]], int(frames), reject=reject))
             runs.append(syn.last_runs)
         self._last_runs = np.concatenate(runs)
         return torch.from_numpy(np.concatenate(out) / self.weights)   # z-scores, float64
@@ -105,10 +133,11 @@ class GenMMGenerator(Generator):
     def batch(self, normalized: torch.Tensor, seeds, **meta) -> PositionBatch:
         raw = self.denormalize(normalized)
         contacts = raw[..., self.layout.slice(CONTACT_BLOCK)] > 0.5
+        positions = lock_root_to_contacts(self.to_positions(raw), contacts)
         runs = self.__dict__.pop("_last_runs", None)  # set by the _sample call that made these clips
         if runs is not None and len(runs) == raw.shape[0]:
             meta = {**meta, "longest_source_run": [float(r) for r in runs]}
-        return PositionBatch(self.to_positions(raw), self.skeleton, self.fps, np.asarray(seeds, dtype=np.int64), self.name,
+        return PositionBatch(positions, self.skeleton, self.fps, np.asarray(seeds, dtype=np.int64), self.name,
                              {"checkpoint_sha256": self.sha256, "generator": self.name, "config": self.config.to_dict(), **meta},
                              contacts=contacts)
 
@@ -127,9 +156,10 @@ class GenMMGenerator(Generator):
         frames = batch.num_frames
         out = np.concatenate([syn.run([], frames, init=init[s:s + SYNTH_CHUNK]) for s in range(0, len(init), SYNTH_CHUNK)])
         raw = self.denormalize(torch.from_numpy(out / self.weights))
-        return PositionBatch(self.to_positions(raw), self.skeleton, self.fps, batch.seeds, batch.generator,
-                             {**batch.meta, "projected_by": self.name, "projection_checkpoint_sha256": self.sha256},
-                             contacts=raw[..., self.layout.slice(CONTACT_BLOCK)] > 0.5)
+        contacts = raw[..., self.layout.slice(CONTACT_BLOCK)] > 0.5
+        return PositionBatch(lock_root_to_contacts(self.to_positions(raw), contacts), self.skeleton, self.fps, batch.seeds,
+                             batch.generator, {**batch.meta, "projected_by": self.name, "projection_checkpoint_sha256": self.sha256},
+                             contacts=contacts)
 
     def _matching_space(self, positions: np.ndarray) -> np.ndarray:
         """Feature positions (N, T, 19, 3) -> (N, T, 62) matching-space frames (contacts labelled like the bank's)."""

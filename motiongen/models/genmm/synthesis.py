@@ -235,14 +235,24 @@ def _exact_topk_row(qa: torch.Tensor, index: CodeIndex, k: int, exclude) -> np.n
     return out
 
 
-def fold(patches: np.ndarray, length: int) -> np.ndarray:
-    """Average overlapping patches (N, Q, p, F) into sequences (N, length, F), Q = length - p + 1."""
+FOLD_SIGMA = None  # experiment hook: None = uniform average
+
+
+def fold(patches: np.ndarray, length: int, sigma: float | None = None) -> np.ndarray:
+    """Blend overlapping patches (N, Q, p, F) into sequences (N, length, F), Q = length - p + 1.
+
+    Each frame is the weighted mean of the patch frames that cover it; a patch frame's weight is
+    exp(-d^2 / 2 sigma^2) for its distance d (frames) from the patch centre (``sigma=None``: equal
+    weights, GenMM's average)."""
+    sigma = FOLD_SIGMA if sigma is None else sigma
     N, Q, p, F = patches.shape
     out = np.zeros((N, length, F))
     count = np.zeros((length, 1))
+    c = (p - 1) / 2.0
     for k in range(p):
-        out[:, k:k + Q] += patches[:, :, k]
-        count[k:k + Q] += 1.0
+        w = 1.0 if sigma is None else float(np.exp(-0.5 * ((k - c) / sigma) ** 2))
+        out[:, k:k + Q] += w * patches[:, :, k]
+        count[k:k + Q] += w
     return out / count
 
 
@@ -387,32 +397,40 @@ class Synthesizer:
         f = np.rint(f_src * ratio).astype(np.int64)
         return k, np.clip(f, 0, np.maximum(b.lengths[k] - self.patch, 0))
 
-    def run(self, rngs: list[np.random.Generator], frames: int, init: np.ndarray | None = None) -> np.ndarray:
+    def run(self, rngs: list[np.random.Generator], frames: int, init: np.ndarray | None = None, reject=None) -> np.ndarray:
         """Clips (N, frames, F) in the matching space: one rng per clip (from its seed) for the collage,
         or ``init`` (N, T0, F) sequences that the coarsest level starts from instead (manifold projection).
 
-        Novelty guard: a clip whose longest verbatim run from one trial (consecutive frames of the
-        finest level taken from consecutive frames of one source) exceeds ``max_run`` of its length is
-        made again from a new collage (its rng continues), up to ``attempts`` times; the clip with the
-        shortest run is kept. ``self.last_runs`` holds each clip's run (fraction of its length).
+        Novelty guards (collage clips only): a clip whose longest verbatim run from one trial
+        (consecutive frames of the finest level taken from consecutive frames of one source) exceeds
+        ``max_run`` of its length, or that ``reject(clips (M, frames, F)) -> (M,) bool`` flags (the
+        generator's near-copy test), is made again from a new collage (its rng continues; the first
+        segment, i.e. its activity, is kept), up to ``attempts`` times; the best attempt is kept (not
+        flagged, then shortest run). ``self.last_runs`` holds each clip's run (fraction of its length),
+        ``self.last_rejected`` whether the kept attempt is still flagged.
         """
         N = len(rngs) if init is None else int(np.shape(init)[0])
         out = np.zeros((N, frames, self.width))
         best = np.full(N, np.inf)
+        flagged = np.ones(N, dtype=bool)
         todo = np.arange(N)
         first = None
         for attempt in range(self.attempts if init is None else 1):
             X, runs = self._run_once([rngs[i] for i in todo] if init is None else None, frames,
                                      None if init is None else np.asarray(init)[todo], first)
-            if init is None:
-                first = self.last_first[runs > self.max_run]
-            better = runs < best[todo]
+            copy = np.zeros(len(todo), dtype=bool) if (reject is None or init is not None) else np.asarray(reject(X), dtype=bool)
+            better = (~copy & flagged[todo]) | ((copy == flagged[todo]) & (runs < best[todo]))
             out[todo[better]] = X[better]
             best[todo[better]] = runs[better]
-            todo = todo[runs > self.max_run]
+            flagged[todo[better]] = copy[better]
+            again = (runs > self.max_run) | copy
+            if init is None:
+                first = self.last_first[again]
+            todo = todo[again]
             if todo.size == 0:
                 break
         self.last_runs = best
+        self.last_rejected = flagged & (best < np.inf) if init is None and reject is not None else np.zeros(N, dtype=bool)
         return out
 
     def _run_once(self, rngs, frames: int, init, first=None) -> tuple[np.ndarray, np.ndarray]:

@@ -43,13 +43,19 @@ def build_checkpoint(*, data: str | Path, out: str | Path, overrides: tuple[str,
     trials = [norm.normalize(t) * weights for t in bank.trials()]
     factors = level_factors(config.coarse_ratio, config.pyramid_factor)
     mean, basis = fit_basis(build_level(trials, factors[0], config.patch_size), config.code_dims)
+    from motiongen.models.genmm.novelty import NoveltyIndex
+    from motiongen.represent.features import decode
+
+    index = NoveltyIndex([decode(t[:, :BANK_LAYOUT.slice(CONTACT_BLOCK).start].astype(np.float64), ds.fps) for t in bank.trials()])
+    novelty_threshold = index.leave_one_trial_out(5.0)
     state = {"features": torch.from_numpy(bank.features), "offsets": torch.from_numpy(bank.offsets),
              "coarse_mean": torch.from_numpy(mean), "coarse_basis": torch.from_numpy(np.ascontiguousarray(basis))}
     wall = time.perf_counter() - t0
     contacts = bank.features[:, BANK_LAYOUT.slice(CONTACT_BLOCK)]
     meta = {"fps": ds.fps, "data": str(data), "trials": len(bank.trial_ids), "frames": int(bank.features.shape[0]),
             "trial_ids": bank.trial_ids, "trial_subjects": bank.subjects, "trial_tags": bank.tags,
-            "trial_descriptions": bank.descriptions, "wall_s": wall, "torch": torch.__version__}
+            "trial_descriptions": bank.descriptions, "wall_s": wall, "torch": torch.__version__,
+            "novelty_threshold_m": novelty_threshold}
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     model = out / "model.pt"
@@ -60,9 +66,11 @@ def build_checkpoint(*, data: str | Path, out: str | Path, overrides: tuple[str,
                          for t, s, g, a, b, sc, e in zip(bank.trial_ids, bank.subjects, bank.tags, bank.offsets[:-1],
                                                          bank.offsets[1:], bank.retarget_scale, bank.retarget_error_m)],
               "contact_share": {n: float(contacts[:, i].mean()) for i, n in enumerate(("LeftFoot", "LeftToeBase", "RightFoot", "RightToeBase"))},
-              "frames": int(bank.features.shape[0]), "seconds": float(bank.features.shape[0] / ds.fps), "build_s": wall}
+              "frames": int(bank.features.shape[0]), "seconds": float(bank.features.shape[0] / ds.fps), "build_s": wall,
+              "novelty_threshold_m": novelty_threshold}
     atomic_write_bytes(out / "bank.json", (json.dumps(report, indent=1) + "\n").encode())
     log(f"genmm: bank of {len(bank.trial_ids)} trials, {bank.features.shape[0]} frames ({bank.features.shape[0] / ds.fps / 60:.1f} min) "
-        f"in {wall:.1f} s; mean retarget residual {np.mean(bank.retarget_error_m) * 1000:.1f} mm")
+        f"in {wall:.1f} s; mean retarget residual {np.mean(bank.retarget_error_m) * 1000:.1f} mm; "
+        f"novelty threshold {novelty_threshold:.2f} m")
     return {"generator": NAME, "epochs": 0, "final": {"frames": float(bank.features.shape[0]), "build_s": wall},
             "checkpoint": str(model), "model": str(model), "wall_s": wall}

@@ -1,0 +1,118 @@
+"""The novelty filter: is a generated clip nearer to some training window than held-out real motion is?
+
+Similarity is :func:`motiongen.represent.similarity.pose_sequence_vectors` (the whole 4-s motion,
+root path included, relative to its first frame's position and heading), the distance is Euclidean,
+and the reference is every ``window``-frame window (every ``hop`` frames) of the bank's trials. The
+threshold comes from the training data alone: the 5th percentile of each bank window's distance to
+the windows of *other* trials (leave one trial out), i.e. how near real motion that is not a copy
+typically comes to the rest of the data. The eval's copy test uses the same similarity with the
+held-out test windows (EVALUATION.md).
+
+Search: PCA codes of the windows (``dims``) give lower bounds of the true distances (a projection
+never lengthens a vector); only windows whose bound is under the threshold are measured exactly, so
+the decision is exact and costs about one small matrix product per clip.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import torch
+
+from motiongen.represent.similarity import pose_sequence_vectors
+
+WINDOW = 120
+HOP = 3
+CLIP_HOP = 30      # a longer clip is checked window by window, every second
+MAX_CHECKED = 480  # clips up to 16 s are checked; longer ones rely on the verbatim-run guard
+
+
+class NoveltyIndex:
+    """Pose-sequence vectors of the bank's windows, PCA-coded for the screen."""
+
+    def __init__(self, trial_positions: list[np.ndarray], *, window: int = WINDOW, hop: int = HOP, dims: int = 96):
+        self.window = int(window)
+        starts = [(k, s) for k, p in enumerate(trial_positions) for s in range(0, len(p) - window + 1, hop)]
+        self.trial = np.array([k for k, _ in starts], dtype=np.int64)
+        self.start = np.array([s for _, s in starts], dtype=np.int64)
+        self.positions = [np.asarray(p, dtype=np.float32) for p in trial_positions]
+        if not starts:
+            self.mean = np.zeros(1)
+            self.basis = np.zeros((1, 0))
+            self.codes = torch.zeros((0, 0))
+            return
+        vec = self._vectors(np.arange(len(starts)))
+        self.mean = vec.mean(axis=0)
+        pick = np.linspace(0, len(vec) - 1, min(len(vec), 6000)).astype(np.int64)
+        x = vec[pick] - self.mean
+        _, _, vt = np.linalg.svd(x, full_matrices=False)
+        self.basis = vt[:dims].T                                   # (D, dims) orthonormal columns
+        self.codes = torch.from_numpy(((vec - self.mean) @ self.basis).astype(np.float32))
+
+    def _vectors(self, idx: np.ndarray, chunk: int = 2048) -> np.ndarray:
+        out = []
+        for s in range(0, len(idx), chunk):
+            w = np.stack([self.positions[self.trial[i]][self.start[i]:self.start[i] + self.window] for i in idx[s:s + chunk]])
+            out.append(pose_sequence_vectors(w))
+        return np.concatenate(out)
+
+    def nearest(self, clips: np.ndarray, threshold: float, exclude_trial: np.ndarray | None = None) -> np.ndarray:
+        """(N,) distance of each ``window``-frame clip (N, window, 19, 3) to its nearest bank window, where
+        that is below ``threshold``; ``inf`` where no window is (the screen proved it)."""
+        out = np.full(len(clips), np.inf)
+        if len(self.trial) == 0 or len(clips) == 0:
+            return out
+        vec = pose_sequence_vectors(clips)
+        q = torch.from_numpy(((vec - self.mean) @ self.basis).astype(np.float32))
+        bound2 = (q * q).sum(1)[:, None] + (self.codes * self.codes).sum(1)[None, :] - 2.0 * q @ self.codes.T
+        # float32 rounding can make a bound a little too large: screen with a 1e-3 relative margin
+        cand = (bound2 < (threshold * (1 + 1e-3)) ** 2).numpy()
+        if exclude_trial is not None:
+            cand &= self.trial[None, :] != np.asarray(exclude_trial)[:, None]
+        for n in np.nonzero(cand.any(axis=1))[0]:
+            idx = np.nonzero(cand[n])[0]
+            d = np.sqrt(((self._vectors(idx) - vec[n]) ** 2).sum(axis=1))
+            if d.min() < threshold:
+                out[n] = float(d.min())
+        return out
+
+    def is_copy(self, clips: np.ndarray, threshold: float) -> np.ndarray:
+        """(N,) bool: some ``window``-frame window (every CLIP_HOP frames) of a clip (N, T, 19, 3) is nearer
+        than ``threshold`` to a bank window. Clips shorter than a window or longer than MAX_CHECKED frames
+        are not checked (False)."""
+        N, T = clips.shape[:2]
+        out = np.zeros(N, dtype=bool)
+        if T < self.window or T > MAX_CHECKED:
+            return out
+        starts = sorted(set(range(0, T - self.window + 1, CLIP_HOP)) | {T - self.window})
+        for s in starts:
+            todo = np.nonzero(~out)[0]
+            if todo.size == 0:
+                break
+            out[todo] = np.isfinite(self.nearest(clips[todo, s:s + self.window], threshold))
+        return out
+
+    def leave_one_trial_out(self, percentile: float = 5.0, sample: int = 4000) -> float:
+        """The ``percentile`` of bank windows' distance to the nearest window of another trial (an evenly
+        spaced ``sample`` of windows), in meters: the threshold the filter uses."""
+        pick = np.linspace(0, len(self.trial) - 1, min(sample, len(self.trial))).astype(np.int64)
+        clips = np.stack([self.positions[self.trial[i]][self.start[i]:self.start[i] + self.window] for i in pick])
+        d = np.empty(len(pick))
+        big = 1e3
+        for s in range(0, len(pick), 512):
+            part = slice(s, s + 512)
+            # exact nearest (threshold large: the screen admits everything under it; chunked for memory)
+            d[part] = self._nearest_exact(clips[part], self.trial[pick[part]], big)
+        return float(np.percentile(d, percentile))
+
+    def _nearest_exact(self, clips, exclude_trial, cap: float, k: int = 32) -> np.ndarray:
+        """Nearest distance to windows of other trials: the k best PCA bounds, then exact."""
+        vec = pose_sequence_vectors(clips)
+        q = torch.from_numpy(((vec - self.mean) @ self.basis).astype(np.float32))
+        bound2 = (q * q).sum(1)[:, None] + (self.codes * self.codes).sum(1)[None, :] - 2.0 * q @ self.codes.T
+        same = torch.from_numpy(self.trial[None, :] == np.asarray(exclude_trial)[:, None])
+        bound2[same] = float("inf")
+        idx = torch.topk(bound2, k, dim=1, largest=False).indices.numpy()
+        out = np.empty(len(clips))
+        for n in range(len(clips)):
+            out[n] = min(cap, float(np.sqrt(((self._vectors(idx[n]) - vec[n]) ** 2).sum(axis=1)).min()))
+        return out
