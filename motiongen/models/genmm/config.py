@@ -31,11 +31,13 @@ class GenMMConfig(ConfigMixin):
     transition_candidates: int = 8      # ... each next one drawn among the best-matching transitions from other trials
     code_dims: int = 32                 # PCA dimensions of the coarse full search (then exact re-ranking)
     rerank: int = 16                    # candidates re-ranked exactly per query in the full search
-    propagate_radius: int = 3           # finer levels: candidates from the sources of queries within +-radius
+    propagate_radius: int = 1           # finer levels: candidates from the sources of queries within +-radius
     propagate_jitter: int = 1           # ... each shifted by -jitter..+jitter frames
     init_noise: float = 0.0             # std (matching-space units) of noise added to the initial collage
     max_run: float = 0.6                # novelty guard: longest verbatim run from one trial, fraction of the clip ...
     attempts: int = 4                   # ... else the clip is made again from a new collage, at most this often
+    guide_weight: float = 1.0           # projection: weight of "follows the seed clip" against "smooth transition"
+    guide_choices: int = 4              # projection: each segment drawn among this many best (from the clip's seed)
     novelty_filter: bool = True         # also remake clips nearer to a training window than held-out motion comes (novelty.py)
     max_seconds: float = 600.0          # longest clip
 

@@ -39,15 +39,20 @@ class BankModule(torch.nn.Module):
     """The exemplar bank as buffers, so it rides in the checkpoint's ``state_dict``.
 
     features (N, 62) float32 raw frames (BANK_LAYOUT), offsets (K+1,) int64 trial starts,
-    coarse_mean (p·62,) and coarse_basis (p·62, D) float64: PCA of the coarsest level's patches.
+    coarse_mean (p·62,) and coarse_basis (p·62, D) float64: PCA of the coarsest level's patches;
+    novelty_mean (1710,) and novelty_basis (1710, 96) float32: PCA of the bank's 4-s windows (novelty.py).
     """
 
-    def __init__(self, features: torch.Tensor, offsets: torch.Tensor, coarse_mean: torch.Tensor, coarse_basis: torch.Tensor):
+    def __init__(self, features: torch.Tensor, offsets: torch.Tensor, coarse_mean: torch.Tensor, coarse_basis: torch.Tensor,
+                 novelty_mean: torch.Tensor | None = None, novelty_basis: torch.Tensor | None = None):
         super().__init__()
         self.register_buffer("features", features)
         self.register_buffer("offsets", offsets)
         self.register_buffer("coarse_mean", coarse_mean)
         self.register_buffer("coarse_basis", coarse_basis)
+        if novelty_basis is not None:
+            self.register_buffer("novelty_mean", novelty_mean)
+            self.register_buffer("novelty_basis", novelty_basis)
 
 
 class GenMMGenerator(Generator):
@@ -57,7 +62,8 @@ class GenMMGenerator(Generator):
     @classmethod
     def net_from_state(cls, config: GenMMConfig, state_dict: dict) -> BankModule:
         try:
-            net = BankModule(*(state_dict[k] for k in ("features", "offsets", "coarse_mean", "coarse_basis")))
+            net = BankModule(*(state_dict[k] for k in ("features", "offsets", "coarse_mean", "coarse_basis")),
+                             state_dict.get("novelty_mean"), state_dict.get("novelty_basis"))
         except KeyError as e:
             raise ValidationError(f"genmm bank is missing the tensor {e.args[0]!r}") from None
         f, o = net.features, net.offsets
@@ -86,7 +92,8 @@ class GenMMGenerator(Generator):
                 coarse_basis=self.net.coarse_basis.cpu().numpy().astype(np.float64), rerank=cfg.rerank,
                 radius=cfg.propagate_radius, jitter=cfg.propagate_jitter, steps=cfg.steps_per_level,
                 segment_frames=cfg.segment_seconds * self.fps, transition_candidates=cfg.transition_candidates,
-                init_noise=cfg.init_noise, max_run=cfg.max_run, attempts=cfg.attempts)
+                init_noise=cfg.init_noise, max_run=cfg.max_run, attempts=cfg.attempts, guide_weight=cfg.guide_weight,
+                guide_choices=cfg.guide_choices)
         return self._synth
 
     def frames_for(self, seconds: float) -> int:
@@ -105,7 +112,10 @@ class GenMMGenerator(Generator):
         if self._novelty is None:
             from motiongen.models.genmm.novelty import NoveltyIndex
 
-            self._novelty = NoveltyIndex(self.bank_positions())
+            sd = dict(self.net.named_buffers())
+            fitted = "novelty_basis" in sd
+            self._novelty = NoveltyIndex(self.bank_positions(), mean=sd["novelty_mean"].numpy() if fitted else None,
+                                         basis=sd["novelty_basis"].numpy() if fitted else None)
         return self._novelty
 
     def bank_positions(self) -> list[np.ndarray]:
@@ -154,7 +164,10 @@ class GenMMGenerator(Generator):
         init = self._matching_space(batch.positions)
         syn = self.synthesizer
         frames = batch.num_frames
-        out = np.concatenate([syn.run([], frames, init=init[s:s + SYNTH_CHUNK]) for s in range(0, len(init), SYNTH_CHUNK)])
+        # the projection's own draws (which of the best transitions) come from each clip's seed
+        rngs = [np.random.default_rng([int(max(s, 0)), 1]) for s in batch.seeds]
+        out = np.concatenate([syn.run(rngs[s:s + SYNTH_CHUNK], frames, init=init[s:s + SYNTH_CHUNK])
+                              for s in range(0, len(init), SYNTH_CHUNK)])
         raw = self.denormalize(torch.from_numpy(out / self.weights))
         contacts = raw[..., self.layout.slice(CONTACT_BLOCK)] > 0.5
         return PositionBatch(lock_root_to_contacts(self.to_positions(raw), contacts), self.skeleton, self.fps, batch.seeds,

@@ -29,7 +29,9 @@ MAX_CHECKED = 480  # clips up to 16 s are checked; longer ones rely on the verba
 class NoveltyIndex:
     """Pose-sequence vectors of the bank's windows, PCA-coded for the screen."""
 
-    def __init__(self, trial_positions: list[np.ndarray], *, window: int = WINDOW, hop: int = HOP, dims: int = 96):
+    def __init__(self, trial_positions: list[np.ndarray], *, window: int = WINDOW, hop: int = HOP, dims: int = 96,
+                 mean: np.ndarray | None = None, basis: np.ndarray | None = None):
+        """``mean``/``basis``: the PCA of a previous build (the checkpoint keeps it), else fitted here."""
         self.window = int(window)
         starts = [(k, s) for k, p in enumerate(trial_positions) for s in range(0, len(p) - window + 1, hop)]
         self.trial = np.array([k for k, _ in starts], dtype=np.int64)
@@ -40,13 +42,15 @@ class NoveltyIndex:
             self.basis = np.zeros((1, 0))
             self.codes = torch.zeros((0, 0))
             return
-        vec = self._vectors(np.arange(len(starts)))
-        self.mean = vec.mean(axis=0)
-        pick = np.linspace(0, len(vec) - 1, min(len(vec), 6000)).astype(np.int64)
-        x = vec[pick] - self.mean
-        _, _, vt = np.linalg.svd(x, full_matrices=False)
-        self.basis = vt[:dims].T                                   # (D, dims) orthonormal columns
-        self.codes = torch.from_numpy(((vec - self.mean) @ self.basis).astype(np.float32))
+        if basis is None:
+            pick = np.linspace(0, len(starts) - 1, min(len(starts), 6000)).astype(np.int64)
+            x = self._vectors(pick)
+            mean = x.mean(axis=0)
+            _, _, vt = np.linalg.svd(x - mean, full_matrices=False)
+            basis = vt[:dims].T                                    # (D, dims) orthonormal columns
+        self.mean, self.basis = np.asarray(mean, dtype=np.float64), np.asarray(basis, dtype=np.float64)
+        self.codes = torch.cat([torch.from_numpy(((self._vectors(part) - self.mean) @ self.basis).astype(np.float32))
+                                for part in np.array_split(np.arange(len(starts)), max(1, len(starts) // 2048))])
 
     def _vectors(self, idx: np.ndarray, chunk: int = 2048) -> np.ndarray:
         out = []

@@ -37,6 +37,7 @@ import torch
 
 from motiongen.errors import ValidationError
 
+TIE_MARGIN = 8    # extra places fetched so that a group tied at the k-th score is taken whole
 CODE_LIMIT = 255  # |integer code| bound: with 32 dims, 2 q.b - |b|^2 stays below 2^23 (exact in float32)
 
 
@@ -154,7 +155,11 @@ def build_codes(level: Level, mean: np.ndarray, basis: np.ndarray) -> CodeIndex:
     return CodeIndex(mean, basis, scale, torch.from_numpy(augmented.astype(np.float32)))
 
 
-def exact_choice(level: Level, queries: np.ndarray, candidates: np.ndarray) -> np.ndarray:
+GUIDE_CANDIDATES = 16
+GUIDE_WEIGHTS = None
+
+
+def exact_choice(level: Level, queries: np.ndarray, candidates: np.ndarray, weights: np.ndarray | None = None) -> np.ndarray:
     """For queries (M, p, F) and candidate patch indices (M, C) (-1 = none), the nearest candidate (M,).
 
     Candidates are de-duplicated per query first (neighbouring queries propose the same sources);
@@ -170,6 +175,8 @@ def exact_choice(level: Level, queries: np.ndarray, candidates: np.ndarray) -> n
         raise ValidationError("no valid candidate patch for some query")
     cand = order[rows, cols]
     diff = level.gather(cand) - queries[rows].astype(np.float32)
+    if weights is not None:
+        diff = diff * weights.astype(np.float32)
     d = (diff * diff).sum(axis=(-2, -1))
     # per query: smallest distance, then smallest index (cand is ascending within a row)
     pick = np.lexsort((cand, d, rows))
@@ -184,21 +191,22 @@ def exact_choice(level: Level, queries: np.ndarray, candidates: np.ndarray) -> n
 
 def code_search(level: Level, index: CodeIndex, queries: np.ndarray, k: int, exclude_trial: np.ndarray | None = None,
                 block: int = 16384) -> np.ndarray:
-    """The k nearest patch indices (M, k) of queries (M, p, F) by integer code distance, in no order.
+    """The k nearest patch indices of queries (M, p, F) by integer code distance: (M, k + TIE_MARGIN), in no
+    order, -1 filled.
 
     The score 2 q.b - |b|^2 (= |q|^2 - |q - b|^2) comes from one float32 matmul of integer codes
     augmented by a column: every partial sum is an integer below 2^24, so it is exact whatever the
-    BLAS blocking or thread count. The set returned is the set of the k best; where the k-th and
-    (k+1)-th scores tie, the row is redone with the bank index as tie-breaker, so the set never
-    depends on the order topk happens to meet equal scores. ``exclude_trial`` (M,): a trial whose
-    patches query m must not use (-1: none); rows with fewer than k allowed patches get -1 fill.
+    BLAS blocking or thread count. The set returned is every patch scoring at least the k-th best
+    score (so all of a group tied at the k-th place: the set never depends on the order topk happens
+    to meet equal scores); a tie group too large for the margin is redone with the bank index as
+    tie-breaker. ``exclude_trial`` (M,): a trial whose patches query m must not use (-1: none).
     """
     M = queries.shape[0]
     q = index.encode(queries.reshape(M, -1))
     qa = torch.from_numpy(np.concatenate([2.0 * q, np.ones((M, 1))], axis=1).astype(np.float32))
     B = level.num_patches
     k = min(k, B)
-    kk = min(k + 1, B)
+    kk = min(k + TIE_MARGIN, B)
     if exclude_trial is not None:
         trials = torch.from_numpy(level.patch_trial(np.arange(B)))
         excl = torch.from_numpy(np.asarray(exclude_trial, dtype=np.int64))
@@ -212,25 +220,35 @@ def code_search(level: Level, index: CodeIndex, queries: np.ndarray, k: int, exc
         vals.append(v)
         idxs.append(i + s)
     v, pos = torch.topk(torch.cat(vals, dim=1), kk, dim=1, largest=True, sorted=True)
-    idx = torch.gather(torch.cat(idxs, dim=1), 1, pos).numpy()[:, :k].copy()
+    idx = torch.gather(torch.cat(idxs, dim=1), 1, pos).numpy().copy()
     v = v.numpy()
-    idx[~np.isfinite(v[:, :k])] = -1
+    kth = v[:, k - 1:k]
+    idx[(v < kth) | ~np.isfinite(v)] = -1                 # beyond the k-th score: not in the set
     if kk > k:
-        for m in np.nonzero((v[:, k - 1] == v[:, k]) & np.isfinite(v[:, k]))[0]:
-            idx[m] = _exact_topk_row(qa[m], index, k, None if exclude_trial is None else (trials, int(excl[m])))
+        overflow = np.nonzero((v[:, -1] == kth[:, 0]) & np.isfinite(kth[:, 0]))[0]   # the tie group may go on
+        if overflow.size:
+            redo = np.full((overflow.size, kk), -1, dtype=np.int64)
+            redo[:, :k] = _exact_topk_rows(qa[overflow], index, k, None if exclude_trial is None else (trials, excl[overflow]))
+            idx[overflow] = redo
     return idx
 
 
-def _exact_topk_row(qa: torch.Tensor, index: CodeIndex, k: int, exclude) -> np.ndarray:
-    """One query's k best with ties broken by the lower bank index (the slow, rare path)."""
-    score = (index.augmented @ qa).double()
-    if exclude is not None:
-        trials, t = exclude
-        score[trials == t] = float("-inf")
-    B = score.shape[0]
-    key = score * B - torch.arange(B, dtype=torch.float64)                # exact: |score| < 2^24, B < 2^29
-    val, idx = torch.topk(key, k, largest=True, sorted=True)
-    out = idx.numpy().copy()
+def _exact_topk_rows(qa: torch.Tensor, index: CodeIndex, k: int, exclude, block: int = 16384) -> np.ndarray:
+    """Rows whose k-th best score ties: their k best with ties broken by the lower bank index."""
+    B = index.augmented.shape[0]
+    keys, idxs = [], []
+    for s in range(0, B, block):
+        e = min(B, s + block)
+        score = (qa @ index.augmented[s:e].T).double()                  # exact integers
+        if exclude is not None:
+            trials, t = exclude
+            score[trials[None, s:e] == t[:, None]] = float("-inf")
+        key = score * B - torch.arange(s, e, dtype=torch.float64)[None, :]   # exact: |score| < 2^24, B < 2^29
+        val, ind = torch.topk(key, min(k, e - s), dim=1, largest=True, sorted=False)
+        keys.append(val)
+        idxs.append(ind + s)
+    val, pos = torch.topk(torch.cat(keys, dim=1), k, dim=1, largest=True, sorted=True)
+    out = torch.gather(torch.cat(idxs, dim=1), 1, pos).numpy().copy()
     out[~torch.isfinite(val).numpy()] = -1
     return out
 
@@ -262,7 +280,7 @@ class Synthesizer:
     def __init__(self, trials: list[np.ndarray], *, patch: int, factors: list[float], coarse_mean: np.ndarray,
                  coarse_basis: np.ndarray, rerank: int, radius: int, jitter: int, steps: int,
                  segment_frames: float, transition_candidates: int, init_noise: float, max_run: float = 1.0,
-                 attempts: int = 1):
+                 attempts: int = 1, guide_weight: float = 1.0, guide_choices: int = 1):
         if not trials:
             raise ValidationError("the exemplar bank is empty")
         self.patch = int(patch)
@@ -276,6 +294,8 @@ class Synthesizer:
         self.transition_candidates = int(transition_candidates)
         self.init_noise = float(init_noise)
         self.max_run, self.attempts = float(max_run), max(1, int(attempts))
+        self.guide_weight = float(guide_weight)
+        self.guide_choices = max(1, int(guide_choices))
         self.width = trials[0].shape[1]
 
     # ---- the pyramid of one request -------------------------------------------------------------
@@ -348,6 +368,49 @@ class Synthesizer:
             x = x + np.stack([r.standard_normal(x.shape[1:]) for r in rngs]) * self.init_noise
         return x
 
+    def guided_collage(self, X: np.ndarray, rngs=None) -> np.ndarray:
+        """Manifold projection's start (N, L0, F): a chain of real segments that follows the coarse seed
+        sequence X. The first segment is the real patch nearest to X's first patch; each next one is the
+        transition (as in :meth:`collage`: the trials whose patch best matches the chain's last patch,
+        another trial) whose continuation best matches X at that time, by transition distance +
+        ``guide_weight`` x distance to X. So the matching begins from coherent captured motion that the
+        seed model directs."""
+        lev = self.levels[0]
+        p = self.patch
+        N, L0, F = X.shape
+        seg = max(p, int(round(self.segment_frames * self.factors[0])))
+        out = np.array(X, copy=True)
+        seed_patch = lambda n, a: X[n, min(a, L0 - p):min(a, L0 - p) + p]
+        first = np.stack([seed_patch(n, 0) for n in range(N)])
+        choice = exact_choice(lev, first, code_search(lev, self.index, first, self.rerank))
+        trial, start = lev.patch_trial(choice), lev.patch_start_frame(choice)
+        a = 0
+        while a < L0:
+            end_a = min(L0, a + seg)
+            for n in range(N):
+                stop = min(int(lev.offsets[trial[n] + 1]), int(start[n]) + (end_a - a))
+                out[n, a:a + stop - start[n]] = lev.frames[start[n]:stop]
+            a = end_a
+            if a >= L0:
+                break
+            tails = out[:, a - p:a]
+            cands = code_search(lev, self.index, tails, self.rerank, exclude_trial=trial)
+            for n in range(N):
+                c = cands[n][cands[n] >= 0]
+                nk = lev.patch_trial(c)
+                nxt = lev.patch_start_frame(c) + p
+                room = nxt + p <= lev.offsets[nk + 1]
+                if not room.any():
+                    continue  # no transition continues: the current trial goes on where it can
+                c, nk, nxt = c[room], nk[room], nxt[room]
+                d_tr = ((lev.gather(c) - tails[n]) ** 2).sum(axis=(-2, -1))
+                cont = lev.frames[nxt[:, None] + np.arange(p)]
+                d_guide = ((cont - seed_patch(n, a)) ** 2).sum(axis=(-2, -1))
+                order = np.lexsort((c, d_tr + self.guide_weight * d_guide))
+                pick = 0 if (rngs is None or self.guide_choices <= 1) else int(rngs[n].integers(min(self.guide_choices, len(order))))
+                trial[n], start[n] = nk[order[pick]], nxt[order[pick]]
+        return out
+
     # ---- step 3: match and blend -----------------------------------------------------------------
     def _full_step(self, X: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         lev = self.levels[0]
@@ -416,7 +479,7 @@ class Synthesizer:
         todo = np.arange(N)
         first = None
         for attempt in range(self.attempts if init is None else 1):
-            X, runs = self._run_once([rngs[i] for i in todo] if init is None else None, frames,
+            X, runs = self._run_once([rngs[i] for i in todo] if rngs else None, frames,
                                      None if init is None else np.asarray(init)[todo], first)
             copy = np.zeros(len(todo), dtype=bool) if (reject is None or init is not None) else np.asarray(reject(X), dtype=bool)
             better = (~copy & flagged[todo]) | ((copy == flagged[todo]) & (runs < best[todo]))
@@ -435,7 +498,10 @@ class Synthesizer:
 
     def _run_once(self, rngs, frames: int, init, first=None) -> tuple[np.ndarray, np.ndarray]:
         lengths = self.lengths(frames)
-        X = self.collage(rngs, lengths[0], first) if init is None else resample_linear(np.asarray(init, dtype=np.float64), lengths[0])
+        if init is None:
+            X = self.collage(rngs, lengths[0], first)
+        else:
+            X = self.guided_collage(resample_linear(np.asarray(init, dtype=np.float64), lengths[0]), rngs)
         trial = local = None
         for level, n in enumerate(lengths):
             if level > 0:

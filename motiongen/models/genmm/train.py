@@ -49,7 +49,9 @@ def build_checkpoint(*, data: str | Path, out: str | Path, overrides: tuple[str,
     index = NoveltyIndex([decode(t[:, :BANK_LAYOUT.slice(CONTACT_BLOCK).start].astype(np.float64), ds.fps) for t in bank.trials()])
     novelty_threshold = index.leave_one_trial_out(5.0)
     state = {"features": torch.from_numpy(bank.features), "offsets": torch.from_numpy(bank.offsets),
-             "coarse_mean": torch.from_numpy(mean), "coarse_basis": torch.from_numpy(np.ascontiguousarray(basis))}
+             "coarse_mean": torch.from_numpy(mean), "coarse_basis": torch.from_numpy(np.ascontiguousarray(basis)),
+             "novelty_mean": torch.from_numpy(index.mean.astype(np.float32)),
+             "novelty_basis": torch.from_numpy(np.ascontiguousarray(index.basis, dtype=np.float32))}
     wall = time.perf_counter() - t0
     contacts = bank.features[:, BANK_LAYOUT.slice(CONTACT_BLOCK)]
     meta = {"fps": ds.fps, "data": str(data), "trials": len(bank.trial_ids), "frames": int(bank.features.shape[0]),
