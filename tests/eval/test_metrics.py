@@ -70,3 +70,28 @@ def test_diversity_apd_and_memorisation(cmu_dir):
     assert M.apd_m(shifted) > 0.01
     hand = M.kinetic_geometric_features(shifted, 30)
     assert hand.shape == (4, 2 * 19 + 6) and np.all(np.isfinite(hand))
+
+
+def test_acceleration_jerk_and_toe_contact():
+    p = _standing(T=30)
+    assert M.mean_joint_acceleration(p, 30) == 0.0 and M.mean_joint_jerk(p, 30) == 0.0
+    q = p.copy()
+    q[:, :, :, 1] += 0.5 * 9.81 * (np.arange(30) / 30.0)[None, :, None] ** 2  # uniform 9.81 m/s^2 upward
+    assert M.mean_joint_acceleration(q, 30) == pytest.approx(9.81, rel=1e-9)
+    assert M.mean_joint_jerk(q, 30) == pytest.approx(0.0, abs=1e-6)
+    assert M.toe_contact_share(p) == 1.0  # rest toes sit below 5 cm
+    q = p.copy()
+    q[:, 15:, :, 1] += 0.2
+    assert M.toe_contact_share(q) == 0.5
+
+
+def test_longest_verbatim_run_finds_copies_and_stalls():
+    rng = np.random.default_rng(0)
+    ref = rng.standard_normal((200, 55)) * 0.3         # two "trials" of 100 frames
+    trial = np.repeat([0, 1], 100)
+    frame = np.concatenate([np.arange(100), np.arange(100)])
+    clip = np.concatenate([ref[10:40], ref[120:130], rng.standard_normal((20, 55)) * 5.0])[None]  # 30 + 10 copied, 20 new
+    assert M.longest_verbatim_runs(clip, ref, trial, frame)[0] == 30
+    stalled = np.repeat(ref[50:60], 2, axis=0)[None]   # a copy played at half speed is still a copy
+    assert M.longest_verbatim_runs(stalled, ref, trial, frame)[0] == 20
+    assert M.longest_verbatim_runs(rng.standard_normal((1, 20, 55)) * 5.0, ref, trial, frame)[0] == 0

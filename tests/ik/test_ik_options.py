@@ -184,3 +184,46 @@ def test_ik_command_errors(tmp_path):
         main(["ik", str(nan), str(tmp_path / "o.npz")])
     assert e.value.code == 1
     assert not (tmp_path / "o.npz").exists()
+
+
+# ---------------------------------------------------------------------------------------- given contacts, grounding
+
+
+def _standing_motion(height_offset: float, T: int = 40) -> tuple[Motion, np.ndarray]:
+    skel = default_export_skeleton()
+    m = Motion(skel, 30.0, R.identity((T, 23)), np.zeros((T, 3)))
+    X = positions(m)
+    root = np.zeros((T, 3))
+    root[:, 1] = -X[0, :, 1].min() + height_offset  # lowest joint `height_offset` above the floor
+    return m.replace(root_positions=root), features(m.replace(root_positions=root))
+
+
+def test_grounding_puts_planted_feet_at_the_planted_heights():
+    cfg = IKConfig(clean_feet=True)
+    for lift in (-0.03, 0.0, 0.08):  # sunk 3 cm, on the floor, floating 8 cm
+        m, P = _standing_motion(lift)
+        contacts = np.ones((P.shape[0], 4), dtype=bool)
+        res = solve(P, m.skeleton, 30.0, cfg, contacts=contacts)
+        toe = positions(res.motion)[:, [_J["LeftToeBase"], _J["RightToeBase"]], 1]
+        ankle = positions(res.motion)[:, [_J["LeftFoot"], _J["RightFoot"]], 1]
+        target = np.median(np.concatenate([toe.ravel() - cfg.planted_height_m[1], ankle.ravel() - cfg.planted_height_m[0]]))
+        assert abs(target) < 0.01, (lift, target)
+        assert res.stats["contacts_given"] and res.stats["ground_offset_m"] != 0.0
+        assert res.stats["max_position_error_m"] < 1e-4  # residuals against the shifted targets (0.1 mm)
+    m, P = _standing_motion(0.5)
+    res = solve(P, m.skeleton, 30.0, cfg, contacts=np.ones((P.shape[0], 4), dtype=bool))
+    assert res.stats["ground_offset_m"] == pytest.approx(-cfg.ground_max_shift_m)  # a jump is not pulled down fully
+    res = solve(P, m.skeleton, 30.0, IKConfig(clean_feet=True, ground=False), contacts=np.ones((P.shape[0], 4), dtype=bool))
+    assert res.stats["ground_offset_m"] == 0.0
+
+
+def test_given_contacts_replace_the_detection():
+    m = excerpt("02", "02_03", 30.0)
+    truth = export_motion(m)
+    P = feature_positions(m)
+    none = np.zeros((P.shape[0], 4), dtype=bool)
+    res = solve(P, truth.skeleton, m.fps, IKConfig(clean_feet=True, ground=False), contacts=none)
+    assert all(v == 0.0 for v in res.stats["contact_fraction"].values())
+    np.testing.assert_allclose(positions(res.motion), positions(solve(P, truth.skeleton, m.fps).motion), atol=1e-9)
+    with pytest.raises(ValueError, match="contacts must have shape"):
+        solve(P, truth.skeleton, m.fps, IKConfig(clean_feet=True), contacts=none[:5])

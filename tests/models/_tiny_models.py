@@ -41,14 +41,21 @@ def synthetic_trial(rng: np.random.Generator, frames: int, fps: float = 30.0) ->
 
 def write_dataset(path, trials=(6, 2, 2), frames=300, seed=0):
     rng = np.random.default_rng(seed)
-    feats, splits = [], []
+    feats, splits, positions = [], [], []
     for split, k in enumerate(trials):
         for _ in range(k):
-            feats.append(encode(synthetic_trial(rng, frames), 30.0).astype(np.float32))
+            positions.append(synthetic_trial(rng, frames))
+            feats.append(encode(positions[-1], 30.0).astype(np.float32))
             splits.append(split)
     norm = Normalizer.fit(np.concatenate([f for f, s in zip(feats, splits) if s == 0]))
     arrays = {"version": np.array(DATASET_VERSION), "fps": np.array(30.0), "layout": np.array(json.dumps(SEED_LAYOUT.to_dict())),
-              "mean": norm.mean, "std": norm.std}
+              "mean": norm.mean, "std": norm.std,
+              # per trial and per frame, as `data prepare` writes them (the genmm bank reads these)
+              "trial_ids": np.array([f"t{i:02d}" for i in range(len(feats))]), "trial_subjects": np.array(["00"] * len(feats)),
+              "trial_splits": np.array(splits, dtype=np.int8), "trial_mirrored": np.zeros(len(feats), dtype=bool),
+              "trial_tags": np.array(["walk"] * len(feats)), "trial_descriptions": np.array(["synthetic sway"] * len(feats)),
+              "trial_frame_offsets": np.concatenate([[0], np.cumsum([len(f) for f in feats])]),
+              "features": np.concatenate(feats), "positions": np.concatenate(positions).astype(np.float32)}
     for name, (L, hop) in {"w120": (120, 60), "w128": (128, 64)}.items():
         ws, sp = [], []
         for f, s in zip(feats, splits):

@@ -1,0 +1,221 @@
+"""genmm, the example-based generator: building a bank, synthesis, determinism, projection, guards."""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+from click.testing import CliRunner
+
+from motiongen.cli import cli
+from motiongen.core.motion import PositionBatch
+from motiongen.errors import ValidationError
+from motiongen.eval import metrics as M
+from motiongen.models import load, train
+from motiongen.models.genmm import synthesis as S
+from motiongen.models.genmm.feet import lock_root_to_contacts
+from motiongen.models.genmm.novelty import NoveltyIndex
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+@pytest.fixture(scope="module")
+def genmm():
+    return load("genmm")
+
+
+@pytest.fixture(scope="module")
+def clips(genmm):
+    return genmm.sample(24, 4.0, seed=100)
+
+
+# ---- building a bank ---------------------------------------------------------------------------
+
+def test_train_builds_a_bank_that_loads_and_samples(dataset_file, tmp_path):
+    summary = train("genmm", data=dataset_file, out=tmp_path / "run", progress=False, log=lambda m: None)
+    model = Path(summary["model"])
+    assert model.is_file() and summary["epochs"] == 0
+    raw = torch.load(model, map_location="cpu", weights_only=True)  # no pickled code
+    assert raw["generator"] == "genmm" and raw["layout"]["blocks"][-1] == ["foot_contacts", 4]
+    report = json.loads((tmp_path / "run" / "bank.json").read_text())
+    assert report["frames"] == raw["state_dict"]["features"].shape[0] > 0
+    assert all(abs(t["retarget_scale"] - 1.0) < 0.3 for t in report["trials"])
+    gen = load(model)
+    batch = gen.sample(3, 2.0, seed=1)
+    assert batch.positions.shape == (3, 60, 19, 3) and batch.contacts.shape == (3, 60, 4)
+    assert np.all(np.isfinite(batch.positions))
+
+
+def test_train_refuses_epoch_options(dataset_file, tmp_path):
+    res = CliRunner().invoke(cli, ["train", "genmm", "--data", str(dataset_file), "--out", str(tmp_path / "r"), "--epochs", "5"])
+    assert isinstance(res.exception, ValidationError) and "no training epochs" in str(res.exception)
+
+
+# ---- the shipped bank: what an animator needs ------------------------------------------------------
+
+def test_shipped_clips_have_contacts_feet_on_the_floor_and_real_speed(clips, genmm):
+    P = clips.positions
+    assert P.shape == (24, 120, 19, 3) and clips.generator == "genmm"
+    bank = np.stack([p[s:s + 120] for p in genmm.bank_positions() for s in range(0, len(p) - 119, 120)])
+    ratio = M.mean_joint_acceleration(P, 30.0) / M.mean_joint_acceleration(bank, 30.0)
+    assert 0.7 < ratio < 1.4, ratio                                  # neither jittery nor frozen
+    assert 0.3 < clips.contacts.mean() < 0.95                       # feet plant and lift
+    assert M.foot_skating_ratio(P, 30.0) < 0.05
+    assert -0.01 < M.foot_floating_m(P) < 0.06                      # toes near the floor, not under it
+    assert M.bone_length_std_m(P) < 0.01                            # blended real bones stay nearly rigid
+    assert max(clips.meta["longest_source_run"]) <= 1.0
+
+
+def test_a_clip_depends_only_on_its_own_seed(genmm, clips):
+    again = genmm.sample_seeds([103, 100, 117], 4.0)
+    for k, i in enumerate((3, 0, 17)):
+        np.testing.assert_array_equal(again.positions[k], clips.positions[i])
+        np.testing.assert_array_equal(again.contacts[k], clips.contacts[i])
+    other = genmm.sample(1, 4.0, seed=101)
+    np.testing.assert_array_equal(other.positions[0], clips.positions[1])
+
+
+DETERMINISM_SCRIPT = """
+import hashlib, sys
+import numpy as np
+from motiongen.models import load
+g = load("genmm")
+b = g.sample(6, 4.0, seed=42)
+p = g.project(load("vrnn").sample(3, 4.0, seed=7))
+print(hashlib.sha256(b.positions.tobytes() + b.contacts.tobytes() + p.positions.tobytes()).hexdigest())
+"""
+
+
+def test_byte_identical_across_thread_counts_and_under_load():
+    def run(threads):
+        env = dict(os.environ, OMP_NUM_THREADS=str(threads), MKL_NUM_THREADS=str(threads), PYTHONPATH=str(ROOT))
+        out = subprocess.run([sys.executable, "-c", DETERMINISM_SCRIPT], env=env, capture_output=True, text=True, check=True)
+        return out.stdout.strip()
+
+    hashes = {run(1), run(2)}
+    burner = subprocess.Popen([sys.executable, "-c", "while True: pass"])  # a CPU-heavy neighbour
+    try:
+        hashes |= {run(2), run(1)}
+    finally:
+        burner.kill()
+    assert len(hashes) == 1, hashes
+
+
+def test_short_and_long_clips(genmm):
+    short = genmm.sample(2, 0.3, seed=5)
+    assert short.positions.shape == (2, 9, 19, 3)
+    long = genmm.sample(1, 20.0, seed=5)
+    P = long.positions[0]
+    assert P.shape == (600, 19, 3) and np.all(np.isfinite(P))
+    # keeps moving: the pose changes over every 5-s stretch, never freezes
+    spread = [np.ptp(P[s:s + 150] - P[s:s + 150, :1], axis=0).max() for s in range(0, 600, 150)]
+    assert min(spread) > 0.05, spread
+    with pytest.raises(ValidationError, match="at most"):
+        genmm.sample(1, 601.0, seed=0)
+
+
+def test_no_latent_space(genmm, clips):
+    for call in (lambda: genmm.encode(clips), lambda: genmm.decode(np.zeros((1, 4))),
+                 lambda: genmm.interpolate_seeds(1, 2, 4, 4.0)):
+        with pytest.raises(ValidationError, match="no latent space"):
+            call()
+
+
+# ---- projection of the seed models ---------------------------------------------------------------
+
+def test_projection_turns_a_jittery_wgan_clip_into_real_motion(genmm):
+    raw = load("wgan-gp").sample(6, 4.0, seed=3)
+    proj = genmm.project(raw)
+    assert proj.positions.shape == raw.positions.shape and proj.contacts.shape == (6, 120, 4)
+    np.testing.assert_array_equal(proj.seeds, raw.seeds)
+    assert proj.generator == "wgan-gp" and proj.meta["projected_by"] == "genmm"
+    assert M.mean_joint_acceleration(proj.positions, 30) < 0.25 * M.mean_joint_acceleration(raw.positions, 30)
+    assert M.bone_length_std_m(proj.positions) < 0.25 * M.bone_length_std_m(raw.positions)
+    np.testing.assert_array_equal(genmm.project(raw).positions, proj.positions)   # deterministic
+    with pytest.raises(ValidationError, match="fps"):
+        genmm.project(PositionBatch(raw.positions[:, ::2], raw.skeleton, 15.0, raw.seeds))
+
+
+# ---- pieces -------------------------------------------------------------------------------------
+
+def _toy_level(rng, trials=4, frames=60, width=3, patch=5, duplicate=False):
+    seqs = [rng.standard_normal((frames, width)) for _ in range(trials)]
+    if duplicate:  # two identical trials: every patch has an exact twin (tied scores)
+        seqs.append(seqs[0].copy())
+    lev = S.build_level(seqs, 1.0, patch)
+    mean, basis = S.fit_basis(lev, 8)
+    return lev, S.build_codes(lev, mean, basis)
+
+
+def test_integer_code_search_is_exact_and_batch_independent():
+    rng = np.random.default_rng(0)
+    lev, index = _toy_level(rng, duplicate=True)
+    q = lev.gather(np.arange(0, lev.num_patches, 7)) + 0.01 * rng.standard_normal((len(range(0, lev.num_patches, 7)), 5, 3)).astype(np.float32)
+    whole = S.code_search(lev, index, q, 4, block=64)
+    for m in range(len(q)):  # one at a time, other block sizes: the same sets
+        alone = S.code_search(lev, index, q[m:m + 1], 4, block=1000)[0]
+        assert set(alone[alone >= 0]) == set(whole[m][whole[m] >= 0])
+    # the float32 score of integer codes equals the exact integer arithmetic
+    codes = index.augmented.numpy().astype(np.int64)
+    qc = index.encode(q.reshape(len(q), -1)).astype(np.int64)
+    exact = 2 * qc @ codes[:, :-1].T + codes[:, -1][None, :]
+    qa = torch.from_numpy(np.concatenate([2.0 * qc, np.ones((len(q), 1))], axis=1).astype(np.float32))
+    assert np.array_equal((qa @ index.augmented.T).numpy().astype(np.int64), exact)
+    # a tied twin comes with its original: the set holds whole tie groups
+    twins = lev.patch_offsets[-2]
+    first = S.code_search(lev, index, lev.gather(np.array([0])), 1)[0]
+    assert {0, twins} <= set(first[first >= 0])
+
+
+def test_exact_choice_prefers_the_nearest_then_the_lowest_index():
+    rng = np.random.default_rng(1)
+    lev, _ = _toy_level(rng, duplicate=True)
+    twin = int(lev.patch_offsets[-2])
+    q = lev.gather(np.array([3]))
+    assert S.exact_choice(lev, q, np.array([[twin + 3, 10, 3, -1]]))[0] == 3
+    assert S.exact_choice(lev, q, np.array([[10, 11, -1, -1]]))[0] in (10, 11)
+
+
+def test_planted_feet_do_not_slide_after_the_root_lock(clips):
+    P = clips.positions.copy()
+    slide = np.zeros_like(P)
+    slide[..., [0, 2]] = 0.02 * np.arange(120)[None, :, None, None]  # the whole body slides 0.6 m/s
+    locked = lock_root_to_contacts(P + slide, clips.contacts, smooth=0, step_smooth=0)
+    both = clips.contacts.all(axis=-1)
+    assert both.any()
+    feet = locked[:, :, [3, 4, 7, 8]]
+    step = np.linalg.norm(np.diff(feet[..., [0, 2]], axis=1), axis=-1)   # (N, T-1, 4)
+    planted = both[:, 1:] & both[:, :-1]
+    assert np.median(step[planted]) < 0.002  # 2 mm per frame, down from 20
+
+
+def test_novelty_index_flags_copies_and_passes_new_motion(genmm):
+    trials = [p for p in genmm.bank_positions() if len(p) >= 200][:12]
+    index = NoveltyIndex(trials)
+    copy = trials[3][40:160][None]
+    assert index.is_copy(copy, 0.5)[0]
+    other = trials[5][40:160].copy()
+    other[:, :, 1] *= 0.7  # a crouched version of another take is far from every window
+    assert not index.is_copy(other[None], 0.5)[0]
+    exact = trials[3][39:159][None]  # windows start every HOP = 3 frames
+    assert index.nearest(exact, 0.5)[0] < 1e-6
+    assert np.isinf(index.nearest(other[None], 0.5)[0])
+
+
+def test_cli_sample_writes_contacts_and_ik_pins_them(tmp_path):
+    runner = CliRunner()
+    out = tmp_path / "s.npz"
+    res = runner.invoke(cli, ["sample", "genmm", "--n", "2", "--seconds", "2", "--out", str(out)])
+    assert res.exit_code == 0, res.output
+    with np.load(out) as z:
+        assert z["contacts"].shape == (2, 60, 4)
+    res = runner.invoke(cli, ["ik", str(out), str(tmp_path / "r.npz"), "--clean-feet"])
+    assert res.exit_code == 0, res.output
+    res = runner.invoke(cli, ["sample", "genmm", "--interpolate", "1", "2", "--out", str(tmp_path / "i.npz")])
+    assert isinstance(res.exception, ValidationError) and "no latent space" in str(res.exception)
