@@ -51,5 +51,9 @@ def command(model, data, out, epochs, batch_size, lr, seed, device, checkpoint_e
                     checkpoint_every=checkpoint_every, resume=resume, overrides=tuple(overrides), threads=threads,
                     progress=progress, log=lambda m: click.echo(m, err=True))
     final = ", ".join(f"{k}={v:.4g}" for k, v in summary["final"].items() if isinstance(v, float))
+    if summary["model"] == summary["checkpoint"]:  # genmm: a bank, no training state
+        click.echo(f"{model}: bank built in {summary['wall_s']:.1f} s; {final}")
+        click.echo(f"wrote {summary['model']} (load it with `motiongen sample {summary['model']}`)")
+        return
     click.echo(f"{model}: {summary['epochs']} epochs in {summary['wall_s']:.0f} s; {final}")
     click.echo(f"wrote {summary['model']} and {summary['checkpoint']}")

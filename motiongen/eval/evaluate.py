@@ -112,7 +112,7 @@ def windows_to_features(positions: np.ndarray) -> np.ndarray:
     return np.stack([encode(p, FPS) for p in positions])
 
 
-def exported(positions: np.ndarray, contacts: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+def exported(positions: np.ndarray, contacts: np.ndarray | None = None, config=None) -> tuple[np.ndarray, np.ndarray]:
     """What ``motiongen export`` writes, back as feature positions: (positions (N, T, 19, 3), mean IK residual (N,)).
 
     IK onto the shipped mean export skeleton with the default foot cleanup (contacts as the
@@ -123,7 +123,7 @@ def exported(positions: np.ndarray, contacts: np.ndarray | None = None) -> tuple
     from motiongen.mocap.canonical import FEATURE_IN_EXPORT, default_export_skeleton
 
     skel = default_export_skeleton()
-    cfg = IKConfig(clean_feet=True)
+    cfg = IKConfig(clean_feet=True) if config is None else config
     out, res = [], []
     for k, p in enumerate(positions):
         r = solve(p, skel, FPS, cfg, contacts=None if contacts is None else contacts[k])

@@ -256,7 +256,8 @@ def process_chunk(job: Job, chunk: Chunk, out_dir: str, skip: frozenset[str], ho
                 continue
             rec = AssetRecord(path=asset.path, format=asset.format, group=group.group, index=int(clip_index),
                               seed=int(chunk.seeds[k]), model=label, checkpoint_sha256=ckpt_sha, frames=motion.num_frames,
-                              fps=motion.fps, ik=residuals, sha256=mf.sha256_file(path), bytes=path.stat().st_size)
+                              fps=motion.fps, ik=residuals, sha256=mf.sha256_file(path), bytes=path.stat().st_size,
+                              extra=_provenance(batch, k))
             rec_dict = guarded(lambda: run_stage(hooks, "after_export", rec.model_dump(mode="json"), asset=asset.path), asset.path)
             if rec_dict is not None:
                 extra = {k2: v for k2, v in rec_dict.items() if k2 not in AssetRecord.model_fields}
@@ -266,6 +267,18 @@ def process_chunk(job: Job, chunk: Chunk, out_dir: str, skip: frozenset[str], ho
             if _STOP["requested"]:
                 return records, failures
     return records, failures
+
+
+def _provenance(batch, k: int) -> dict:
+    """What the manifest records of where clip k came from: the training takes an example-based clip
+    (or a projected one) was made from, with their tags and share of the clip."""
+    sources = batch.meta.get("sources")
+    out = {}
+    if sources is not None and k < len(sources):
+        out["sources"] = sources[k]
+    if batch.meta.get("projected_by"):
+        out["projected_by"] = batch.meta["projected_by"]
+    return out
 
 
 def sample_clips(gen, seeds: list[int], seconds: float, *, project: bool = False):

@@ -38,6 +38,7 @@ class GenMMConfig(ConfigMixin):
     attempts: int = 4                   # ... else the clip is made again from a new collage, at most this often
     guide_weight: float = 1.0           # projection: weight of "follows the seed clip" against "smooth transition"
     guide_choices: int = 4              # projection: each segment drawn among this many best (from the clip's seed)
+    lock_root: bool = True              # re-integrate the root path from the planted feet (feet.py)
     novelty_filter: bool = True         # also remake clips nearer to a training window than held-out motion comes (novelty.py)
     max_seconds: float = 600.0          # longest clip
 

@@ -133,23 +133,40 @@ class GenMMGenerator(Generator):
     def _sample(self, seeds, frames, dev):
         syn = self.synthesizer
         reject = self._is_copy if self.novelty_threshold_m is not None else None
-        out, runs = [], []
+        out, runs, sources = [], [], []
         for s in range(0, len(seeds), SYNTH_CHUNK):
             out.append(syn.run([np.random.default_rng(int(x)) for x in seeds[s:s + SYNTH_CHUNK]], int(frames), reject=reject))
             runs.append(syn.last_runs)
+            sources += [self._source_summary(row) for row in syn.last_trials]
         self._last_runs = np.concatenate(runs)
+        self._last_sources = sources
         return torch.from_numpy(np.concatenate(out) / self.weights)   # z-scores, float64
 
     def batch(self, normalized: torch.Tensor, seeds, **meta) -> PositionBatch:
         raw = self.denormalize(normalized)
         contacts = raw[..., self.layout.slice(CONTACT_BLOCK)] > 0.5
-        positions = lock_root_to_contacts(self.to_positions(raw), contacts)
+        positions = self._positions(raw, contacts)
         runs = self.__dict__.pop("_last_runs", None)  # set by the _sample call that made these clips
+        sources = self.__dict__.pop("_last_sources", None)
         if runs is not None and len(runs) == raw.shape[0]:
-            meta = {**meta, "longest_source_run": [float(r) for r in runs]}
+            meta = {**meta, "longest_source_run": [float(r) for r in runs], "sources": sources}
         return PositionBatch(positions, self.skeleton, self.fps, np.asarray(seeds, dtype=np.int64), self.name,
                              {"checkpoint_sha256": self.sha256, "generator": self.name, "config": self.config.to_dict(), **meta},
                              contacts=contacts)
+
+    def _source_summary(self, trial_per_patch: np.ndarray) -> list[dict]:
+        """The training trials a clip was made from: [{"trial", "tags", "share"}], largest share first."""
+        ids = self.meta.get("trial_ids") or []
+        tags = self.meta.get("trial_tags") or []
+        k, n = np.unique(np.asarray(trial_per_patch), return_counts=True)
+        order = np.argsort(-n, kind="stable")
+        return [{"trial": str(ids[k[i]]) if k[i] < len(ids) else int(k[i]), "tags": str(tags[k[i]]) if k[i] < len(tags) else "",
+                 "share": round(float(n[i] / n.sum()), 3)} for i in order]
+
+    def _positions(self, raw: np.ndarray, contacts: np.ndarray) -> np.ndarray:
+        """Raw features (N, T, 62) -> feature positions, the root path from the planted feet (``lock_root``)."""
+        positions = self.to_positions(raw)
+        return lock_root_to_contacts(positions, contacts) if self.config.lock_root else positions
 
     # ---- manifold projection -------------------------------------------------------------------
     def project(self, batch: PositionBatch) -> PositionBatch:
@@ -166,12 +183,16 @@ class GenMMGenerator(Generator):
         frames = batch.num_frames
         # the projection's own draws (which of the best transitions) come from each clip's seed
         rngs = [np.random.default_rng([int(max(s, 0)), 1]) for s in batch.seeds]
-        out = np.concatenate([syn.run(rngs[s:s + SYNTH_CHUNK], frames, init=init[s:s + SYNTH_CHUNK])
-                              for s in range(0, len(init), SYNTH_CHUNK)])
+        out, sources = [], []
+        for s in range(0, len(init), SYNTH_CHUNK):
+            out.append(syn.run(rngs[s:s + SYNTH_CHUNK], frames, init=init[s:s + SYNTH_CHUNK]))
+            sources += [self._source_summary(row) for row in syn.last_trials]
+        out = np.concatenate(out)
         raw = self.denormalize(torch.from_numpy(out / self.weights))
         contacts = raw[..., self.layout.slice(CONTACT_BLOCK)] > 0.5
-        return PositionBatch(lock_root_to_contacts(self.to_positions(raw), contacts), self.skeleton, self.fps, batch.seeds,
-                             batch.generator, {**batch.meta, "projected_by": self.name, "projection_checkpoint_sha256": self.sha256},
+        return PositionBatch(self._positions(raw, contacts), self.skeleton, self.fps, batch.seeds,
+                             batch.generator, {**batch.meta, "projected_by": self.name, "projection_checkpoint_sha256": self.sha256,
+                                               "sources": sources},
                              contacts=contacts)
 
     def _matching_space(self, positions: np.ndarray) -> np.ndarray:

@@ -470,7 +470,8 @@ class Synthesizer:
         generator's near-copy test), is made again from a new collage (its rng continues; the first
         segment, i.e. its activity, is kept), up to ``attempts`` times; the best attempt is kept (not
         flagged, then shortest run). ``self.last_runs`` holds each clip's run (fraction of its length),
-        ``self.last_rejected`` whether the kept attempt is still flagged.
+        ``self.last_rejected`` whether the kept attempt is still flagged, ``self.last_trials`` (N, Q) the
+        bank trial each finest-level patch came from.
         """
         N = len(rngs) if init is None else int(np.shape(init)[0])
         out = np.zeros((N, frames, self.width))
@@ -478,12 +479,16 @@ class Synthesizer:
         flagged = np.ones(N, dtype=bool)
         todo = np.arange(N)
         first = None
+        trials = None
         for attempt in range(self.attempts if init is None else 1):
             X, runs = self._run_once([rngs[i] for i in todo] if rngs else None, frames,
                                      None if init is None else np.asarray(init)[todo], first)
             copy = np.zeros(len(todo), dtype=bool) if (reject is None or init is not None) else np.asarray(reject(X), dtype=bool)
             better = (~copy & flagged[todo]) | ((copy == flagged[todo]) & (runs < best[todo]))
             out[todo[better]] = X[better]
+            if trials is None:
+                trials = np.zeros((N, self._last_trial.shape[1]), dtype=np.int64)
+            trials[todo[better]] = self._last_trial[better]
             best[todo[better]] = runs[better]
             flagged[todo[better]] = copy[better]
             again = (runs > self.max_run) | copy
@@ -493,6 +498,7 @@ class Synthesizer:
             if todo.size == 0:
                 break
         self.last_runs = best
+        self.last_trials = trials
         self.last_rejected = flagged & (best < np.inf) if init is None and reject is not None else np.zeros(N, dtype=bool)
         return out
 
@@ -513,6 +519,7 @@ class Synthesizer:
                 else:
                     X, choice = self._propagate_step(level, X, trial, local)
                 trial, local = self._sources(level, choice)
+        self._last_trial = trial
         return X[:, :frames], self.longest_runs(trial, local) / lengths[-1]
 
     def longest_runs(self, trial: np.ndarray, local: np.ndarray) -> np.ndarray:
