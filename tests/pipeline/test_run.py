@@ -148,7 +148,7 @@ def test_hooks_from_examples_run_at_their_stages(tiny_model, tmp_path):
     lowest = read_usd(out / "vrnn-tiny_0000.usda").positions[..., 1].min()
     assert abs(lowest) < 1e-4  # grounded: the lowest foot joint touches y = 0
     m = Manifest.model_validate_json((out / "manifest.json").read_text())
-    assert all(r.extra == {"department": "anim"} for r in m.assets)
+    assert all(r.extra["department"] == "anim" and r.extra["projected_by"] == "genmm" for r in m.assets)
     import pygltflib
 
     assert pygltflib.GLTF2().load(str(out / "vrnn-tiny_0001.glb")).asset.extras["studio"] == "ACME"
