@@ -83,9 +83,9 @@ def main():
         t0 = time.perf_counter()
         batch = gen.sample(args.n, 4.0, seed=args.seed)
         ms = (time.perf_counter() - t0) / args.n * 1000
-        pos, res = exported(batch.positions, batch.contacts, IKConfig(clean_feet=True, **ik_over))
+        clips = exported(batch.positions, batch.contacts, IKConfig(clean_feet=True, **ik_over))
         row = RowResult(variant or "shipped")
-        scorer.score(row, pos, residual=res, raw=batch.positions, verbatim=True)
+        scorer.score(row, clips, raw=batch.positions, verbatim=True)
         v = {k: row.mean(k) for k in row.values}
         print(f"| {variant or '**shipped**'} | {v['fid']:.2f} | {v['recall']:.2f} | {v['fid_hand']:.2f} | {v['jitter']:.2f} | "
               f"{v['skating']:.4f} | {v['toe_contact']:.2f} | {v['near_copies']:.3f} | {v['verbatim_median']:.2f} / "

@@ -43,7 +43,7 @@ TABLES = {
         ("jitter", "jitter (accel. / real)", "{:.2f}"), ("jerk", "jerk / real", "{:.2f}"),
         ("skating", "foot skating ↓", "{:.3f}"), ("toe_contact", "toe contact share", "{:.2f}"),
         ("penetration", "penetration (mm) ↓", "{:.1f}"), ("floating", "floating (mm)", "{:.1f}"),
-        ("bone_std_raw", "bone-length std before IK (mm)", "{:.2f}"), ("bone_std", "bone-length std exported (mm)", "{:.2f}"),
+        ("bone_std_raw", "bone-length std before IK (mm)", "{:.2f}"), ("bone_std", "bone-length std as exported (mm)", "{:.2f}"),
         ("ik_residual", "IK residual (mm) ↓", "{:.2f}"),
     ],
     "Copying (against the retargeted training trials)": [
@@ -112,8 +112,18 @@ def windows_to_features(positions: np.ndarray) -> np.ndarray:
     return np.stack([encode(p, FPS) for p in positions])
 
 
-def exported(positions: np.ndarray, contacts: np.ndarray | None = None, config=None) -> tuple[np.ndarray, np.ndarray]:
-    """What ``motiongen export`` writes, back as feature positions: (positions (N, T, 19, 3), mean IK residual (N,)).
+@dataclass
+class Exported:
+    """Clips as ``motiongen export`` writes them: feature positions (N, T, 19, 3), each clip's mean IK
+    residual (N,) m, and the bone-length std of the written 23-joint skeleton (m; 0 = rigid)."""
+
+    positions: np.ndarray
+    residual_m: np.ndarray
+    bone_std_m: float
+
+
+def exported(positions: np.ndarray, contacts: np.ndarray | None = None, config=None) -> Exported:
+    """What ``motiongen export`` writes, back as feature positions (see :class:`Exported`).
 
     IK onto the shipped mean export skeleton with the default foot cleanup (contacts as the
     generator gave them, else detected) and grounding, then forward kinematics.
@@ -124,12 +134,15 @@ def exported(positions: np.ndarray, contacts: np.ndarray | None = None, config=N
 
     skel = default_export_skeleton()
     cfg = IKConfig(clean_feet=True) if config is None else config
-    out, res = [], []
+    out, res, bones = [], [], []
+    child = np.arange(1, skel.num_joints)
     for k, p in enumerate(positions):
         r = solve(p, skel, FPS, cfg, contacts=None if contacts is None else contacts[k])
-        out.append(fk(r.motion)[:, FEATURE_IN_EXPORT])
+        X = fk(r.motion)
+        out.append(X[:, FEATURE_IN_EXPORT])
         res.append(float(np.mean(r.position_error_m)))
-    return np.stack(out), np.array(res)
+        bones.append(float(np.linalg.norm(X[:, child] - X[:, skel.parents[child]], axis=-1).std(axis=0).mean()))
+    return Exported(np.stack(out), np.array(res), float(np.mean(bones)))
 
 
 @dataclass
@@ -194,9 +207,11 @@ class Scorer:
         ref = self.ref
         return M.longest_verbatim_runs(M.local_poses(pos, FPS), ref.frame_poses, ref.frame_trial, ref.frame_index) / FPS
 
-    def score(self, row: RowResult, pos: np.ndarray, *, residual=None, raw=None, verbatim: bool = False):
-        """Add every metric of clips ``pos`` (N, 120, 19, 3) to ``row``; ``raw``: the clips before IK."""
+    def score(self, row: RowResult, clips, *, raw=None, verbatim: bool = False):
+        """Add every metric of ``clips`` to ``row``: an :class:`Exported` (clips as written) or positions
+        (N, 120, 19, 3); ``raw``: the clips before IK."""
         seed = self.seed
+        pos = clips.positions if isinstance(clips, Exported) else clips
         feat = self.features_of(pos)
         row.add("fid", M.fid(feat, self.test_feat))
         row.add("kid", M.kid(feat, self.test_feat, seed=seed))
@@ -212,11 +227,11 @@ class Scorer:
         row.add("toe_contact", M.toe_contact_share(pos))
         row.add("penetration", M.foot_penetration_m(pos))
         row.add("floating", M.foot_floating_m(pos))
-        row.add("bone_std", M.bone_length_std_m(pos))
+        if isinstance(clips, Exported):  # the bones of the written 23-joint skeleton, and the IK residual
+            row.add("bone_std", clips.bone_std_m)
+            row.add("ik_residual", float(np.mean(clips.residual_m)))
         if raw is not None:
             row.add("bone_std_raw", M.bone_length_std_m(raw))
-        if residual is not None:
-            row.add("ik_residual", float(np.mean(residual)))
         dist = M.nearest_distances(M.pose_sequence_vectors(pos), self.ref.window_vectors)
         row.add("nn_dist", float(np.median(dist)))
         row.add("near_copies", float(np.mean(dist < self.ref.threshold_m)))
@@ -248,8 +263,7 @@ class Scorer:
         real.seconds = time.perf_counter() - t0
         t0 = time.perf_counter()
         real_x = RowResult("Real, as exported")
-        exp, res = exported(self.train_pos)
-        self.score(real_x, exp, residual=res, raw=self.train_pos, verbatim=True)
+        self.score(real_x, exported(self.train_pos), raw=self.train_pos, verbatim=True)
         real_x.seconds = time.perf_counter() - t0
         return [real, real_x]
 
@@ -282,8 +296,7 @@ def evaluate(models: list[str], data: str | Path, *, n: int = 1000, repeats: int
                     batch = projector.project(batch)
                 if not np.all(np.isfinite(batch.positions)):
                     raise ValidationError(f"model {name} produced NaN positions")
-                pos, res = exported(batch.positions, batch.contacts)
-                scorer.score(row, pos, residual=res, raw=batch.positions, verbatim=(r == 0))
+                scorer.score(row, exported(batch.positions, batch.contacts), raw=batch.positions, verbatim=(r == 0))
             row.seconds = time.perf_counter() - t0
             rows.append(row)
     return rows, info

@@ -17,6 +17,9 @@
   motion retargeted onto the mean skeleton, ``benchmarks/planted_heights.py``). A generated clip
   whose feet float or sink as a whole lands on the floor; the shift is limited to
   ``ground_max_shift_m`` and reported as ``ground_offset_m``.
+* **Floor** (``floor_min_m``: ankle, toe): after grounding, no foot joint may go below the lowest
+  height real planted feet reach (about the 5th percentiles of the same contact frames); frames that dip
+  under are lifted to it by the same leg re-solve (``floored_frames`` counts them).
 * **Cleanup** (:func:`clean_feet`): during each contact the joint's target is its mean contact
   position; the target blends from the solved position to the pin over ``contact_blend_s`` at both
   ends of the contact (inside it, so the motion outside contacts is untouched: no pops). A pinned toe also moves the ankle target onto the sphere the foot bone
@@ -193,6 +196,16 @@ def clean_feet(motion: Motion, config, contacts: np.ndarray | None = None) -> tu
         feet = X[:, idx]
     blend = max(1, int(round(config.contact_blend_s * fps)))
     targets, weights = pinned_targets(feet, contact, blend)
+    floored = 0
+    if config.floor_min_m is not None:
+        # no foot joint below the floor: where one dips under its lowest real planted height, its target
+        # is lifted to it (the leg re-solve below then keeps it there)
+        h_ankle, h_toe = config.floor_min_m
+        low = np.array([h_ankle, h_toe, h_ankle, h_toe])
+        under = targets[..., 1] < low[None, :]
+        floored = int(under.any(axis=1).sum())
+        targets[..., 1] = np.maximum(targets[..., 1], low[None, :])
+        weights = np.where(under, 1.0, weights)
     rot = np.array(motion.rotations)
     o = sk.offsets
     Gh = g.soa(R.to_matrix(g_rot[:, 0]))
@@ -239,6 +252,7 @@ def clean_feet(motion: Motion, config, contacts: np.ndarray | None = None) -> tu
     after = global_transforms(cleaned)[1][:, idx]
     stats = {
         "ground_offset_m": shift,
+        "floored_frames": floored,
         "contacts_given": contacts is not None,
         "foot_skating_before": foot_skating(feet_before, fps, config.skate_height_m, config.skate_speed_mps),
         "foot_skating_after": foot_skating(after, fps, config.skate_height_m, config.skate_speed_mps),

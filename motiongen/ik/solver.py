@@ -67,7 +67,8 @@ class IKConfig:
         contact_height_m (ankle, toe), contact_speed_mps, contact_hysteresis, contact_min_frames,
         contact_max_drift_m (split a contact that wanders), contact_smooth_s (detection on smoothed
         positions), contact_blend_s; ground (shift the clip so planted feet sit at planted_height_m:
-        ankle, toe; at most ground_max_shift_m); skating is measured with skate_height_m / skate_speed_mps.
+        ankle, toe; at most ground_max_shift_m); floor_min_m (ankle, toe: no foot joint lower; None: off);
+        skating is measured with skate_height_m / skate_speed_mps.
     """
 
     hips_spine_weight: float = 0.0
@@ -102,6 +103,7 @@ class IKConfig:
     ground: bool = True
     planted_height_m: tuple[float, float] = (0.079, 0.042)
     ground_max_shift_m: float = 0.15
+    floor_min_m: tuple[float, float] | None = (0.060, 0.030)
     skate_height_m: float = 0.05
     skate_speed_mps: float = 0.5
 
