@@ -222,8 +222,20 @@ def test_given_contacts_replace_the_detection():
     truth = export_motion(m)
     P = feature_positions(m)
     none = np.zeros((P.shape[0], 4), dtype=bool)
-    res = solve(P, truth.skeleton, m.fps, IKConfig(clean_feet=True, ground=False), contacts=none)
+    res = solve(P, truth.skeleton, m.fps, IKConfig(clean_feet=True, ground=False, floor_min_m=None), contacts=none)
     assert all(v == 0.0 for v in res.stats["contact_fraction"].values())
     np.testing.assert_allclose(positions(res.motion), positions(solve(P, truth.skeleton, m.fps).motion), atol=1e-9)
     with pytest.raises(ValueError, match="contacts must have shape"):
         solve(P, truth.skeleton, m.fps, IKConfig(clean_feet=True), contacts=none[:5])
+
+
+def test_floor_lifts_a_foot_that_dips_under_it():
+    m, P = _standing_motion(0.0)
+    P = P.copy()
+    P[10:20, [3, 4], 1] -= 0.06  # the left foot (ankle, toe targets) dips 6 cm into the floor
+    cfg = IKConfig(clean_feet=True, ground=False)
+    res = solve(P, m.skeleton, 30.0, cfg, contacts=np.zeros((P.shape[0], 4), dtype=bool))
+    X = positions(res.motion)
+    assert X[:, _J["LeftToeBase"], 1].min() >= cfg.floor_min_m[1] - 1e-3
+    assert X[:, _J["LeftFoot"], 1].min() >= cfg.floor_min_m[0] - 1e-3
+    assert res.stats["floored_frames"] >= 10
