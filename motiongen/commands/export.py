@@ -24,6 +24,9 @@ from motiongen.schemas.job import FORMATS
 @click.option("--mesh/--no-mesh", default=True, show_default=True, help="Include the skinned body mesh.")
 @click.option("--clean-feet/--no-clean-feet", default=True, show_default=True, help="Pin feet during ground contacts (removes foot skating).")
 @click.option("--refine/--no-refine", default=False, show_default=True, help="Run the IK optimisation stage after the closed form.")
+@click.option("--on-change", type=click.Choice(["redo", "refuse"]), default="redo", show_default=True,
+              help="Assets the folder already holds that were made with other options (model, seconds, fps, mesh, IK, "
+                   "projection, hooks, version): remake them, or stop before any work.")
 @click.option("--overwrite", is_flag=True, help="Redo assets even if the folder already holds complete ones.")
 @click.option("--workers", default=1, show_default=True, type=click.IntRange(1, 256), help="Local worker processes.")
 @click.option("--shard", default=None, metavar="I/N", help="Run only shard I of N (for farm schedulers).")
@@ -31,7 +34,7 @@ from motiongen.schemas.job import FORMATS
 @click.option("--ray-address", default=None, help="Address of an existing Ray cluster (with --executor ray).")
 @click.option("--preview", type=click.Path(dir_okay=False, path_type=Path), default=None, help="Also write a PNG filmstrip grid of the clips.")
 @click.option("--quiet", is_flag=True, help="No progress bar.")
-def command(formats, model, project, count, seconds, seed, out, name, fps, mesh, clean_feet, refine, overwrite, workers, shard,
+def command(formats, model, project, count, seconds, seed, out, name, fps, mesh, clean_feet, refine, on_change, overwrite, workers, shard,
             executor, ray_address, preview, quiet):
     """Generate COUNT clips and write them as USD, glTF or BVH assets, with a manifest.
 
@@ -57,7 +60,7 @@ def command(formats, model, project, count, seconds, seed, out, name, fps, mesh,
         for p in Path(out).glob("manifest*.json"):
             p.unlink()
     summary = run_job(job, out=out, shard=parse_shard(shard), workers=workers, executor=executor, ray_address=ray_address,
-                      progress=not quiet)
+                      progress=not quiet, on_change=on_change)
     click.echo(summary.table())
     if summary.interrupted:
         raise SystemExit(143)  # 128 + SIGTERM: the batch is not finished; rerun to resume

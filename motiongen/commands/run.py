@@ -14,9 +14,12 @@ import click
 @click.option("--shard", default=None, metavar="I/N", help="Run only shard I of N (deterministic split by chunk).")
 @click.option("--executor", type=click.Choice(["local", "ray"]), default="local", show_default=True, help="Where chunks run.")
 @click.option("--ray-address", default=None, help="Address of an existing Ray cluster (ray.init(address=...)).")
+@click.option("--on-change", type=click.Choice(["redo", "refuse"]), default="redo", show_default=True,
+              help="Assets the folder already holds that were made with other options (model, seconds, fps, mesh, IK, "
+                   "projection, hooks, version): remake them, or stop before any work.")
 @click.option("--check", is_flag=True, help="Only validate the job (schema, paths, hooks) and print the plan.")
 @click.option("--quiet", is_flag=True, help="No progress bar.")
-def command(job_file, out, workers, shard, executor, ray_address, check, quiet):
+def command(job_file, out, workers, shard, executor, ray_address, on_change, check, quiet):
     """Run a YAML or JSON job file: several asset groups, formats, seeds, naming, IK options, hooks.
 
     \b
@@ -29,7 +32,7 @@ def command(job_file, out, workers, shard, executor, ray_address, check, quiet):
       output: out/
       assets:
         - group: walks
-          model: vrnn
+          model: genmm
           count: 100
           seconds: 6
           seed: 1000
@@ -52,7 +55,7 @@ def command(job_file, out, workers, shard, executor, ray_address, check, quiet):
         click.echo(f"{job_file}: valid; {len(chunks)} chunks, {n} assets -> {out_dir}")
         return
     summary = run_job(job, base_dir=base, out=out, shard=parse_shard(shard), workers=workers, executor=executor,
-                      ray_address=ray_address, progress=not quiet)
+                      ray_address=ray_address, progress=not quiet, on_change=on_change)
     click.echo(summary.table())
     if summary.interrupted:
         raise SystemExit(143)  # 128 + SIGTERM: the batch is not finished; rerun to resume

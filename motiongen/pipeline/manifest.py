@@ -13,6 +13,9 @@ from motiongen.schemas.job import AssetRecord, Manifest
 
 MANIFEST_NAME = "manifest.json"
 LOCK_NAME = ".motiongen.lock"
+# Per-process append-only journals: one JSON asset record per line, written the moment the asset is
+# complete, so a killed run's finished assets are known even before the manifest is rewritten.
+JOURNAL_PREFIX = ".motiongen-journal-"
 
 
 def manifest_name(shard: tuple[int, int] | None) -> str:
@@ -40,7 +43,8 @@ def safe_relative_path(out_dir: Path, rel: str, *, field: str) -> Path:
 
 
 def load_records(out_dir: Path) -> dict[str, AssetRecord]:
-    """Every asset record of every manifest in the folder (plain and per-shard), by path."""
+    """Every asset record of every manifest and journal in the folder (plain, per-shard, journals of
+    killed runs), by path; a journal's records are newer than the manifests'."""
     records: dict[str, AssetRecord] = {}
     for mf in sorted(out_dir.glob("manifest*.json")):
         try:
@@ -49,12 +53,55 @@ def load_records(out_dir: Path) -> dict[str, AssetRecord]:
             continue  # an unreadable manifest only means those assets are redone
         for r in m.assets:
             records[r.path] = r
+    for journal in sorted(out_dir.glob(JOURNAL_PREFIX + "*.jsonl")):
+        try:
+            lines = journal.read_text().splitlines()
+        except OSError:
+            continue
+        for line in lines:
+            try:
+                r = AssetRecord.model_validate_json(line)
+            except Exception:
+                continue  # the line a kill cut short
+            records[r.path] = r
     return records
 
 
-def is_complete(out_dir: Path, record: AssetRecord | None) -> bool:
-    """True when the asset file exists and its SHA-256 matches the manifest."""
+def journal_path(out_dir: Path) -> Path:
+    return Path(out_dir) / f"{JOURNAL_PREFIX}{os.getpid()}.jsonl"
+
+
+def journal_append(out_dir: Path, record: AssetRecord) -> None:
+    """Record one finished asset in this process's journal (one line, appended and flushed)."""
+    with open(journal_path(out_dir), "a", encoding="utf-8") as f:
+        f.write(record.model_dump_json() + "\n")
+        f.flush()
+
+
+def remove_journals(out_dir: Path) -> None:
+    for journal in Path(out_dir).glob(JOURNAL_PREFIX + "*.jsonl"):
+        try:
+            journal.unlink()
+        except OSError:
+            pass
+
+
+def file_verifies(out_dir: Path, record: AssetRecord | None) -> bool:
+    """True when the asset file exists and its size and SHA-256 match the record."""
     if record is None:
+        return False
+    p = out_dir / record.path
+    try:
+        return p.is_file() and p.stat().st_size == record.bytes and sha256_file(p) == record.sha256
+    except OSError:
+        return False
+
+
+def is_complete(out_dir: Path, record: AssetRecord | None, recipe_sha256: str | None = None) -> bool:
+    """True when the asset file verifies and (given a recipe) was made from that same recipe."""
+    if record is None:
+        return False
+    if recipe_sha256 is not None and record.recipe_sha256 != recipe_sha256:
         return False
     p = out_dir / record.path
     try:

@@ -5,8 +5,14 @@ of a group, and a chunk's result depends only on the job and the weights, never 
 shard or Ray worker computes it. So a job run whole, in N shards, with local workers or on Ray
 writes byte-identical assets. Memory is bounded by the chunk size, however large the batch.
 
-Resume: an asset listed in a manifest of the output folder whose file verifies (size and SHA-256)
-is never redone or rewritten; a chunk with every asset complete is skipped.
+Resume: an asset is complete when a manifest or journal of the output folder lists it, its file
+verifies (size and SHA-256) *and* it was made from the same recipe (``recipe_sha256``: model and
+checkpoint hash, projection, seed, length, fps, format, mesh, IK options, hooks, motiongen version).
+Complete assets are never redone or rewritten; an asset made with other options is redone (the
+default, ``on_change="redo"``) or the run stops before any work (``on_change="refuse"``). Each
+asset is journaled the moment it is written (``.motiongen-journal-<pid>.jsonl``, one line per asset,
+per process), so after a kill at most the assets in flight are made again. A run's manifest lists
+every verified asset of the folder, this run's and earlier runs' alike (shard runs list their own).
 """
 
 from __future__ import annotations
@@ -36,6 +42,7 @@ PROJECTOR_MODEL = "genmm"
 class PlannedAsset:
     path: str  # relative, '/'-separated
     format: str
+    recipe: str = ""  # recipe_sha256 (see the module doc)
 
 
 @dataclass(frozen=True)
@@ -57,6 +64,7 @@ class RunSummary:
     seconds: float = 0.0
     manifest: Path | None = None
     interrupted: bool = False
+    changed: int = 0  # assets the folder held from other options (redone)
 
     def table(self) -> str:
         """A human summary: files, frames, IK residuals, time."""
@@ -73,6 +81,8 @@ class RunSummary:
         lines = ["  ".join(c.ljust(w) for c, w in zip(r, widths)) for r in rows]
         lines.append(f"written {len(self.written)}, already complete {self.skipped}, failed {len(self.failed)}, "
                      f"{self.seconds:.1f} s -> {self.out_dir}")
+        if self.changed:
+            lines.append(f"{self.changed} of them replaced assets made with other options (--on-change refuse stops instead)")
         if self.interrupted:
             lines.append("interrupted by a signal: finished the asset in flight; rerun the same command to resume")
         return "\n".join(lines)
@@ -93,8 +103,35 @@ def model_label(model: str) -> str:
     return "".join(c if c.isalnum() or c in "-_." else "_" for c in name)
 
 
+def checkpoint_facts(model: str) -> tuple[str, str]:
+    """(generator name, checkpoint SHA-256) of a model reference, without building the generator."""
+    from motiongen.models import REGISTRY, load_checkpoint, weights_path
+
+    key = DEFAULT_MODEL if model == "default" else model
+    if key in REGISTRY:
+        return key, mf.sha256_file(weights_path(key))
+    ckpt = load_checkpoint(key)
+    return str(ckpt["generator"]), str(ckpt["sha256"])
+
+
+def recipe_sha256(job: Job, group: AssetGroup, seed: int, fmt: str, facts: dict[str, tuple[str, str]]) -> str:
+    """SHA-256 of everything that determines an asset's bytes (the module doc lists it)."""
+    from motiongen import __version__
+
+    generator, ckpt = facts[group.model]
+    projected = group.project and generator != PROJECTOR_MODEL
+    recipe = {
+        "motiongen": __version__, "generator": generator, "checkpoint_sha256": ckpt,
+        "projection_sha256": facts[PROJECTOR_MODEL][1] if projected else None,
+        "seed": int(seed), "seconds": group.seconds, "fps": group.fps, "format": fmt, "mesh": group.mesh,
+        "ik": group.ik.model_dump(mode="json"), "hooks": job.hooks.model_dump(mode="json"),
+    }
+    return hashlib.sha256(json.dumps(recipe, sort_keys=True).encode()).hexdigest()
+
+
 def plan(job: Job, out_dir: Path) -> list[Chunk]:
     """All chunks of the job, in a fixed order; checks every asset path stays inside ``out_dir``."""
+    facts = {m: checkpoint_facts(m) for m in {g.model for g in job.assets} | {PROJECTOR_MODEL}}
     chunks = []
     seen_paths: dict[str, str] = {}
     ordinal = 0
@@ -119,7 +156,7 @@ def plan(job: Job, out_dir: Path) -> list[Chunk]:
                         raise JobError(f"{field_name}: two assets would both be written to {rel!r} "
                                        f"({seen_paths[rel]} and group {group.group} clip {i}); put {{index}} or {{seed}} in the name")
                     seen_paths[rel] = f"group {group.group} clip {i}"
-                    files.append(PlannedAsset(rel, fmt))
+                    files.append(PlannedAsset(rel, fmt, recipe_sha256(job, group, seeds[i], fmt, facts)))
                 per_clip.append(tuple(files))
             chunks.append(Chunk(ordinal, gi, start, idx, tuple(seeds[i] for i in idx), tuple(per_clip)))
             ordinal += 1
@@ -257,13 +294,14 @@ def process_chunk(job: Job, chunk: Chunk, out_dir: str, skip: frozenset[str], ho
             rec = AssetRecord(path=asset.path, format=asset.format, group=group.group, index=int(clip_index),
                               seed=int(chunk.seeds[k]), model=label, checkpoint_sha256=ckpt_sha, frames=motion.num_frames,
                               fps=motion.fps, ik=residuals, sha256=mf.sha256_file(path), bytes=path.stat().st_size,
-                              extra=_provenance(batch, k))
+                              recipe_sha256=asset.recipe or None, extra=_provenance(batch, k))
             rec_dict = guarded(lambda: run_stage(hooks, "after_export", rec.model_dump(mode="json"), asset=asset.path), asset.path)
             if rec_dict is not None:
                 extra = {k2: v for k2, v in rec_dict.items() if k2 not in AssetRecord.model_fields}
                 extra.update(rec_dict.get("extra", {}))
                 rec = rec.model_copy(update={"extra": extra})
             records.append(rec)
+            mf.journal_append(out, rec)
             if _STOP["requested"]:
                 return records, failures
     return records, failures
@@ -291,12 +329,28 @@ def sample_clips(gen, seeds: list[int], seconds: float, *, project: bool = False
 
 
 def _sample_clips(gen, seeds: list[int], seconds: float):
+    """One clip per seed. The example-based generator is batch- and thread-independent by construction;
+    a network is sampled one clip at a time on one thread, because a batched or multi-threaded
+    convolution may round differently with the batch shape or the thread count (a clip's bytes must
+    depend only on its seed)."""
     import numpy as np
 
     from motiongen.core.motion import PositionBatch
 
-    if hasattr(gen, "sample_seeds"):
+    if hasattr(gen, "project"):
         return gen.sample_seeds(seeds, seconds)
+    if hasattr(gen, "sample_seeds"):
+        import torch
+
+        threads = torch.get_num_threads()
+        torch.set_num_threads(1)
+        try:
+            parts = [gen.sample_seeds([s], seconds) for s in seeds]
+        finally:
+            torch.set_num_threads(threads)
+        first = parts[0]
+        return PositionBatch(np.concatenate([p.positions for p in parts]), first.skeleton, first.fps, np.array(seeds),
+                             first.generator, first.meta)
     # Clip i of sample(n, s, seed) uses seed + i: consecutive seeds are one batched call.
     if all(b - a == 1 for a, b in zip(seeds, seeds[1:])):
         return gen.sample(len(seeds), seconds, seed=int(seeds[0]))
@@ -329,8 +383,13 @@ def _worker_chunk(args):
 
 def run_job(job: Job, *, base_dir: str | Path = ".", out: str | Path | None = None, shard: tuple[int, int] | None = None,
             workers: int = 1, executor: str = "local", ray_address: str | None = None, progress: bool = True,
-            on_progress: Callable[[int, int], None] | None = None) -> RunSummary:
-    """Run a validated job; see the module docstring for determinism and resume."""
+            on_progress: Callable[[int, int], None] | None = None, on_change: str = "redo") -> RunSummary:
+    """Run a validated job; see the module docstring for determinism and resume.
+
+    ``on_change``: what to do with assets the folder holds that were made with other options (another
+    recipe): "redo" them (default) or "refuse" to run (JobError naming them, before any work)."""
+    if on_change not in ("redo", "refuse"):
+        raise JobError(f"on_change must be 'redo' or 'refuse', got {on_change!r}")
     t0 = time.perf_counter()
     out_dir = Path(out) if out is not None else Path(base_dir) / job.output
     hooks = load_hooks(job.hooks)  # import + signature check before any work
@@ -352,10 +411,18 @@ def run_job(job: Job, *, base_dir: str | Path = ".", out: str | Path | None = No
     with mf.FolderLock(out_dir):
         mf.clean_temp_files(out_dir)
         existing = mf.load_records(out_dir)
-        planned_paths = {a.path for c in chunks for clip in c.assets for a in clip}
-        complete = {p for p in planned_paths if mf.is_complete(out_dir, existing.get(p))}
-        # This run's manifest keeps the complete records of its own assets.
-        kept = {p: existing[p] for p in complete}
+        planned = {a.path: a for c in chunks for clip in c.assets for a in clip}
+        on_disk = {p for p, r in existing.items() if mf.file_verifies(out_dir, r)}
+        complete = {p for p in planned if p in on_disk and existing[p].recipe_sha256 == planned[p].recipe}
+        changed = sorted(p for p in planned if p in on_disk and p not in complete)
+        if changed and on_change == "refuse":
+            raise JobError(f"{len(changed)} assets in {out_dir} were made with other options than this run's "
+                           f"(e.g. {changed[0]}: other model, seconds, fps, mesh, IK options, projection, hooks or motiongen "
+                           "version); rerun with --on-change redo to remake them, or write to another --out")
+        summary.changed = len(changed)
+        # The manifest keeps every verified asset of the folder (earlier runs' too) except those this run
+        # redoes; a shard run lists only its own.
+        kept = {p: existing[p] for p in (complete if shard is not None else (on_disk - set(changed)))}
         summary.skipped = len(complete)
         todo = [c for c in chunks if any(a.path not in complete for clip in c.assets for a in clip)]
         total_assets = sum(len(clip) for c in todo for clip in c.assets)
@@ -395,6 +462,14 @@ def run_job(job: Job, *, base_dir: str | Path = ".", out: str | Path | None = No
                     absorb(*process_chunk(job, c, str(out_dir), skip, hooks))
             if summary.manifest is None:
                 summary.manifest = mf.write_manifest(out_dir, list(kept.values()), jsha, shard, order)
+            # every journaled asset is in the manifest now (absorb saw it, or the next run's load will)
+            journaled = mf.load_records(out_dir)
+            for p, r in journaled.items():
+                if p not in kept and (shard is None or p in planned) and mf.file_verifies(out_dir, r) \
+                        and (p not in planned or r.recipe_sha256 == planned[p].recipe):
+                    kept[p] = r
+            summary.manifest = mf.write_manifest(out_dir, list(kept.values()), jsha, shard, order)
+            mf.remove_journals(out_dir)
         finally:
             if bar is not None:
                 bar.close()

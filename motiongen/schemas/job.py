@@ -147,6 +147,9 @@ class AssetRecord(_Strict):
     ik: IKResiduals
     sha256: str
     bytes: int
+    recipe_sha256: str | None = Field(default=None, description="SHA-256 of everything that determines the file's bytes "
+                                      "(model and checkpoint, projection, seed, length, fps, format, mesh, IK options, hooks, "
+                                      "motiongen version): a rerun keeps the asset only if it matches")
     extra: dict[str, Any] = Field(default_factory=dict, description="what after_export hooks added")
 
 
