@@ -14,6 +14,7 @@ at the model's fps (30), or a :class:`PositionBatch`. Positions are encoded with
 
 from __future__ import annotations
 
+import contextlib
 from pathlib import Path
 from typing import Any, ClassVar
 
@@ -43,6 +44,26 @@ def resolve_device(device: str | torch.device) -> torch.device:
     if dev.type == "cuda" and not torch.cuda.is_available():
         raise ValidationError("device 'cuda' was requested but torch sees no CUDA device; use --device cpu")
     return dev
+
+
+@contextlib.contextmanager
+def reproducible(device: torch.device):
+    """Network inference whose result does not depend on thread count, load or memory alignment.
+
+    On the CPU, oneDNN (mkldnn) convolutions picked different kernels from run to run with 2 threads
+    (the WGAN-GP's samples differed by up to 1e-4 m between identical runs; measured in
+    ``tests/models/test_models.py``); torch's own convolution path gives the same bits with 1 or 2
+    threads, so sampling runs with oneDNN off (about 5x slower for the WGAN-GP, 11 ms per clip).
+    """
+    if device.type != "cpu":
+        yield
+        return
+    before = torch.backends.mkldnn.enabled
+    torch.backends.mkldnn.enabled = False  # (the flags() context also sets TF32 options, with a warning)
+    try:
+        yield
+    finally:
+        torch.backends.mkldnn.enabled = before
 
 
 def clip_generator(seed: int) -> torch.Generator:
@@ -187,7 +208,8 @@ class Generator:
     def sample_normalized(self, n: int, frames: int, seed: int, *, device="cpu") -> torch.Tensor:
         """(n, frames, 58) z-scored features; clip i from seed ``seed + i``."""
         dev = self._device(device)
-        return self._sample(self._seeds(n, seed), int(frames), dev)
+        with reproducible(dev):
+            return self._sample(self._seeds(n, seed), int(frames), dev)
 
     def sample(self, n: int, seconds: float, seed: int, *, device: str = "cpu") -> PositionBatch:
         """``n`` clips of ``seconds`` at ``fps``; clip i is reproducible from seed ``seed + i``."""
@@ -204,7 +226,8 @@ class Generator:
         frames = self.frames_for(seconds)
         dev = self._device(device)
         with torch.no_grad():
-            z = self._sample(seeds, frames, dev)
+            with reproducible(dev):
+                z = self._sample(seeds, frames, dev)
         return self.batch(z, seeds, seconds=float(seconds), device=str(dev))
 
     def encode(self, motion, *, device: str = "cpu") -> np.ndarray:
@@ -217,7 +240,8 @@ class Generator:
         dev = self._device(device)
         lat = self._check_latents(latents)
         with torch.no_grad():
-            z = self._decode(lat, dev)
+            with reproducible(dev):
+                z = self._decode(lat, dev)
         return self.batch(z, [-1] * z.shape[0], source="decode")
 
     def reconstruct(self, motion, *, device: str = "cpu") -> PositionBatch:
@@ -241,7 +265,8 @@ class Generator:
         alphas = np.linspace(0.0, 1.0, steps)
         lat = np.stack([self._lerp(la, lb, t) for t in alphas])
         with torch.no_grad():
-            z = self._decode(lat, dev)
+            with reproducible(dev):
+                z = self._decode(lat, dev)
         return self.batch(z, [-1] * steps, source="interpolate", alphas=alphas.tolist())
 
     def interpolate_seeds(self, seed_a: int, seed_b: int, steps: int, seconds: float, *, device: str = "cpu") -> PositionBatch:
@@ -251,7 +276,8 @@ class Generator:
         dev = self._device(device)
         alphas = np.linspace(0.0, 1.0, steps)
         with torch.no_grad():
-            z = self._sample_between(check_seed(seed_a), check_seed(seed_b), alphas, frames, dev)
+            with reproducible(dev):
+                z = self._sample_between(check_seed(seed_a), check_seed(seed_b), alphas, frames, dev)
         return self.batch(z, [-1] * steps, source="interpolate_seeds", seed_a=int(seed_a), seed_b=int(seed_b),
                           alphas=alphas.tolist(), seconds=float(seconds))
 

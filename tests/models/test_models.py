@@ -321,3 +321,26 @@ def test_shipped_weights_load_and_sample(name):
     assert gen.name == name
     b = gen.sample(4, 4.0, seed=0)
     assert b.positions.shape == (4, 120, 19, 3) and np.all(np.isfinite(b.positions))
+
+
+REPEAT_SCRIPT = """
+import hashlib
+from motiongen.models import load
+g = load("wgan-gp")
+print(" ".join(hashlib.sha256(g.sample(12, 4.0, seed=3).positions.tobytes()).hexdigest()[:16] for _ in range(6)))
+"""
+
+
+def test_sampling_repeats_bit_for_bit_with_one_or_two_threads():
+    """oneDNN convolutions once gave run-to-run differences with 2 threads; sampling avoids them."""
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[2]
+    seen = set()
+    for threads in (2, 1):
+        env = dict(os.environ, OMP_NUM_THREADS=str(threads), PYTHONPATH=str(root))
+        out = subprocess.run([sys.executable, "-c", REPEAT_SCRIPT], env=env, capture_output=True, text=True, check=True)
+        seen |= set(out.stdout.split())
+    assert len(seen) == 1, seen
