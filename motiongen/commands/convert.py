@@ -23,8 +23,8 @@ from motiongen.errors import MotiongenError
 @click.option("--scale", type=click.FloatRange(0, None, min_open=True), default=None,
               help="Meters per unit of IN. Default: CMU files (ASF units, the CMU BVH conversion) are "
                    "recognised and scaled by 0.056444; other BVH files are read as centimeters.")
-@click.option("--asf", type=click.Path(exists=True, dir_okay=False, path_type=Path), default=None,
-              help="Skeleton file of an AMC motion (default: the sibling <subject>.asf).")
+@click.option("--asf", "--skeleton", "asf", type=click.Path(exists=True, dir_okay=False, path_type=Path), default=None,
+              help="Skeleton file (.asf) of an AMC motion (default: the sibling <subject>.asf); --skeleton is the same option.")
 @click.option("--format", "fmt", default=None, help="Output format (usd, usdz, gltf, glb, bvh); default: from OUT's extension.")
 @click.option("--bvh-scale", type=click.FloatRange(0, None, min_open=True), default=None,
               help="Meters per unit of a BVH OUT (default: centimeters, CMU units for CMU skeletons).")

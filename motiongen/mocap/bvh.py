@@ -277,19 +277,24 @@ def read_bvh(path: str | Path, *, fps: float | None = None, scale: float | None 
                     translations = np.tile(np.asarray(offsets) * scale, (T, 1, 1))
                 for axis, c in pos_cols.items():
                     translations[:, j, axis] = table[:, c] * scale
-    dropped = False
-    # Only the CMU conversions add a synthetic T-pose; other files keep their first frame.
-    if drop_tpose is True or (drop_tpose == "auto" and is_cmu and _looks_like_tpose(table, channels)):
-        if T < 2:
+    dropped = 0
+    # Only the CMU conversions add a synthetic T-pose (some also an all-zero rest frame after it);
+    # other files keep their first frame.
+    if drop_tpose is True:
+        dropped = 1
+    elif drop_tpose == "auto" and is_cmu:
+        dropped = _synthetic_lead_frames(table, channels)
+    if dropped:
+        if T <= dropped:
             raise MotionFormatError("the motion has only its T-pose frame", path, base_line + k)
-        rot, root_pos = rot[1:], root_pos[1:]
-        translations = None if translations is None else translations[1:]
-        dropped = True
+        rot, root_pos = rot[dropped:], root_pos[dropped:]
+        translations = None if translations is None else translations[dropped:]
     rot = R.make_continuous(rot, axis=0)
     skel = Skeleton(tuple(names), np.array(parents), np.asarray(offsets) * scale)
     meta = {
         "source": str(path), "format": "bvh", "scale_m_per_unit": scale, "header_fps": header_fps,
-        "fps_source": "caller" if fps is not None else "header", "dropped_tpose": dropped,
+        "fps_source": "caller" if fps is not None else "header", "dropped_tpose": bool(dropped),
+        "dropped_lead_frames": int(dropped),
         "end_sites": {n: (np.asarray(v) * scale).tolist() for n, v in end_sites.items()}, "cmu": is_cmu,
     }
     return Motion(skel, header_fps if fps is None else float(fps), rot, root_pos, name or Path(str(path)).stem, meta, translations)
@@ -300,6 +305,35 @@ def is_cmu_bvh_names(names) -> bool:
     return CMU_BVH_MARKERS <= set(names)
 
 
+def _rotation_columns(channels: list[list[str]]) -> tuple[list[int], list[int], list[int]]:
+    """(rotation columns, root rotation columns, root position columns) of the motion table."""
+    rot_cols, root_rot, root_pos = [], [], []
+    col = 0
+    for j, chans in enumerate(channels):
+        for c in chans:
+            if c.endswith("rotation"):
+                rot_cols.append(col)
+                if j == 0:
+                    root_rot.append(col)
+            elif j == 0 and c.endswith("position"):
+                root_pos.append(col)
+            col += 1
+    return rot_cols, root_rot, root_pos
+
+
+def _synthetic_lead_frames(table: np.ndarray, channels: list[list[str]]) -> int:
+    """How many leading frames of a CMU conversion are synthetic: the T-pose (see
+    :func:`_looks_like_tpose`), and after it an all-zero rest frame (every rotation 0, the root at
+    the origin) that some conversions add. 0 when frame 0 is real capture."""
+    T = table.shape[0]
+    if T >= 3:
+        rot_cols, _, root_pos = _rotation_columns(channels)
+        zero_rest = np.all(table[1, rot_cols] == 0.0) and np.all(table[1, root_pos] == 0.0)
+        if zero_rest and _looks_like_tpose(np.delete(table, 1, axis=0), channels):
+            return 2
+    return 1 if _looks_like_tpose(table, channels) else 0
+
+
 def _looks_like_tpose(table: np.ndarray, channels: list[list[str]]) -> bool:
     """True when frame 0 is the synthetic T-pose of the CMU conversions.
 
@@ -308,16 +342,7 @@ def _looks_like_tpose(table: np.ndarray, channels: list[list[str]]) -> bool:
     """
     if table.shape[0] < 2:
         return False
-    rot_cols = []
-    root_rot_cols = []
-    col = 0
-    for j, chans in enumerate(channels):
-        for c in chans:
-            if c.endswith("rotation"):
-                rot_cols.append(col)
-                if j == 0:
-                    root_rot_cols.append(col)
-            col += 1
+    rot_cols, root_rot_cols, _ = _rotation_columns(channels)
     if not rot_cols:
         return False
     f0 = table[0, rot_cols]

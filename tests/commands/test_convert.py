@@ -12,7 +12,7 @@ from motiongen.core import positions
 from motiongen.exporters import FORMATS
 from motiongen.exporters.readback import read_asset
 
-mocap = pytest.importorskip("motiongen.mocap")
+import motiongen.mocap as mocap  # a broken import must fail these tests, never skip them
 
 EXTENSIONS = [ext for spec in FORMATS.values() for ext in spec.extensions]
 
@@ -144,3 +144,11 @@ def test_canonical_needs_a_cmu_skeleton(tmp_path, capsys):
     src = export(random_motion(make_skeleton(SMALL), frames=3), tmp_path / "small.bvh")
     code, _, err = run([src, tmp_path / "c.usda", "--canonical"], capsys)
     assert code == 1 and ("CMU skeleton" in err or "requires motiongen.ik" in err)
+
+
+def test_skeleton_is_the_same_option_as_asf(tmp_path, capsys, amc, cmu_dir):
+    asf = cmu_dir / "asfamc" / "49" / "49.asf"
+    a, b = tmp_path / "a.glb", tmp_path / "b.glb"
+    assert run([amc, a, "--end", "8", "--asf", asf], capsys)[0] == 0
+    assert run([amc, b, "--end", "8", "--skeleton", asf], capsys)[0] == 0
+    np.testing.assert_array_equal(read_asset(a).positions, read_asset(b).positions)

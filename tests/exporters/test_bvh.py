@@ -11,7 +11,7 @@ from motiongen.core import rotations as R
 from motiongen.exporters import export
 from motiongen.exporters.bvh import CMU_SCALE, DEFAULT_SCALE, BVHDocument, default_scale, gather_document
 
-mocap_bvh = pytest.importorskip("motiongen.mocap.bvh")
+import motiongen.mocap.bvh as mocap_bvh
 
 
 def _read(path, **kw) -> Motion:

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from exporter_fixtures import gltf_validator_missing, random_motion, validate_gltf
 
-pygltflib = pytest.importorskip("pygltflib")
+import pygltflib  # a required dependency: a missing one fails, never skips
 
 from motiongen.core import Motion, Skeleton, global_transforms  # noqa: E402
 from motiongen.exporters import export  # noqa: E402

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-pytest.importorskip("trimesh")
+import trimesh  # noqa: F401 - a required dependency: a missing one fails, never skips
 
 from motiongen.core import Skeleton, global_transforms  # noqa: E402
 from motiongen.core import rotations as R  # noqa: E402

@@ -98,7 +98,7 @@ def test_without_mesh(tmp_path, skeletons, fmt, ext):
 
 
 def test_real_cmu_bvh_round_trips_through_every_format(tmp_path, cmu_dir):
-    mocap = pytest.importorskip("motiongen.mocap")
+    import motiongen.mocap as mocap
     motion = mocap.load(cmu_dir / "bvh" / "02" / "02_03.bvh").slice(0, 12)
     ref = positions(motion)
     for fmt, ext in EXTENSIONS:
@@ -109,7 +109,7 @@ def test_real_cmu_bvh_round_trips_through_every_format(tmp_path, cmu_dir):
 
 
 def test_real_cmu_amc_round_trips_through_every_format(tmp_path, cmu_dir):
-    mocap = pytest.importorskip("motiongen.mocap")
+    import motiongen.mocap as mocap
     motion = mocap.load(cmu_dir / "asfamc" / "49" / "49_05.amc").slice(0, 12)
     ref = positions(motion)
     for fmt, ext in EXTENSIONS:

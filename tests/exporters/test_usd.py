@@ -7,7 +7,7 @@ import pytest
 from exporter_fixtures import validate_usd
 from exporter_fixtures import random_motion
 
-pxr = pytest.importorskip("pxr")
+import pxr  # a required dependency: a missing one fails, never skips
 from pxr import Gf, Usd, UsdGeom, UsdSkel  # noqa: E402
 
 from motiongen.core import global_transforms  # noqa: E402

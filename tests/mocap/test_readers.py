@@ -184,3 +184,29 @@ def test_binary_garbage(tmp_path):
     p.write_bytes(b"\x00\x01\x02" * 100)
     with pytest.raises(MotionFormatError, match="binary"):
         read_bvh(p)
+
+
+def test_bvh_with_tpose_and_an_all_zero_rest_frame(cmu_dir, tmp_path):
+    """Some CMU conversions have the T-pose, then an all-zero rest pose (root at the origin), then the
+    motion: both synthetic frames are dropped, so the motion and its 30-fps resampling (time base
+    included) equal the file without the rest frame, and match the AMC."""
+    from motiongen.mocap import resample
+    from motiongen.mocap.canonical import feature_positions
+
+    src = cmu_dir / "bvh" / "02" / "02_03.bvh"
+    lines = src.read_bytes().decode().splitlines(keepends=True)
+    i = next(k for k, line in enumerate(lines) if line.startswith("Frames:"))
+    n_values = len(lines[i + 2].split())
+    nl = "\r\n" if lines[i].endswith("\r\n") else "\n"
+    lines[i] = f"Frames: {int(lines[i].split()[1]) + 1}{nl}"
+    lines.insert(i + 3, " ".join(["0"] * n_values) + nl)   # after the T-pose line
+    two = tmp_path / "02_03_two_rest.bvh"
+    two.write_bytes("".join(lines).encode())
+    a, b = read_bvh(src), read_bvh(two)
+    assert b.meta["dropped_lead_frames"] == 2 and a.meta["dropped_lead_frames"] == 1
+    np.testing.assert_array_equal(b.rotations, a.rotations)
+    np.testing.assert_array_equal(b.root_positions, a.root_positions)
+    pa, pb = (feature_positions(resample(m, 30.0)) for m in (a, b))
+    np.testing.assert_allclose(pb, pa, atol=1e-12)
+    amc = feature_positions(resample(load(cmu_dir / "asfamc" / "02" / "02_03.amc"), 30.0))
+    assert np.abs(pb[:, :9] - amc[:, :9]).max() < 1e-3  # hips and legs (the BVH zeroes thorax offsets)
