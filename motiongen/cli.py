@@ -79,18 +79,42 @@ def cli(ctx, debug):
     ctx.obj["debug"] = debug
 
 
+def usage_message(e: click.ClickException) -> str:
+    """Click's message for a bad command line, with a "did you mean" for a misspelt choice or option."""
+    import difflib
+    import re
+
+    text = e.format_message()
+    choices = None
+    param = getattr(e, "param", None)
+    if param is not None and isinstance(getattr(param, "type", None), click.Choice):
+        choices = list(param.type.choices)
+    m = re.search(r"'([^']*)' is not one of", text)
+    if choices and m:
+        close = difflib.get_close_matches(m.group(1), choices, n=1, cutoff=0.5)
+        if close:
+            text += f" Did you mean {close[0]!r}?"
+    if isinstance(e, click.NoSuchOption) and e.possibilities:
+        text = f"no such option {e.option_name!r}; did you mean {sorted(e.possibilities)[0]!r}?"
+    ctx = getattr(e, "ctx", None)
+    if ctx is not None and isinstance(e, click.UsageError):
+        text += f" (see '{ctx.command_path} --help')"
+    return text
+
+
 def main(argv=None):
     """Console entry point: runs the group and turns MotiongenError into a one-line message."""
     args = sys.argv[1:] if argv is None else list(argv)
     debug = "--debug" in args
     try:
         cli.main(args=args, prog_name="motiongen", standalone_mode=False)
-    except click.exceptions.Abort:
-        click.echo("Aborted.", err=True)
+    except (click.exceptions.Abort, KeyboardInterrupt):
+        click.echo("Aborted. Complete assets are kept: rerun the same command to resume.", err=True)
         sys.exit(130)
     except click.ClickException as e:
-        e.show()
-        sys.exit(e.exit_code)
+        # every bad value is one line and exit 1, like motiongen's own errors (click's usage block: --help)
+        click.echo(f"error: {usage_message(e)}", err=True)
+        sys.exit(1)
     except MotiongenError as e:
         if debug:
             raise

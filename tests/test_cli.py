@@ -35,3 +35,47 @@ def test_errors_are_one_line_with_exit_code_1(tmp_path):
     lines = [line for line in res.stderr.splitlines() if line.strip()]
     assert len(lines) == 1 and lines[0].startswith("error: ") and "broken.bvh:4" in lines[0], res.stderr
     assert not (tmp_path / "o.glb").exists()
+
+
+def _main(args, capsys):
+    from motiongen.cli import main
+
+    with pytest.raises(SystemExit) as e:
+        main(list(args))
+    out, err = capsys.readouterr()
+    return e.value.code, [line for line in err.splitlines() if line.strip()]
+
+
+@pytest.mark.parametrize("args, expect", [
+    (["export", "--format", "glbb"], "Did you mean 'glb'?"),
+    (["export", "--formatt", "glb"], "did you mean '--format'?"),
+    (["export", "--count", "-1"], "'--count'"),
+    (["convert"], "Missing argument 'IN'"),
+    (["sample", "genmm", "--seconds", "700"], "'--seconds'"),
+    (["export", "--model", "nosuchmodel", "--count", "1"], "nosuchmodel"),
+])
+def test_bad_values_are_one_line_exit_1_with_suggestions(capsys, tmp_path, args, expect):
+    code, lines = _main(args + (["--out", str(tmp_path / "o")] if args[0] == "export" else []), capsys)
+    assert code == 1 and len(lines) == 1 and lines[0].startswith("error: ") and expect in lines[0], lines
+    assert not (tmp_path / "o").exists()  # a rejected run leaves no output folder
+
+
+def test_too_short_clip_fails_before_any_work_naming_the_option(capsys, tmp_path):
+    code, lines = _main(["export", "--seconds", "0.01", "--out", str(tmp_path / "o"), "--quiet"], capsys)
+    assert code == 1 and lines[0].startswith("error: --seconds:") and not (tmp_path / "o").exists()
+
+
+def test_ctrl_c_says_how_to_resume(tmp_path):
+    import os
+    import signal
+    import time
+
+    proc = subprocess.Popen([sys.executable, "-m", "motiongen.cli", "export", "--format", "glb", "--count", "400",
+                             "--out", str(tmp_path / "o"), "--quiet"], stderr=subprocess.PIPE, text=True)
+    deadline = time.time() + 120
+    while time.time() < deadline and not list((tmp_path / "o").glob("*.glb")):
+        time.sleep(0.05)
+    proc.send_signal(signal.SIGINT)
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode == 130 and "rerun the same command to resume" in err, (proc.returncode, err[-500:])
+    assert os.path.isdir(tmp_path / "o")

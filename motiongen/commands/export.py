@@ -29,7 +29,8 @@ from motiongen.schemas.job import FORMATS
                    "projection, hooks, version): remake them, or stop before any work.")
 @click.option("--overwrite", is_flag=True, help="Redo assets even if the folder already holds complete ones.")
 @click.option("--workers", default=1, show_default=True, type=click.IntRange(1, 256), help="Local worker processes.")
-@click.option("--shard", default=None, metavar="I/N", help="Run only shard I of N (for farm schedulers).")
+@click.option("--shard", default=None, metavar="I/N",
+              help="Run only shard I of N, I 0-based (0..N-1), for farm schedulers; chunks are dealt round-robin, so shards differ by at most one chunk.")
 @click.option("--executor", type=click.Choice(["local", "ray"]), default="local", show_default=True, help="Where chunks run.")
 @click.option("--ray-address", default=None, help="Address of an existing Ray cluster (with --executor ray).")
 @click.option("--preview", type=click.Path(dir_okay=False, path_type=Path), default=None, help="Also write a PNG filmstrip grid of the clips.")
@@ -53,9 +54,18 @@ def command(formats, model, project, count, seconds, seed, out, name, fps, mesh,
     from motiongen.pipeline.run import parse_shard, run_job
     from motiongen.schemas.job import AssetGroup, IKOptions, Job
 
-    group = AssetGroup(model=model, project=project, count=count, seconds=seconds, seed=seed, formats=[f.lower() for f in formats], name=name,
-                       fps=fps, mesh=mesh, ik=IKOptions(refine=refine, clean_feet=clean_feet))
-    job = Job(output=str(out), assets=[group])
+    from pydantic import ValidationError as PydanticValidationError
+
+    from motiongen.errors import JobError
+
+    try:
+        group = AssetGroup(model=model, project=project, count=count, seconds=seconds, seed=seed, formats=[f.lower() for f in formats],
+                           name=name, fps=fps, mesh=mesh, ik=IKOptions(refine=refine, clean_feet=clean_feet))
+        job = Job(output=str(out), assets=[group])
+    except PydanticValidationError as e:  # name the command-line option, not the job field
+        err = e.errors()[0]
+        option = "--" + str(err["loc"][0]).replace("_", "-") if err["loc"] else "--out"
+        raise JobError(f"{option}: {err['msg'].removeprefix('Value error, ')}") from None
     if overwrite:
         for p in Path(out).glob("manifest*.json"):
             p.unlink()

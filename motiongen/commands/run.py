@@ -11,7 +11,8 @@ import click
 @click.argument("job_file", type=click.Path(exists=True, dir_okay=False, path_type=Path))
 @click.option("--out", type=click.Path(file_okay=False, path_type=Path), default=None, help="Override the job's output folder.")
 @click.option("--workers", default=1, show_default=True, type=click.IntRange(1, 256), help="Local worker processes.")
-@click.option("--shard", default=None, metavar="I/N", help="Run only shard I of N (deterministic split by chunk).")
+@click.option("--shard", default=None, metavar="I/N",
+              help="Run only shard I of N, I 0-based (0..N-1); chunks are dealt round-robin, so shards differ by at most one chunk.")
 @click.option("--executor", type=click.Choice(["local", "ray"]), default="local", show_default=True, help="Where chunks run.")
 @click.option("--ray-address", default=None, help="Address of an existing Ray cluster (ray.init(address=...)).")
 @click.option("--on-change", type=click.Choice(["redo", "refuse"]), default="redo", show_default=True,

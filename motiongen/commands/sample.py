@@ -32,7 +32,8 @@ def write_samples_npz(path: Path, batch, **extra) -> Path:
 @click.command(name="sample")
 @click.argument("model_or_ckpt")
 @click.option("--n", "n", type=click.IntRange(min=1), default=64, show_default=True, help="Number of clips.")
-@click.option("--seconds", type=float, default=4.0, show_default=True, help="Clip length (30 fps).")
+@click.option("--seconds", type=click.FloatRange(0, 600, min_open=True), default=4.0, show_default=True,
+              help="Clip length (30 fps); at most 600 s, as for export.")
 @click.option("--seed", type=click.IntRange(min=0), default=0, show_default=True, help="Clip i uses seed SEED + i.")
 @click.option("--out", type=click.Path(dir_okay=False, path_type=Path), default=Path("samples.npz"), show_default=True,
               help="Output .npz (positions, fps, seeds, parents, joint_names, ...).")

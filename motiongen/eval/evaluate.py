@@ -29,7 +29,7 @@ from motiongen.errors import ValidationError
 from motiongen.eval import metrics as M
 
 WINDOW = 120
-FPS = 30.0
+from motiongen.core import TRAIN_FPS as FPS  # noqa: E402 - the one 30-fps constant
 COPY_HOP = 3          # reference windows for the near-copy test: every 3rd frame of the training trials
 VERBATIM_CLIPS = 200  # clips per row (first repeat) for the per-frame verbatim-run search
 

@@ -28,7 +28,7 @@ from motiongen.models.checkpoint import save_checkpoint
 from motiongen.represent.features import NUM_JOINTS, FeatureLayout, decode, encode
 from motiongen.represent.normalize import Normalizer
 
-DEFAULT_FPS = 30.0
+from motiongen.core import TRAIN_FPS as DEFAULT_FPS  # noqa: E402 - the one 30-fps constant
 
 
 def resolve_device(device: str | torch.device) -> torch.device:
@@ -153,6 +153,10 @@ class Generator:
             raise ValidationError(f"seconds must be a number, got {seconds!r}") from None
         if not np.isfinite(seconds) or seconds <= 0:
             raise ValidationError(f"seconds must be positive, got {seconds}")
+        from motiongen.schemas.job import MAX_SECONDS
+
+        if seconds > MAX_SECONDS:
+            raise ValidationError(f"seconds must be at most {MAX_SECONDS:g} (the clip length limit), got {seconds:g}")
         frames = int(round(seconds * self.fps))
         if frames < 2:
             raise ValidationError(f"{seconds} s is under 2 frames at {self.fps:g} fps")

@@ -393,13 +393,38 @@ def run_job(job: Job, *, base_dir: str | Path = ".", out: str | Path | None = No
     t0 = time.perf_counter()
     out_dir = Path(out) if out is not None else Path(base_dir) / job.output
     hooks = load_hooks(job.hooks)  # import + signature check before any work
+    chunks = select_shard(plan(job, out_dir), shard)  # every path checked before the folder exists
+    created = not out_dir.exists()
     try:
         out_dir.mkdir(parents=True, exist_ok=True)
     except OSError as e:
         raise JobError(f"output: cannot create the output folder {out_dir}: {e.strerror}") from None
     if not os.access(out_dir, os.W_OK):
         raise JobError(f"output: the output folder {out_dir} is not writable")
-    chunks = select_shard(plan(job, out_dir), shard)
+    try:
+        return _run_job_in(job, out_dir, chunks, hooks, t0, shard=shard, workers=workers, executor=executor,
+                           ray_address=ray_address, progress=progress, on_progress=on_progress, on_change=on_change)
+    except BaseException:
+        if created:
+            _remove_if_empty(out_dir)  # a run that failed before writing any asset leaves no folder behind
+        raise
+
+
+def _remove_if_empty(out_dir: Path) -> None:
+    """Remove a folder this run created if it holds nothing but motiongen's own bookkeeping files."""
+    own = (mf.MANIFEST_NAME, mf.LOCK_NAME)
+    try:
+        entries = list(out_dir.iterdir())
+        if all(p.is_file() and (p.name in own or p.name.startswith((mf.JOURNAL_PREFIX, mf.TEMP_PREFIX))) for p in entries):
+            for p in entries:
+                p.unlink()
+            out_dir.rmdir()
+    except OSError:
+        pass
+
+
+def _run_job_in(job: Job, out_dir: Path, chunks: list[Chunk], hooks, t0: float, *, shard, workers, executor, ray_address,
+                progress, on_progress, on_change) -> RunSummary:
     summary = RunSummary(out_dir)
     jsha = job_sha256(job)
     group_order = {g.group: i for i, g in enumerate(job.assets)}

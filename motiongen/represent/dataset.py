@@ -33,7 +33,7 @@ from motiongen.represent.features import SEED_LAYOUT, encode
 from motiongen.represent.normalize import Normalizer, window_starts
 
 DATASET_VERSION = 1
-TRAIN_FPS = 30.0
+from motiongen.core import TRAIN_FPS  # noqa: E402,F401 - the one 30-fps constant (re-exported)
 WINDOW_SETTINGS = {"w120": (120, 60), "w128": (128, 64)}
 SPLIT_NAMES = ("train", "val", "test")
 

@@ -88,6 +88,15 @@ class AssetGroup(_Strict):
     def _name(cls, v: str) -> str:
         return _check_template(v)
 
+    @field_validator("seconds")
+    @classmethod
+    def _seconds(cls, v: float) -> float:
+        from motiongen.core import TRAIN_FPS
+
+        if round(v * TRAIN_FPS) < 2:
+            raise ValueError(f"{v:g} s is under 2 frames at the models' {TRAIN_FPS:g} fps; use at least {2 / TRAIN_FPS:.3f} s")
+        return v
+
     @field_validator("seeds")
     @classmethod
     def _seeds(cls, v):
