@@ -22,7 +22,4 @@ def tiny_model(tmp_path_factory) -> Path:
     return root / "vrnn-tiny" / "model.pt"
 
 
-def job_dict(model: Path, out: Path, count: int = 6, formats=("glb", "usda"), **group) -> dict:
-    g = {"model": str(model), "count": count, "seconds": 1.0, "formats": list(formats), "name": "{model}_{index:04d}"}
-    g.update(group)
-    return {"output": str(out), "chunk_size": 4, "assets": [g]}
+from pipeline_helpers import job_dict  # noqa: E402,F401 - re-exported for old imports

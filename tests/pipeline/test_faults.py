@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from conftest import job_dict
+from pipeline_helpers import job_dict
 from motiongen.errors import MotiongenError
 from motiongen.pipeline.manifest import FolderLock, LockError, sha256_file
 from motiongen.pipeline.run import run_job

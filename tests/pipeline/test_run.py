@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pytest
 
-from conftest import job_dict
+from pipeline_helpers import job_dict
 from motiongen.errors import HookError
 from motiongen.pipeline.manifest import sha256_file
 from motiongen.pipeline.run import run_job
