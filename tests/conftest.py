@@ -33,3 +33,21 @@ def shared_zip() -> Path:
     if not SHARED_CMU_ZIP.is_file():
         pytest.skip(f"full shared CMU data not present at {SHARED_CMU_ZIP}")
     return SHARED_CMU_ZIP
+
+
+# Under CI, a skip is a failure unless it is one of the documented ones (the full shared CMU data is
+# not there): a broken import, a missing validator or a missing tool must not pass as "skipped".
+ALLOWED_CI_SKIPS = ("full shared CMU data not present", "shared CMU archive not found", "needs the prepared dataset")
+
+
+@pytest.hookimpl(hookwrapper=True)
+def pytest_runtest_makereport(item, call):
+    outcome = yield
+    report = outcome.get_result()
+    if not os.environ.get("CI") or not report.skipped or hasattr(report, "wasxfail"):
+        return
+    reason = str(report.longrepr[2] if isinstance(report.longrepr, tuple) else report.longrepr)
+    if any(a in reason for a in ALLOWED_CI_SKIPS):
+        return
+    report.outcome = "failed"
+    report.longrepr = f"skipped under CI, which allows only the shared-data skips: {reason}"

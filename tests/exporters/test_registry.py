@@ -6,6 +6,7 @@ import json
 import os
 import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -79,16 +80,31 @@ def test_unwritable_folder_names_the_path(tmp_path, motion, fmt, ext):
     assert leftovers(tmp_path) == ["file"]
 
 
-@pytest.mark.skipif(os.name != "posix" or os.geteuid() == 0, reason="root can write into read-only folders")
+def _make_unwritable(folder) -> None:
+    """Nobody may create files in ``folder``: mode 0555, and for root (who ignores modes) the immutable
+    attribute (chattr +i, ext4 and most Linux file systems)."""
+    folder.chmod(0o555)
+    if os.geteuid() == 0:
+        subprocess.run(["chattr", "+i", str(folder)], check=True, capture_output=True)
+
+
+def _make_writable(folder) -> None:
+    if os.geteuid() == 0:
+        subprocess.run(["chattr", "-i", str(folder)], capture_output=True)
+    folder.chmod(0o700)
+
+
 def test_read_only_folder(tmp_path, motion):
     ro = tmp_path / "ro"
     ro.mkdir()
-    ro.chmod(0o500)
+    _make_unwritable(ro)
     try:
-        with pytest.raises(ExportError, match="not writable"):
+        with pytest.raises(ExportError, match="not writable|cannot write") as e:
             export(motion, ro / "clip.usda")
+        assert str(ro) in str(e.value)
+        assert list(ro.iterdir()) == []
     finally:
-        ro.chmod(0o700)
+        _make_writable(ro)
 
 
 def test_missing_folders_are_created(tmp_path, motion):

@@ -19,16 +19,6 @@ from motiongen.schemas.job import Job, Manifest
 REPO = Path(__file__).resolve().parents[2]
 
 
-def _mount_tmpfs(path: Path, options: str) -> bool:
-    path.mkdir(parents=True, exist_ok=True)
-    res = subprocess.run(["mount", "-t", "tmpfs", "-o", options, "tmpfs", str(path)], capture_output=True)
-    return res.returncode == 0
-
-
-def _umount(path: Path):
-    subprocess.run(["umount", "-l", str(path)], capture_output=True)
-
-
 def _consistent(out: Path) -> Manifest:
     """The manifest lists only files that exist and verify; no temp files are left."""
     m = Manifest.model_validate_json((out / "manifest.json").read_text())
@@ -38,38 +28,56 @@ def _consistent(out: Path) -> Manifest:
     return m
 
 
+FULL_DISK_SCRIPT = """
+import resource, signal, sys
+signal.signal(signal.SIGXFSZ, signal.SIG_IGN)       # a write past the limit then fails with EFBIG
+limit = int(sys.argv[1])
+resource.setrlimit(resource.RLIMIT_FSIZE, (limit, limit))
+from motiongen.cli import main
+main(["run", sys.argv[2], "--quiet"])
+"""
+
+
 def test_disk_full_then_rerun_completes(tiny_model, tmp_path):
-    mnt = tmp_path / "small"
-    if not _mount_tmpfs(mnt, "size=1200k"):
-        pytest.skip("cannot mount a tmpfs here (needs root and mount permission)")
-    try:
-        out = mnt / "out"
-        d = job_dict(tiny_model, out, count=24, formats=("usda",))  # ~0.4 MB each: the disk fills
-        with pytest.raises(MotiongenError, match="No space left|cannot write"):
-            run_job(Job.model_validate(d), progress=False)
-        m = _consistent(out)
-        assert 0 < len(m.assets) < 24
-        # Make room (grow the volume) and rerun: only the missing assets are made.
-        done = {r.path for r in m.assets}
-        subprocess.run(["mount", "-o", "remount,size=20m", str(mnt)], check=True)
-        s = run_job(Job.model_validate(d), progress=False)
-        assert {r.path for r in s.written}.isdisjoint(done)
-        assert len(_consistent(out).assets) == 24
-    finally:
-        _umount(mnt)
+    """A write that the OS refuses part-way through a batch (here the file-size limit, which needs no root
+    and no mount, as a full disk would) stops the run with an error naming the file; finished assets stay
+    listed and valid; after making room the rerun makes only the missing ones."""
+    out = tmp_path / "out"
+    small = job_dict(tiny_model, out, count=4, formats=("usda",))["assets"][0]
+    big = {**small, "group": "long", "seconds": 8.0, "name": "long_{index:04d}"}
+    job = tmp_path / "job.json"
+    job.write_text(json.dumps({"output": str(out), "chunk_size": 4, "assets": [small, big]}))
+    probe = tmp_path / "probe"
+    run_job(Job.model_validate({"output": str(probe), "assets": [small | {"count": 1}, big | {"count": 1}]}), progress=False)
+    sizes = sorted(p.stat().st_size for p in probe.glob("*.usda"))
+    limit = (sizes[0] + sizes[1]) // 2   # the short clips fit, the long ones do not: the "disk" fills half-way
+    env = dict(os.environ, PYTHONPATH=str(REPO))
+    res = subprocess.run([sys.executable, "-c", FULL_DISK_SCRIPT, str(limit), str(job)], env=env, capture_output=True, text=True)
+    assert res.returncode == 1 and "long_0000" in res.stderr and "File too large" in res.stderr, res.stderr[-800:]
+    m = _consistent(out)
+    done = {r.path for r in m.assets}
+    assert len(done) == 4 and all(p.endswith(".usda") and not p.startswith("long") for p in done)
+    res = subprocess.run([sys.executable, "-m", "motiongen.cli", "run", str(job), "--quiet"], env=env, capture_output=True, text=True)
+    assert res.returncode == 0, res.stderr[-800:]
+    assert "written 4, already complete 4" in res.stdout
+    assert len(_consistent(out).assets) == 8
 
 
 def test_unwritable_output_folder(tiny_model, tmp_path):
-    mnt = tmp_path / "ro"
-    if not _mount_tmpfs(mnt, "size=1m,ro"):
-        pytest.skip("cannot mount a read-only tmpfs here")
+    parent = tmp_path / "ro"
+    parent.mkdir()
+    parent.chmod(0o555)
+    if os.geteuid() == 0:  # root ignores modes: the immutable attribute stops it too
+        subprocess.run(["chattr", "+i", str(parent)], check=True, capture_output=True)
     try:
-        d = job_dict(tiny_model, mnt / "out", count=2)
+        d = job_dict(tiny_model, parent / "out", count=2)
         with pytest.raises(MotiongenError, match="output folder"):
             run_job(Job.model_validate(d), progress=False)
-        assert not (mnt / "out").exists()
+        assert not (parent / "out").exists()
     finally:
-        _umount(mnt)
+        if os.geteuid() == 0:
+            subprocess.run(["chattr", "-i", str(parent)], capture_output=True)
+        parent.chmod(0o700)
 
 
 def test_sigterm_finishes_the_asset_in_flight_and_exits_cleanly(tiny_model, tmp_path):
