@@ -22,8 +22,11 @@ from motiongen.represent.similarity import pose_sequence_vectors
 
 WINDOW = 120
 HOP = 3
-CLIP_HOP = 30      # a longer clip is checked window by window, every second
-MAX_CHECKED = 480  # clips up to 16 s are checked; longer ones rely on the verbatim-run guard
+CLIP_HOP = 120     # a longer clip is checked window by window (back to back, and its last window)
+# Clips up to 8 s are checked; longer ones rely on the verbatim-run guard: with more windows nearly every
+# clip has one close window, and remaking a whole long clip for it made 16-s clips 4x slower and no
+# better (benchmarks/genmm_synthesis.py).
+MAX_CHECKED = 240
 
 
 class NoveltyIndex:
@@ -79,6 +82,27 @@ class NoveltyIndex:
                 out[n] = float(d.min())
         return out
 
+    def any_within(self, clips: np.ndarray, threshold: float, chunk: int = 64) -> np.ndarray:
+        """(N,) bool: some bank window is nearer than ``threshold`` to each ``window``-frame clip. Exact,
+        like :meth:`nearest`, but it measures the screened windows in order of their lower bound and
+        stops at the first one under the threshold."""
+        out = np.zeros(len(clips), dtype=bool)
+        if len(self.trial) == 0 or len(clips) == 0:
+            return out
+        vec = pose_sequence_vectors(clips)
+        q = torch.from_numpy(((vec - self.mean) @ self.basis).astype(np.float32))
+        bound2 = ((q * q).sum(1)[:, None] + (self.codes * self.codes).sum(1)[None, :] - 2.0 * q @ self.codes.T).numpy()
+        limit = (threshold * (1 + 1e-3)) ** 2
+        for n in range(len(clips)):
+            idx = np.nonzero(bound2[n] < limit)[0]
+            idx = idx[np.argsort(bound2[n, idx], kind="stable")]
+            for s in range(0, len(idx), chunk):
+                d2 = ((self._vectors(idx[s:s + chunk]) - vec[n]) ** 2).sum(axis=1)
+                if np.any(d2 < threshold ** 2):
+                    out[n] = True
+                    break
+        return out
+
     def is_copy(self, clips: np.ndarray, threshold: float) -> np.ndarray:
         """(N,) bool: some ``window``-frame window (every CLIP_HOP frames) of a clip (N, T, 19, 3) is nearer
         than ``threshold`` to a bank window. Clips shorter than a window or longer than MAX_CHECKED frames
@@ -92,7 +116,7 @@ class NoveltyIndex:
             todo = np.nonzero(~out)[0]
             if todo.size == 0:
                 break
-            out[todo] = np.isfinite(self.nearest(clips[todo, s:s + self.window], threshold))
+            out[todo] = self.any_within(clips[todo, s:s + self.window], threshold)
         return out
 
     def leave_one_trial_out(self, percentile: float = 5.0, sample: int = 4000) -> float:
