@@ -79,3 +79,19 @@ def test_ctrl_c_says_how_to_resume(tmp_path):
     _, err = proc.communicate(timeout=120)
     assert proc.returncode == 130 and "rerun the same command to resume" in err, (proc.returncode, err[-500:])
     assert os.path.isdir(tmp_path / "o")
+
+
+def test_the_readme_job_runs_from_the_clone_without_pythonpath(tmp_path):
+    import os
+    from pathlib import Path
+
+    repo = Path(__file__).resolve().parents[1]
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
+    res = subprocess.run([sys.executable, "-m", "motiongen.cli", "run", "examples/job.yaml", "--check"], cwd=repo, env=env,
+                         capture_output=True, text=True)
+    assert res.returncode == 0, res.stderr
+    assert "valid; 7 chunks, 200 assets" in res.stdout
+    readme = (repo / "README.md").read_text()
+    job = (repo / "examples" / "job.yaml").read_text()
+    assert job.split("\n", 1)[1] in readme  # the file is the README's example, verbatim
+    assert "../shared" not in readme

@@ -11,8 +11,11 @@ before any sampling, so a typo fails in a second, not after an hour of work.
 
 from __future__ import annotations
 
+import contextlib
 import importlib
 import inspect
+import os
+import sys
 import threading
 from dataclasses import dataclass
 from importlib import metadata
@@ -71,12 +74,28 @@ def _call_with_timeout(function, value, kwargs, timeout_s):
     return box["result"]
 
 
+@contextlib.contextmanager
+def _importable_from_here():
+    """Hook modules are found like ``python -m`` finds them: in the current folder first (so
+    ``examples.hooks:...`` works from a clone without PYTHONPATH), then installed packages."""
+    here = os.getcwd()
+    added = here not in sys.path
+    if added:
+        sys.path.insert(0, here)
+    try:
+        yield
+    finally:
+        if added and here in sys.path:
+            sys.path.remove(here)
+
+
 def resolve(ref: str) -> Callable:
     """Import ``module:function`` or look up an entry point in the ``motiongen.hooks`` group."""
     if ":" in ref:
         module_name, _, attr = ref.partition(":")
         try:
-            module = importlib.import_module(module_name)
+            with _importable_from_here():
+                module = importlib.import_module(module_name)
         except Exception as e:
             raise HookError(f"hook {ref!r}: cannot import module {module_name!r}: {type(e).__name__}: {e}") from None
         obj = module
