@@ -45,31 +45,34 @@ def main():
     rng = random.Random(args.seed)
     inodes: dict[str, set[int]] = {}
 
+    def assets(folder):
+        return [p for p in folder.glob("*.glb") if not p.name.startswith(".")]  # not a temp file mid-write
+
     def scan():
-        for p in out.glob("*.glb"):
+        for p in assets(out):
             inodes.setdefault(p.name, set()).add(p.stat().st_ino)
 
     in_flight = 0
     for k in range(args.kills):
-        have = len(list(out.glob("*.glb"))) if out.exists() else 0
+        have = len(assets(out)) if out.exists() else 0
         target = min(args.count - 1, have + rng.randint(5, max(6, (args.count - have) // (args.kills - k + 1))))
         proc = subprocess.Popen(cmd(out), env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         deadline = time.time() + 600
-        while time.time() < deadline and proc.poll() is None and len(list(out.glob("*.glb"))) < target:
+        while time.time() < deadline and proc.poll() is None and len(assets(out)) < target:
             scan()
             time.sleep(0.02)
         proc.send_signal(signal.SIGKILL)
         proc.wait()
         scan()
         in_flight += 1  # one asset at a time is in flight in a single process
-        print(f"kill {k + 1}: {len(list(out.glob('*.glb')))} files on disk")
+        print(f"kill {k + 1}: {len(assets(out))} files on disk")
     subprocess.run(cmd(out), env=env, check=True, capture_output=True)
     scan()
     twice = {n: len(s) for n, s in inodes.items() if len(s) > 1}
     m = json.loads((out / "manifest.json").read_text())
     verified = sum(1 for r in m["assets"] if hashlib.sha256((out / r["path"]).read_bytes()).hexdigest() == r["sha256"])
-    digest = lambda folder: {p.name: hashlib.sha256(p.read_bytes()).hexdigest() for p in folder.glob("*.glb")}  # noqa: E731
-    print(f"assets: {len(list(out.glob('*.glb')))} on disk, {len(m['assets'])} in the manifest, {verified} verify")
+    digest = lambda folder: {p.name: hashlib.sha256(p.read_bytes()).hexdigest() for p in assets(folder)}  # noqa: E731
+    print(f"assets: {len(assets(out))} on disk, {len(m['assets'])} in the manifest, {verified} verify")
     print(f"written more than once: {len(twice)} (at most {in_flight}, one in flight per kill): {sorted(twice)}")
     print(f"equal to an uninterrupted run: {digest(out) == digest(ref)}")
     print(f"journals left: {len(list(out.glob('.motiongen-journal-*')))}")

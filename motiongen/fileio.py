@@ -27,17 +27,28 @@ def sha256_file(path: str | Path) -> str:
     return h.hexdigest()
 
 
+# The process umask, read once (os.umask can only be read by setting it): a new file gets the mode a
+# plain open() would give it; a replaced file keeps its own.
+_UMASK = os.umask(0o022)
+os.umask(_UMASK)
+
+
 @contextlib.contextmanager
-def atomic_output(path: str | Path, suffix: str = "") -> Iterator[Path]:
+def atomic_output(path: str | Path, suffix: str = "", *, replace: bool = True) -> Iterator[Path]:
     """Yield a temp path beside ``path`` (ending in ``suffix``, for libraries that sniff it); on
-    success give it mode 0644 and rename it onto ``path``; on failure remove it."""
+    success give it its mode (the replaced file's, else 0666 minus the umask) and rename it onto
+    ``path``; on failure remove it. With ``replace=False`` a file that appeared at ``path`` meanwhile
+    is not replaced (FileExistsError)."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=TEMP_PREFIX + path.name + ".", suffix=suffix, dir=path.parent)
     os.close(fd)
     try:
         yield Path(tmp)
-        os.chmod(tmp, 0o644)
+        if path.exists() and not replace:
+            raise FileExistsError(f"{path} appeared while it was being written")
+        mode = (path.stat().st_mode & 0o7777) if path.exists() else (0o666 & ~_UMASK)
+        os.chmod(tmp, mode)
         os.replace(tmp, path)
     except BaseException:
         if os.path.exists(tmp):

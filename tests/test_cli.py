@@ -73,7 +73,7 @@ def test_ctrl_c_says_how_to_resume(tmp_path):
     proc = subprocess.Popen([sys.executable, "-m", "motiongen.cli", "export", "--format", "glb", "--count", "400",
                              "--out", str(tmp_path / "o"), "--quiet"], stderr=subprocess.PIPE, text=True)
     deadline = time.time() + 120
-    while time.time() < deadline and not list((tmp_path / "o").glob("*.glb")):
+    while time.time() < deadline and not [p for p in (tmp_path / "o").glob("*.glb") if not p.name.startswith(".")]:
         time.sleep(0.05)
     proc.send_signal(signal.SIGINT)
     _, err = proc.communicate(timeout=120)
@@ -95,3 +95,17 @@ def test_the_readme_job_runs_from_the_clone_without_pythonpath(tmp_path):
     job = (repo / "examples" / "job.yaml").read_text()
     assert job.split("\n", 1)[1] in readme  # the file is the README's example, verbatim
     assert "../shared" not in readme
+
+
+def test_cli_choices_are_the_registry():
+    from motiongen.commands import convert, export, train
+    from motiongen.registry import CHOICES, MODELS
+    from motiongen.schemas.job import FORMATS, AssetGroup
+
+    def choices(cmd, name):
+        return list(next(p for p in cmd.command.params if p.name == name).type.choices)
+
+    assert choices(export, "formats") == list(CHOICES) == list(FORMATS)
+    assert choices(convert, "fmt") == list(CHOICES)
+    assert choices(train, "model") == list(MODELS)
+    assert AssetGroup.model_json_schema()["properties"]["formats"]["items"]["enum"] == list(CHOICES)

@@ -7,6 +7,7 @@ from pathlib import Path
 import click
 
 from motiongen.errors import MotiongenError
+from motiongen.registry import CHOICES
 
 
 @click.command(name="convert")
@@ -25,7 +26,8 @@ from motiongen.errors import MotiongenError
                    "recognised and scaled by 0.056444; other BVH files are read as centimeters.")
 @click.option("--asf", "--skeleton", "asf", type=click.Path(exists=True, dir_okay=False, path_type=Path), default=None,
               help="Skeleton file (.asf) of an AMC motion (default: the sibling <subject>.asf); --skeleton is the same option.")
-@click.option("--format", "fmt", default=None, help="Output format (usd, usdz, gltf, glb, bvh); default: from OUT's extension.")
+@click.option("--format", "fmt", type=click.Choice(list(CHOICES), case_sensitive=False), default=None,
+              help="Output format; default: from OUT's extension.")
 @click.option("--bvh-scale", type=click.FloatRange(0, None, min_open=True), default=None,
               help="Meters per unit of a BVH OUT (default: centimeters, CMU units for CMU skeletons).")
 @click.option("--canonical", is_flag=True,

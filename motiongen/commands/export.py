@@ -6,12 +6,12 @@ from pathlib import Path
 
 import click
 
-from motiongen.schemas.job import FORMATS
+from motiongen.registry import CHOICES
 
 
 @click.command(name="export")
-@click.option("--format", "formats", type=click.Choice(FORMATS, case_sensitive=False), multiple=True, default=("usda",),
-              show_default=True, help="Asset format; repeat for several (usd = .usd crate/ascii by USD's default, usda, usdc, usdz, gltf, glb, bvh).")
+@click.option("--format", "formats", type=click.Choice(list(CHOICES), case_sensitive=False), multiple=True, default=("usd",),
+              show_default=True, help="Asset format; repeat for several (usd = binary .usd, usda = ASCII, usdc, usdz, gltf, glb, bvh).")
 @click.option("--model", default="default", show_default=True, help="'genmm', 'wgan-gp', 'vrnn', 'default' (the shipped default, genmm) or a checkpoint path.")
 @click.option("--project/--no-project", default=True, show_default=True,
               help="wgan-gp/vrnn: re-make each clip from real motion patches (projection onto the genmm bank).")

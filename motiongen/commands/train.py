@@ -6,9 +6,11 @@ from pathlib import Path
 
 import click
 
+from motiongen.registry import MODELS
+
 
 @click.command(name="train")
-@click.argument("model", type=click.Choice(["genmm", "wgan-gp", "vrnn"]))
+@click.argument("model", type=click.Choice(list(MODELS)))
 @click.option("--data", required=True, type=click.Path(exists=True, dir_okay=False, path_type=Path),
               help="Prepared dataset (.npz from `motiongen data prepare`).")
 @click.option("--out", required=True, type=click.Path(file_okay=False, path_type=Path),

@@ -15,8 +15,6 @@ import numpy as np
 
 from motiongen.errors import MotionFormatError, ValidationError
 
-USD_EXTENSIONS = (".usd", ".usda", ".usdc", ".usdz")
-GLTF_EXTENSIONS = (".gltf", ".glb")
 
 
 @dataclass
@@ -75,18 +73,14 @@ def read_positions(source: str | Path) -> PositionSource:
 
         m = load(path)
         return PositionSource(fk(m)[None], m.skeleton.parents, m.skeleton.names, m.fps, path.name)
-    if ext in USD_EXTENSIONS:
-        from motiongen.exporters.readback import read_usd
+    from motiongen.registry import known_extensions, spec_for_extension
 
-        rb = read_usd(path)
+    spec = spec_for_extension(ext)  # an exported asset, read back through its format's own library
+    if spec is not None:
+        rb = spec.read(path)
         return PositionSource(rb.positions[None], rb.parents, rb.names, rb.fps, path.name)
-    if ext in GLTF_EXTENSIONS:
-        from motiongen.exporters.readback import read_gltf
-
-        rb = read_gltf(path)
-        return PositionSource(rb.positions[None], rb.parents, rb.names, rb.fps, path.name)
-    raise MotionFormatError(f"cannot preview {ext or 'a file without extension'}; expected .npz, .bvh, .amc, "
-                            f"{', '.join(USD_EXTENSIONS + GLTF_EXTENSIONS)}", path)
+    raise MotionFormatError(f"cannot preview {ext or 'a file without extension'}; expected .npz, .amc or an asset "
+                            f"({', '.join(known_extensions())})", path)
 
 
 def read_many(sources: list[str | Path]) -> PositionSource:

@@ -28,67 +28,14 @@ Example::
 from __future__ import annotations
 
 import importlib
-import importlib.util
 import os
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable
 
 from motiongen.errors import ExportError, MissingDependencyError
 
 
-@dataclass(frozen=True)
-class FormatSpec:
-    """One registered output format.
-
-    Attributes:
-        name: registry key (``"usd"``, ``"usdz"``, ``"gltf"``, ``"glb"``, ``"bvh"``).
-        extensions: lower-case file extensions with the dot; the first is the default.
-        module: dotted path of the writer module; it defines ``export(motion, path, **kw)``.
-        requires: importable names of the Python packages the writer needs.
-        install_hint: pip requirement to install them.
-        supports_mesh: whether the format can carry the skinned body mesh.
-        description: one line for ``--help`` and listings.
-        options: names of the format-specific keyword options its writer takes.
-    """
-
-    name: str
-    extensions: tuple[str, ...]
-    module: str
-    requires: tuple[str, ...]
-    install_hint: str
-    supports_mesh: bool
-    description: str
-    options: tuple[str, ...] = ()
-
-    def missing(self) -> list[str]:
-        """The required packages that cannot be imported (without importing them)."""
-        return [pkg for pkg in self.requires if importlib.util.find_spec(pkg) is None]
-
-    def available(self) -> bool:
-        return not self.missing()
-
-    def load(self):
-        """Import the writer module; MissingDependencyError if a required package is absent."""
-        missing = self.missing()
-        if missing:
-            raise _missing_dependency(self, missing)
-        return importlib.import_module(self.module)
-
-
-FORMATS: dict[str, FormatSpec] = {
-    "usd": FormatSpec("usd", (".usda", ".usdc", ".usd"), "motiongen.exporters.usd", ("pxr", "trimesh"),
-                      "usd-core trimesh", True, "UsdSkel stage: ASCII .usda, binary crate .usdc/.usd"),
-    "usdz": FormatSpec("usdz", (".usdz",), "motiongen.exporters.usd", ("pxr", "trimesh"),
-                       "usd-core trimesh", True, "UsdSkel stage packaged as a .usdz archive (crate inside)"),
-    "gltf": FormatSpec("gltf", (".gltf",), "motiongen.exporters.gltf", ("pygltflib", "trimesh"),
-                       "pygltflib trimesh", True, "glTF 2.0 JSON with the binary buffer embedded (base64 data URI)"),
-    "glb": FormatSpec("glb", (".glb",), "motiongen.exporters.gltf", ("pygltflib", "trimesh"),
-                      "pygltflib trimesh", True, "glTF 2.0 binary container"),
-    "bvh": FormatSpec("bvh", (".bvh",), "motiongen.exporters.bvh", (), "", False,
-                      "Biovision hierarchy; centimeters by default, CMU units for CMU skeletons (scale= meters per unit)",
-                      options=("scale",)),
-}
+from motiongen.registry import FORMATS, FormatSpec, known_extensions, spec_for_choice, spec_for_path  # noqa: E402,F401 - the one list
 
 # pip names of the importable packages (for the install hint).
 _PIP_NAMES = {"pxr": "usd-core", "pygltflib": "pygltflib", "trimesh": "trimesh"}
@@ -104,19 +51,15 @@ def formats() -> list[FormatSpec]:
     return list(FORMATS.values())
 
 
-def known_extensions() -> list[str]:
-    return [ext for spec in FORMATS.values() for ext in spec.extensions]
-
-
 def format_for_path(path: str | os.PathLike) -> FormatSpec:
     """The format that writes ``path``, from its extension (case-insensitive).
 
     Raises ExportError listing the known extensions for an unknown or missing one.
     """
     ext = Path(path).suffix.lower()
-    for spec in FORMATS.values():
-        if ext in spec.extensions:
-            return spec
+    spec = spec_for_path(path)
+    if spec is not None:
+        return spec
     raise ExportError(
         f"cannot tell the format of {os.fspath(path)!r} from its extension {ext or '(none)'!r}; "
         f"known extensions: {', '.join(known_extensions())}"
@@ -125,12 +68,9 @@ def format_for_path(path: str | os.PathLike) -> FormatSpec:
 
 def get_format(name: str) -> FormatSpec:
     """The FormatSpec registered as ``name`` (case-insensitive; a leading dot is ignored)."""
-    key = str(name).lower().lstrip(".")
-    if key in FORMATS:
-        return FORMATS[key]
-    for spec in FORMATS.values():  # an extension given as a format name: "usda", "usdc"
-        if "." + key in spec.extensions:
-            return spec
+    spec = spec_for_choice(name)  # a name, an alias ("usda") or an extension
+    if spec is not None:
+        return spec
     raise ExportError(f"unknown export format {name!r}; known formats: {', '.join(FORMATS)}")
 
 
@@ -189,12 +129,23 @@ def export(
         raise ExportError(f"the {spec.name} writer has no option {', '.join(unknown)}"
                           + (f"; its options: {', '.join(spec.options)}" if spec.options else ""))
     from motiongen.exporters._io import check_destination, check_motion
+    from motiongen.fileio import atomic_output
 
+    # check -> gather -> on_document -> atomic write: the one path every format goes through
     check_motion(motion)
-    check_destination(path, overwrite)
+    path = check_destination(path, overwrite)
     module = importlib.import_module(spec.module)
-    return module.export(motion, path, mesh=mesh, overwrite=overwrite, metadata=metadata,
-                         on_document=on_document, **options)
+    doc = apply_hook(module.gather(motion, mesh=mesh, metadata=metadata, **options), on_document)
+    try:
+        with atomic_output(path, suffix=ext, replace=overwrite) as tmp:
+            module.write(doc, tmp, path)
+            if not tmp.exists() or tmp.stat().st_size == 0:
+                raise ExportError(f"writing {path} produced no data")
+    except FileExistsError:
+        raise ExportError(f"{path} appeared while it was being written; pass overwrite=True to replace it") from None
+    except OSError as e:
+        raise ExportError(f"cannot write {path}: {e.strerror or e}") from None
+    return path
 
 
 def apply_hook(doc, on_document):

@@ -1,31 +1,20 @@
-"""Shared helpers of the writers: atomic file output, metadata, validation of the Motion to write.
+"""Checks shared by the writers (the Motion, the destination) and the metadata every asset carries.
 
-Every writer ends in :func:`write_atomically`: the bytes go to a temporary file in the destination
-folder (same filesystem, same extension so that format-sniffing libraries pick the right encoder),
-then ``os.replace`` moves it over the destination in one step. On any failure the temporary file is
-removed, so no partial asset is ever left behind.
+Writing itself is :func:`motiongen.exporters.export`'s, through :func:`motiongen.fileio.atomic_output`
+(the one place for temp files, modes and renames).
 """
 
 from __future__ import annotations
 
-import contextlib
 import json
 import os
-import tempfile
 from pathlib import Path
-from typing import Any, Callable, Iterator
+from typing import Any
 
 import numpy as np
 
 from motiongen.core.motion import Motion
 from motiongen.errors import ExportError
-from motiongen.fileio import TEMP_PREFIX
-
-# The process umask, read once at import (os.umask can only be read by setting it): temporary files
-# are created 0600 by mkstemp; the final file gets the mode a plain open() would give it.
-_UMASK = os.umask(0o022)
-os.umask(_UMASK)
-
 
 def check_destination(path: str | os.PathLike, overwrite: bool) -> Path:
     """Validate an output path before anything is gathered or written.
@@ -48,51 +37,6 @@ def check_destination(path: str | os.PathLike, overwrite: bool) -> Path:
     if not os.access(folder, os.W_OK | os.X_OK):
         raise ExportError(f"cannot write {path}: the folder {folder} is not writable")
     return path
-
-
-@contextlib.contextmanager
-def atomic_path(path: str | os.PathLike, overwrite: bool) -> Iterator[Path]:
-    """Yield a temporary path beside ``path`` (same suffix); on success move it onto ``path``.
-
-    The caller writes the complete file to the yielded path. If the body raises, the temporary file
-    is removed and the exception propagates (OSError becomes ExportError naming ``path``).
-    """
-    path = check_destination(path, overwrite)
-    suffix = "".join(path.suffixes[-1:])
-    try:
-        # The shared motiongen temp prefix: the pipeline removes such leftovers after a killed run.
-        fd, tmp_name = tempfile.mkstemp(prefix=TEMP_PREFIX + path.stem + ".", suffix=suffix, dir=path.parent)
-    except OSError as e:
-        raise ExportError(f"cannot write {path}: {e.strerror or e}") from None
-    os.close(fd)
-    tmp = Path(tmp_name)
-    try:
-        yield tmp
-        if not tmp.exists() or tmp.stat().st_size == 0:
-            raise ExportError(f"writing {path} produced no data")
-        if path.exists() and not overwrite:
-            raise ExportError(f"{path} appeared while it was being written; pass overwrite=True to replace it")
-        mode = (path.stat().st_mode & 0o7777) if path.exists() else (0o666 & ~_UMASK)
-        os.chmod(tmp, mode)
-        os.replace(tmp, path)
-    except OSError as e:
-        _remove_quietly(tmp)
-        raise ExportError(f"cannot write {path}: {e.strerror or e}") from None
-    except BaseException:
-        _remove_quietly(tmp)
-        raise
-
-
-def write_atomically(path: str | os.PathLike, writer: Callable[[Path], None], overwrite: bool) -> Path:
-    """Run ``writer(tmp_path)`` and move the result onto ``path``; returns the final Path."""
-    with atomic_path(path, overwrite) as tmp:
-        writer(tmp)
-    return Path(path)
-
-
-def _remove_quietly(p: Path) -> None:
-    with contextlib.suppress(OSError):
-        p.unlink()
 
 
 def check_motion(motion: Motion) -> None:

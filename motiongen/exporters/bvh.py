@@ -32,11 +32,10 @@ BVH has no place for asset metadata; ``metadata`` is accepted and ignored. The d
 from __future__ import annotations
 
 import io
-import os
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
 
 import numpy as np
 
@@ -44,7 +43,6 @@ from motiongen.core import rotations as R
 from motiongen.core.motion import Motion
 from motiongen.core.skeleton import Skeleton
 from motiongen.errors import ExportError, MotionFormatError
-from motiongen.exporters import _io
 
 #: default length unit of written files: meters per file unit (centimeters).
 DEFAULT_SCALE = 0.01
@@ -234,26 +232,15 @@ class BVHDocument:
 # entry point
 
 
-def export(
-    motion: Motion,
-    path: str | os.PathLike,
-    *,
-    mesh: Any = "default",
-    overwrite: bool = False,
-    metadata: dict | None = None,
-    on_document: Callable[[Any], Any] | None = None,
-    scale: float | None = None,
-) -> Path:
-    """Write ``motion`` as BVH (``scale`` meters per file unit, None: :func:`default_scale`;
-    ``mesh`` and ``metadata`` are ignored)."""
-    from motiongen.exporters import apply_hook
+def gather(motion: Motion, *, mesh: Any = "default", metadata: dict | None = None, scale: float | None = None) -> "BVHDocument":
+    """The BVH document of ``motion`` (``scale`` meters per file unit, None: :func:`default_scale`;
+    ``mesh`` and ``metadata`` do not apply to BVH)."""
+    return gather_document(motion, scale=scale)
 
-    _io.check_motion(motion)
-    _io.check_destination(path, overwrite)
-    doc = gather_document(motion, scale=scale)
-    doc = apply_hook(doc, on_document)
-    text = doc.to_text()
-    return _io.write_atomically(path, lambda tmp: tmp.write_text(text, encoding="ascii", newline="\n"), overwrite)
+
+def write(doc: "BVHDocument", tmp: Path, path: Path) -> None:
+    """Write the document's text into the temp file ``tmp`` for ``path``."""
+    tmp.write_text(doc.to_text(), encoding="ascii", newline="\n")
 
 
 # --------------------------------------------------------------------------------------------------

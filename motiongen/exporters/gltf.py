@@ -30,9 +30,8 @@ and no warnings (tests/exporters).
 from __future__ import annotations
 
 import base64
-import os
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
 
 import numpy as np
 
@@ -60,26 +59,10 @@ _TYPES = {1: "SCALAR", 2: "VEC2", 3: "VEC3", 4: "VEC4", 16: "MAT4"}
 # entry point
 
 
-def export(
-    motion: Motion,
-    path: str | os.PathLike,
-    *,
-    mesh: Any = "default",
-    overwrite: bool = False,
-    metadata: dict | None = None,
-    on_document: Callable[[Any], Any] | None = None,
-) -> Path:
-    """Write ``motion`` as ``.glb`` or ``.gltf`` (embedded buffer); see motiongen.exporters.export."""
-    from motiongen.exporters import apply_hook
-
-    path = Path(path)
-    if path.suffix.lower() not in GLTF_EXTENSIONS:
-        raise ExportError(f"{path}: the glTF writer writes {', '.join(GLTF_EXTENSIONS)}, not {path.suffix!r}")
-    _io.check_motion(motion)
-    _io.check_destination(path, overwrite)
-    gltf = gather_gltf(motion, mesh=mesh, metadata=metadata)
-    gltf = apply_hook(gltf, on_document)
-    return write_gltf(gltf, path, overwrite=overwrite)
+def gather(motion: Motion, *, mesh: Any = "default", metadata: dict | None = None) -> "GLTF2":
+    """The glTF document of ``motion`` (what :func:`motiongen.exporters.export` hands the
+    ``on_document`` hook, then to :func:`write`)."""
+    return gather_gltf(motion, mesh=mesh, metadata=metadata)
 
 
 # --------------------------------------------------------------------------------------------------
@@ -254,12 +237,10 @@ def gather_animation(gltf: "GLTF2", builder: BufferBuilder, motion: Motion) -> i
 # write
 
 
-def write_gltf(gltf: "GLTF2", path: str | os.PathLike, *, overwrite: bool = False) -> Path:
-    """Write ``gltf`` atomically: ``.glb`` as a binary container, ``.gltf`` with the blob embedded."""
-    path = Path(path)
-    binary = path.suffix.lower() == ".glb"
-    data = gltf_bytes(gltf, binary=binary)
-    return _io.write_atomically(path, lambda tmp: tmp.write_bytes(data), overwrite)
+def write(gltf: "GLTF2", tmp: Path, path: Path) -> None:
+    """Write ``gltf`` into the temp file ``tmp`` for ``path``: ``.glb`` a binary container, ``.gltf``
+    JSON with the blob embedded."""
+    tmp.write_bytes(gltf_bytes(gltf, binary=path.suffix.lower() == ".glb"))
 
 
 def gltf_bytes(gltf: "GLTF2", *, binary: bool) -> bytes:

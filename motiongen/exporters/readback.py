@@ -320,11 +320,8 @@ def bvh_joint_world_positions(path: str | os.PathLike, scale: float | None = Non
     return read_bvh(path, scale).positions
 
 
-READERS = {"usd": read_usd, "usdz": read_usd, "gltf": read_gltf, "glb": read_gltf, "bvh": read_bvh}
-
-
 def read_asset(path: str | os.PathLike) -> ReadBack:
-    """Read any asset the exporters write, by extension."""
+    """Read any asset the exporters write, by extension, with the reader the registry names for it."""
     from motiongen.exporters import format_for_path
 
-    return READERS[format_for_path(path).name](path)
+    return format_for_path(path).read(path)

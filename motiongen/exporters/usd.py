@@ -26,10 +26,9 @@ matrices are column-vector; ``Gf.Matrix4d`` is row-vector, so we hand over the 1
 
 from __future__ import annotations
 
-import os
 import tempfile
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
 
 import numpy as np
 
@@ -50,30 +49,10 @@ USD_EXTENSIONS = (".usda", ".usdc", ".usd", ".usdz")
 # entry point
 
 
-def export(
-    motion: Motion,
-    path: str | os.PathLike,
-    *,
-    mesh: Any = "default",
-    overwrite: bool = False,
-    metadata: dict | None = None,
-    on_document: Callable[[Any], Any] | None = None,
-) -> Path:
-    """Write ``motion`` as a UsdSkel asset; the extension picks usda / usdc / usd (crate) / usdz.
-
-    See :func:`motiongen.exporters.export` for the arguments. ``on_document`` receives the in-memory
-    ``Usd.Stage``.
-    """
-    from motiongen.exporters import apply_hook
-
-    path = Path(path)
-    if path.suffix.lower() not in USD_EXTENSIONS:
-        raise ExportError(f"{path}: the USD writer writes {', '.join(USD_EXTENSIONS)}, not {path.suffix!r}")
-    _io.check_motion(motion)
-    _io.check_destination(path, overwrite)
-    stage = gather_stage(motion, mesh=mesh, metadata=metadata)
-    stage = apply_hook(stage, on_document)
-    return write_stage(stage, path, overwrite=overwrite)
+def gather(motion: Motion, *, mesh: Any = "default", metadata: dict | None = None) -> "Usd.Stage":
+    """The UsdSkel stage of ``motion`` in memory (what :func:`motiongen.exporters.export` hands the
+    ``on_document`` hook, then to :func:`write`)."""
+    return gather_stage(motion, mesh=mesh, metadata=metadata)
 
 
 # --------------------------------------------------------------------------------------------------
@@ -219,12 +198,13 @@ def gather_skinning(mesh: "UsdGeom.Mesh", body, skel: "UsdSkel.Skeleton") -> Non
 # write
 
 
-def write_stage(stage: "Usd.Stage", path: str | os.PathLike, *, overwrite: bool = False) -> Path:
-    """Write ``stage``'s root layer to ``path`` atomically (``.usdz``: a crate file packaged)."""
-    path = Path(path)
+def write(stage: "Usd.Stage", tmp: Path, path: Path) -> None:
+    """Write ``stage``'s root layer into the temp file ``tmp`` for ``path`` (its extension picks usda /
+    usdc / usd (crate) / usdz: a crate file packaged)."""
     if path.suffix.lower() == ".usdz":
-        return _io.write_atomically(path, lambda tmp: _write_usdz(stage, path, tmp), overwrite)
-    return _io.write_atomically(path, lambda tmp: _export_layer(stage, tmp), overwrite)
+        _write_usdz(stage, path, tmp)
+    else:
+        _export_layer(stage, tmp)
 
 
 def _export_layer(stage: "Usd.Stage", tmp: Path) -> None:

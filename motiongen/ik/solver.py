@@ -10,7 +10,6 @@ from typing import Any
 
 import numpy as np
 
-from motiongen.core import rotations as R
 from motiongen.core.motion import Motion
 from motiongen.core.skeleton import Skeleton
 from motiongen.errors import IKError

@@ -14,7 +14,7 @@ factor) unless the caller passes ``scale``.
 
 from __future__ import annotations
 
-import io
+
 from dataclasses import dataclass, field
 from pathlib import Path
 

@@ -240,7 +240,6 @@ def read_bvh(path: str | Path, *, fps: float | None = None, scale: float | None 
     if np.any(np.abs(table) > MAX_ABS_VALUE):
         r = int(np.argwhere(np.abs(table) > MAX_ABS_VALUE)[0][0])
         raise MotionFormatError(f"implausibly large value (limit ±{MAX_ABS_VALUE:g})", path, base_line + k + r)
-    names_set = set(names)
     is_cmu = is_cmu_bvh_names(names)
     if scale is None:
         scale = CMU_SCALE if is_cmu else DEFAULT_BVH_SCALE

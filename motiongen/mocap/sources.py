@@ -7,15 +7,15 @@ BVH; ASF/AMC is preferred where both exist (it has the true thorax and wrist len
 from __future__ import annotations
 
 import csv
-import io
+
 import zipfile
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 
 from motiongen.core.motion import Motion
 from motiongen.errors import MotionFormatError, ValidationError
 from motiongen.mocap.asfamc import AsfSkeleton, read_amc, read_asf
-from motiongen.mocap.bvh import CMU_SCALE, read_bvh
+from motiongen.mocap.bvh import read_bvh
 
 
 @dataclass

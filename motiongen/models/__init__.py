@@ -20,12 +20,7 @@ from motiongen.errors import CheckpointError, ValidationError
 from motiongen.models.base import Generator
 from motiongen.models.checkpoint import load_checkpoint, save_checkpoint
 
-#: name -> (generator class, training module)
-REGISTRY: dict[str, tuple[str, str]] = {
-    "genmm": ("motiongen.models.genmm.generator:GenMMGenerator", "motiongen.models.genmm.train"),
-    "wgan-gp": ("motiongen.models.wgan_gp.generator:WGANGPGenerator", "motiongen.models.wgan_gp.train"),
-    "vrnn": ("motiongen.models.vrnn.generator:VRNNGenerator", "motiongen.models.vrnn.train"),
-}
+from motiongen.registry import MODELS as REGISTRY  # name -> (generator class, training module): the one list
 
 __all__ = ["REGISTRY", "Generator", "available", "generator_class", "training_module", "weights_path", "load",
            "load_checkpoint", "save_checkpoint", "train"]

@@ -26,14 +26,14 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable
 
-from motiongen.errors import HookError, JobError, MotiongenError
+from motiongen.errors import HookError, JobError
 from motiongen.pipeline import manifest as mf
 from motiongen.pipeline.hooks import document_callback, load_hooks, run_stage
 from motiongen.schemas.job import FORMAT_EXTENSIONS, AssetGroup, AssetRecord, IKResiduals, Job
 
 # The shipped default: the example-based generator (real motion patches, contacts from the data);
 # EVALUATION.md compares it with the WGAN-GP and VRNN, with and without projection.
-DEFAULT_MODEL = "genmm"
+from motiongen.registry import DEFAULT_MODEL  # noqa: E402
 # The bank that projects seed-model clips onto real motion (--project).
 PROJECTOR_MODEL = "genmm"
 

@@ -26,7 +26,7 @@ import numpy as np
 
 from motiongen.core.skeleton import Skeleton
 from motiongen.errors import MotiongenError, ValidationError
-from motiongen.mocap.canonical import EXPORT_JOINTS, export_skeleton_from, feature_positions, mirror_feature_positions
+from motiongen.mocap.canonical import export_skeleton_from, feature_positions, mirror_feature_positions
 from motiongen.mocap.resample import resample
 from motiongen.mocap.sources import Source, find_trials, load_trial, read_index
 from motiongen.represent.features import SEED_LAYOUT, encode

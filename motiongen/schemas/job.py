@@ -12,11 +12,13 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
+from motiongen.registry import CHOICE_EXTENSIONS
+
 JOB_VERSION = 1
 MANIFEST_VERSION = 1
-FORMATS = ("usd", "usda", "usdc", "usdz", "gltf", "glb", "bvh")
-# Format name -> file extension it writes.
-FORMAT_EXTENSIONS = {"usd": ".usd", "usda": ".usda", "usdc": ".usdc", "usdz": ".usdz", "gltf": ".gltf", "glb": ".glb", "bvh": ".bvh"}
+# Format choices (registry names and aliases) and the extension each writes: from the one registry.
+FORMATS = tuple(CHOICE_EXTENSIONS)
+FORMAT_EXTENSIONS = dict(CHOICE_EXTENSIONS)
 HOOK_STAGES = ("after_sample", "after_ik", "before_export", "on_document", "after_export")
 NAME_FIELDS = {"model", "seed", "index", "group", "format"}
 MAX_COUNT = 1_000_000
@@ -77,7 +79,7 @@ class AssetGroup(_Strict):
     seconds: float = Field(default=4.0, gt=0, le=MAX_SECONDS, description="clip length in seconds")
     seed: int = Field(default=0, ge=0, lt=2**63, description="seed of clip 0; clip i uses seed + i unless 'seeds' is given")
     seeds: list[int] | None = Field(default=None, description="explicit seed per clip (length = count)")
-    formats: list[Literal["usd", "usda", "usdc", "usdz", "gltf", "glb", "bvh"]] = Field(default_factory=lambda: ["usda"], min_length=1)
+    formats: list[Literal[FORMATS]] = Field(default_factory=lambda: ["usd"], min_length=1)  # type: ignore[valid-type]
     name: str = Field(default="{model}_{seed}_{index:04d}", min_length=1, max_length=MAX_TEXT, description="file name template without extension; fields: model, seed, index, group, format; may contain '/' for subfolders inside the output folder")
     fps: float = Field(default=30.0, gt=0, le=240, description="frame rate of the written assets")
     mesh: bool = Field(default=True, description="include the skinned body mesh")

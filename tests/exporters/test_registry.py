@@ -15,7 +15,7 @@ from exporter_fixtures import random_motion
 import motiongen.exporters as exporters
 from motiongen.errors import ExportError, MissingDependencyError, MotiongenError
 from motiongen.exporters import FORMATS, export, format_for_path, formats, get_format
-from motiongen.exporters.readback import READERS
+
 
 EXTENSIONS = [(spec.name, ext) for spec in FORMATS.values() for ext in spec.extensions]
 
@@ -34,7 +34,7 @@ def test_import_is_light():
 
 def test_registry_contents():
     assert [s.name for s in formats()] == ["usd", "usdz", "gltf", "glb", "bvh"]
-    assert FORMATS["usd"].extensions == (".usda", ".usdc", ".usd")
+    assert FORMATS["usd"].extensions == (".usd", ".usda", ".usdc")  # .usd first: what --format usd writes
     assert format_for_path("a/b/C.USDZ").name == "usdz"
     assert format_for_path("x.gltf").name == "gltf" and format_for_path("x.glb").name == "glb"
     assert get_format("usda").name == "usd" and get_format(".BVH").name == "bvh"
@@ -66,7 +66,7 @@ def test_existing_file_needs_overwrite(tmp_path, motion, fmt, ext):
     assert path.read_bytes() == b"precious" and leftovers(tmp_path) == [path.name]
     export(motion, path, overwrite=True)
     assert path.read_bytes() != b"precious" and leftovers(tmp_path) == [path.name]
-    READERS[fmt](path)  # a complete, readable file
+    FORMATS[fmt].read(path)  # a complete, readable file
 
 
 @pytest.mark.parametrize("fmt,ext", EXTENSIONS)

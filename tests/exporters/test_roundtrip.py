@@ -1,7 +1,7 @@
 """Write every registered format, read it back through the format's own API, compare positions.
 
 Parametrised over every extension of every format in the registry: a new format gets these tests by
-registering (and must add a reader to ``motiongen.exporters.readback.READERS``). The comparison is
+registering (and must name a reader in its ``motiongen.registry`` line). The comparison is
 every joint's world position at every frame against ``motiongen.core.positions(motion)`` within
 1e-4 m, which catches quaternion component order, seconds-vs-frames, un-inverted bind matrices and
 row- vs column-major mix-ups.
@@ -15,7 +15,7 @@ from exporter_fixtures import random_motion
 
 from motiongen.core import positions
 from motiongen.exporters import FORMATS, export, format_for_path
-from motiongen.exporters.readback import READERS
+
 
 EXTENSIONS = [(spec.name, ext) for spec in FORMATS.values() for ext in spec.extensions]
 TOL = 1e-4  # meters
@@ -28,11 +28,11 @@ def read_back(path, motion):
         try:
             from motiongen.mocap.bvh import read_bvh
         except ImportError:  # the reader is optional for this test: fall back to the tiny parser
-            rb = READERS["bvh"](path)
+            rb = FORMATS["bvh"].read(path)
             return rb.names, rb.times, rb.positions
         m = read_bvh(path, drop_tpose=False)
         return m.skeleton.names, np.arange(m.num_frames) / m.fps, positions(m)
-    rb = READERS[spec.name](path)
+    rb = FORMATS[spec.name].read(path)
     return rb.names, rb.times, rb.positions
 
 
@@ -48,13 +48,13 @@ def aligned(names, pos, motion):
 
 
 def test_every_format_has_a_reader():
-    assert set(READERS) == set(FORMATS)
+    assert all(callable(getattr(__import__(s.reader.split(":")[0], fromlist=["x"]), s.reader.split(":")[1])) for s in FORMATS.values())
 
 
 @pytest.mark.parametrize("fmt,ext", EXTENSIONS)
 def test_readback_hierarchy(tmp_path, skeletons, fmt, ext):
     motion = random_motion(skeletons["export23"], frames=2)
-    rb = READERS[fmt](export(motion, tmp_path / f"h{ext}"))
+    rb = FORMATS[fmt].read(export(motion, tmp_path / f"h{ext}"))
     assert rb.names == motion.skeleton.names
     np.testing.assert_array_equal(rb.parents, motion.skeleton.parents)
 

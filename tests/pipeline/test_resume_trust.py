@@ -25,7 +25,8 @@ def _run(d, **kw):
 
 
 def _mtimes(folder: Path, pattern="*.glb") -> dict[str, int]:
-    return {p.name: p.stat().st_mtime_ns for p in folder.glob(pattern)}
+    """Finished assets (not the hidden temp file a kill may leave mid-write)."""
+    return {p.name: p.stat().st_mtime_ns for p in folder.glob(pattern) if not p.name.startswith(".")}
 
 
 @pytest.mark.parametrize("change", [{"seconds": 1.5}, {"mesh": False}, {"ik": {"clean_feet": False}},
@@ -70,7 +71,8 @@ def test_a_killed_run_redoes_only_the_asset_in_flight_and_matches_an_uninterrupt
     n = 16
     ref = tmp_path / "ref"
     _run(job_dict(tiny_model, ref, count=n, formats=("glb",)))
-    digest = lambda folder: {p.name: hashlib.sha256(p.read_bytes()).hexdigest() for p in folder.glob("*.glb")}  # noqa: E731
+    digest = lambda folder: {p.name: hashlib.sha256(p.read_bytes()).hexdigest() for p in folder.glob("*.glb")  # noqa: E731
+                             if not p.name.startswith(".")}
     env = dict(os.environ, PYTHONPATH=str(REPO))
     for target in (3, 7, 12):  # kill at several points, each in a fresh folder
         out = tmp_path / f"out{target}"
@@ -79,7 +81,7 @@ def test_a_killed_run_redoes_only_the_asset_in_flight_and_matches_an_uninterrupt
         cmd = [sys.executable, "-m", "motiongen.cli", "run", str(job), "--quiet"]
         proc = subprocess.Popen(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         deadline = time.time() + 120
-        while time.time() < deadline and len(list(out.glob("*.glb"))) < target:
+        while time.time() < deadline and len(_mtimes(out)) < target:
             time.sleep(0.005)
         proc.send_signal(signal.SIGKILL)
         proc.wait()
