@@ -26,11 +26,11 @@ def generate(model: str = "default", *, count: int = 8, seconds: float = 4.0, se
     """
     from motiongen.errors import ValidationError
     from motiongen.ik import IKConfig
-    from motiongen.pipeline.run import _generator, model_label, sample_clips, solve_clip
+    from motiongen.pipeline.run import generator_for, model_label, sample_clips, solve_clip
 
     if count < 1:
         raise ValidationError(f"count must be at least 1, got {count}")
-    gen = _generator(model)
+    gen = generator_for(model)
     label = model_label(model)
     cfg = IKConfig(refine=refine, clean_feet=clean_feet)
     motions = []

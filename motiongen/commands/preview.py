@@ -24,19 +24,9 @@ def command(sources, out, max_clips, frames_per_strip, stride, title):
       motiongen preview motiongen-out/*.glb --out clips.gif
       motiongen preview data/cmu30.npz:test --out real.png
     """
-    from motiongen.eval.sources import read_many
+    from motiongen.eval.sources import read_many, write_preview
 
     src = read_many(list(sources))
     write_preview(src, out, max_clips=max_clips, frames_per_strip=frames_per_strip, stride=stride, title=title or src.label)
     click.echo(f"wrote {out} ({min(len(src.positions), max_clips)} clips of {src.positions.shape[1]} frames)")
 
-
-def write_preview(src, out: Path, *, max_clips=16, frames_per_strip=8, stride=2, title=None):
-    if out.suffix.lower() == ".png":
-        from motiongen.eval.preview import filmstrip_grid
-
-        filmstrip_grid(src.positions[:max_clips], src.parents, out, frames_per_strip=frames_per_strip, title=title)
-    else:
-        from motiongen.eval.animate import animate
-
-        animate(src.positions, src.parents, out, fps=src.fps, max_clips=max_clips, stride=stride, title=title)

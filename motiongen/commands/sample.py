@@ -80,9 +80,9 @@ def command(model_or_ckpt, n, seconds, seed, out, preview, interp, steps, projec
         labels = [str(s) for s in batch.seeds]
         title = f"{gen.name}: seeds {seed}..{seed + n - 1}, {seconds:g} s"
     if project and not hasattr(gen, "project"):
-        from motiongen.pipeline.run import PROJECTOR_MODEL, _generator
+        from motiongen.pipeline.run import PROJECTOR_MODEL, generator_for
 
-        batch = _generator(PROJECTOR_MODEL).project(batch)
+        batch = generator_for(PROJECTOR_MODEL).project(batch)
         title += " (projected)"
     write_samples_npz(out, batch, **extra)
     click.echo(f"wrote {out}: {len(batch)} clips x {batch.num_frames} frames at {batch.fps:g} fps ({gen.name}, "

@@ -98,10 +98,22 @@ def read_many(sources: list[str | Path]) -> PositionSource:
     return PositionSource(pos, parts[0].parents, parts[0].names, parts[0].fps, f"{len(parts)} files")
 
 
+def write_preview(src: PositionSource, out: Path, *, max_clips=16, frames_per_strip=8, stride=2, title=None) -> Path:
+    """Draw a source: ``.png`` a filmstrip grid, ``.gif``/``.mp4`` an animation."""
+    out = Path(out)
+    if out.suffix.lower() == ".png":
+        from motiongen.eval.preview import filmstrip_grid
+
+        filmstrip_grid(src.positions[:max_clips], src.parents, out, frames_per_strip=frames_per_strip, title=title)
+    else:
+        from motiongen.eval.animate import animate
+
+        animate(src.positions, src.parents, out, fps=src.fps, max_clips=max_clips, stride=stride, title=title)
+    return out
+
+
 def preview_assets(paths: list[str | Path], out: str | Path, **options) -> Path:
     """Preview written assets (read back through their own libraries) as a PNG grid or animation."""
-    from motiongen.commands.preview import write_preview
-
     src = read_many([str(p) for p in paths])
     write_preview(src, Path(out), **options)
     return Path(out)

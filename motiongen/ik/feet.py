@@ -35,6 +35,7 @@ from motiongen.core import rotations as R
 from motiongen.core.kinematics import global_transforms
 from motiongen.core.motion import Motion
 from motiongen.ik import _geometry as g
+from motiongen.ik.limbs import JOINT as _J, aim as _aim, hinge as _hinge, runs
 
 FOOT_JOINTS = ("LeftFoot", "LeftToeBase", "RightFoot", "RightToeBase")
 
@@ -84,7 +85,7 @@ def detect_contacts(positions: np.ndarray, fps: float, heights, speed_mps: float
             contact[:, k] = _split_drifting(contact[:, k], positions[:, k], max_drift_m)
     if min_frames > 1:
         for k in range(K):
-            starts, ends = _runs(contact[:, k])
+            starts, ends = runs(contact[:, k])
             for s, e in zip(starts, ends):
                 if e - s + 1 < min_frames:
                     contact[s:e + 1, k] = False
@@ -101,7 +102,7 @@ def _box_smooth(x: np.ndarray, r: int) -> np.ndarray:
 
 def _split_drifting(contact: np.ndarray, pos: np.ndarray, max_drift: float) -> np.ndarray:
     contact = contact.copy()
-    starts, ends = _runs(contact)
+    starts, ends = runs(contact)
     for s, e in zip(starts, ends):
         while e - s > 1:
             drift = np.linalg.norm(pos[s:e + 1, [0, 2]] - pos[s, [0, 2]], axis=-1)
@@ -114,11 +115,6 @@ def _split_drifting(contact: np.ndarray, pos: np.ndarray, max_drift: float) -> n
     return contact
 
 
-def _runs(mask: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    d = np.diff(np.concatenate([[0], mask.astype(np.int8), [0]]))
-    return np.nonzero(d == 1)[0], np.nonzero(d == -1)[0] - 1
-
-
 def pinned_targets(positions: np.ndarray, contact: np.ndarray, blend_frames: int) -> tuple[np.ndarray, np.ndarray]:
     """(targets (T, K, 3), weights (T, K)): each contact's mean position as the target, with weights
     ramping linearly from 0 (the contact's first and last frame) to 1 over ``blend_frames`` frames
@@ -128,7 +124,7 @@ def pinned_targets(positions: np.ndarray, contact: np.ndarray, blend_frames: int
     targets = positions.copy()
     weights = np.zeros((T, K))
     for k in range(K):
-        starts, ends = _runs(contact[:, k])
+        starts, ends = runs(contact[:, k])
         for s, e in zip(starts, ends):
             t = np.arange(s, e + 1)
             # no ramp where the contact runs to the clip's start or end (nothing to blend with there)
@@ -150,7 +146,7 @@ def given_contacts(contacts: np.ndarray, feet: np.ndarray, config) -> np.ndarray
     for k in range(contact.shape[1]):
         if config.contact_max_drift_m is not None:
             contact[:, k] = _split_drifting(contact[:, k], feet[:, k], config.contact_max_drift_m)
-        starts, ends = _runs(contact[:, k])
+        starts, ends = runs(contact[:, k])
         for s, e in zip(starts, ends):
             if e - s + 1 < config.contact_min_frames:
                 contact[s:e + 1, k] = False
@@ -172,8 +168,6 @@ def clean_feet(motion: Motion, config, contacts: np.ndarray | None = None) -> tu
 
     ``contacts`` (T, 4) bool in FOOT_JOINTS order, when the generator knows them; else detected.
     """
-    from motiongen.ik.solver import _J, _aim, _hinge
-
     sk = motion.skeleton
     fps = motion.fps
     g_rot, X = global_transforms(motion)

@@ -193,7 +193,8 @@ def parse_shard(text: str | None) -> tuple[int, int] | None:
 _MODEL_CACHE: dict[str, Any] = {}
 
 
-def _generator(model: str):
+def generator_for(model: str):
+    """The (cached, one per process) generator of a model reference: a name, "default" or a checkpoint path."""
     from motiongen.models import load as load_model
 
     key = DEFAULT_MODEL if model == "default" else model
@@ -247,7 +248,7 @@ def process_chunk(job: Job, chunk: Chunk, out_dir: str, skip: frozenset[str], ho
     if hooks is None:
         hooks = load_hooks(job.hooks)
     group: AssetGroup = job.assets[chunk.group_index]
-    gen = _generator(group.model)
+    gen = generator_for(group.model)
     batch = sample_clips(gen, list(chunk.seeds), group.seconds, project=group.project)
     ckpt_sha = str(batch.meta.get("checkpoint_sha256", ""))
     label = model_label(group.model)
@@ -327,7 +328,7 @@ def sample_clips(gen, seeds: list[int], seconds: float, *, project: bool = False
     (the genmm bank; generators that already are example-based are left as they are)."""
     batch = _sample_clips(gen, seeds, seconds)
     if project and not hasattr(gen, "project"):
-        batch = _generator(PROJECTOR_MODEL).project(batch)
+        batch = generator_for(PROJECTOR_MODEL).project(batch)
     return batch
 
 

@@ -9,7 +9,7 @@ import numpy as np
 from motiongen.core import rotations as R
 from motiongen.core.kinematics import global_transforms, positions
 from motiongen.core.motion import Motion
-from motiongen.ik.solver import _J, _rest_hinge
+from motiongen.ik.limbs import JOINT as _J, _rest_hinge
 from motiongen.mocap.asfamc import read_amc, read_asf
 from motiongen.mocap.canonical import EXPORT_JOINTS, FEATURE_IN_EXPORT, export_skeleton_from, feature_positions
 from motiongen.mocap.resample import resample

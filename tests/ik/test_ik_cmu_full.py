@@ -13,7 +13,7 @@ from motiongen.core import rotations as R
 from motiongen.core.kinematics import global_transforms
 from motiongen.ik import solve
 from motiongen.ik.reference import export_motion
-from motiongen.ik.solver import _J
+from motiongen.ik.limbs import JOINT as _J
 from motiongen.mocap.canonical import EXPORT_JOINTS, default_export_skeleton, feature_positions
 
 pytestmark = [

@@ -17,7 +17,7 @@ from motiongen.ik import IKConfig, solve
 from motiongen.ik.feet import FOOT_JOINTS, clean_feet, detect_contacts, foot_skating, pinned_targets
 from motiongen.ik.jacobian import solve_dls
 from motiongen.ik.reference import export_motion
-from motiongen.ik.solver import _J
+from motiongen.ik.limbs import JOINT as _J
 from motiongen.mocap.canonical import EXPORT_JOINTS, default_export_skeleton, feature_positions
 
 MM = 1e-3

@@ -12,7 +12,7 @@ from motiongen.core.kinematics import positions
 from motiongen.errors import IKError
 from motiongen.ik import IKConfig, IKResult, solve
 from motiongen.ik.reference import export_motion
-from motiongen.ik.solver import _J
+from motiongen.ik.limbs import JOINT as _J
 from motiongen.mocap.canonical import EXPORT_JOINTS, FEATURE_JOINTS, default_export_skeleton, feature_positions
 
 MM = 1e-3
@@ -140,7 +140,8 @@ def test_no_twist_flip_through_straight_limbs(skel):
     rng = np.random.default_rng(11)
     m = random_motion(skel, T, rng, canonical=True)
     rot = np.array(m.rotations)
-    from motiongen.ik.solver import IKConfig as C, _rest_hinge
+    from motiongen.ik.limbs import _rest_hinge
+    from motiongen.ik.solver import IKConfig as C
 
     bend = np.radians(40) * np.cos(2 * np.pi * np.arange(T) / 60.0)  # through 0 into -40 deg and back
     bend = np.maximum(bend, np.radians(-3))  # slight hyperextension at most
