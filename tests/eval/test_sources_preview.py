@@ -26,7 +26,7 @@ def test_png_of_asset_and_of_motion_are_identical(cmu_dir, tmp_path):
     np.savez(tmp_path / "motion.npz", positions=positions(m)[None], parents=m.skeleton.parents, fps=m.fps)
     from PIL import Image
 
-    from motiongen.commands.preview import write_preview
+    from motiongen.eval.sources import write_preview
     from motiongen.eval.sources import read_positions as rp
 
     a = tmp_path / "asset.png"
