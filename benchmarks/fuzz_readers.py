@@ -20,7 +20,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from benchmarks._common import ROOT, machine  # noqa: E402
 from motiongen.errors import MotionFormatError  # noqa: E402
 from motiongen.mocap.bvh import read_bvh  # noqa: E402
-from motiongen.mocap.fuzz import fuzz, seed_files  # noqa: E402
+from benchmarks.baselines.fuzz import fuzz, seed_files  # noqa: E402
 
 
 def main():

@@ -23,7 +23,7 @@ sys.path.insert(0, str(ROOT))
 
 from motiongen.core import rotations as R  # noqa: E402
 from motiongen.ik import IKConfig, solve  # noqa: E402
-from motiongen.ik.jacobian import solve_dls  # noqa: E402
+from benchmarks.baselines.jacobian import solve_dls  # noqa: E402
 from motiongen.ik.reference import export_motion  # noqa: E402
 from motiongen.mocap.canonical import feature_positions  # noqa: E402
 from motiongen.mocap.resample import resample  # noqa: E402

@@ -22,7 +22,31 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from motiongen.models import load  # noqa: E402
-from motiongen.models.quality import nearest_distances, summary  # noqa: E402
+from motiongen.eval import metrics as M  # noqa: E402
+
+
+def summary(positions, fps, parents) -> dict:
+    """The plausibility figures of a set of clips, with the eval's definitions."""
+    P = np.asarray(positions)
+    return {"clips": int(P.shape[0]), "finite": bool(np.all(np.isfinite(P))), "bone_length_std_m": M.bone_length_std_m(P, parents),
+            "foot_skating_ratio": M.foot_skating_ratio(P, fps), "toe_contact_fraction": M.toe_contact_share(P),
+            "mean_joint_speed_ms": M.mean_joint_speed_ms(P, fps)}
+
+
+def nearest_distances(samples, reference, chunk: int = 256):
+    """(distances (N,), index (N,)): RMS per-joint distance (m) of each clip to the nearest reference clip."""
+    S = np.asarray(samples, dtype=np.float32)
+    R = np.asarray(reference, dtype=np.float32)
+    Rf = R.reshape(R.shape[0], -1)
+    r2 = (Rf.astype(np.float64) ** 2).sum(1)
+    dist, idx = np.empty(S.shape[0]), np.empty(S.shape[0], dtype=np.int64)
+    for i in range(0, S.shape[0], chunk):
+        Sf = S[i:i + chunk].reshape(-1, Rf.shape[1])
+        k = ((Sf.astype(np.float64) ** 2).sum(1)[:, None] + r2[None] - 2.0 * (Sf @ Rf.T).astype(np.float64)).argmin(1)
+        exact = ((S[i:i + chunk].astype(np.float64) - R[k].astype(np.float64)) ** 2).sum(axis=(1, 2, 3))
+        dist[i:i + chunk] = np.sqrt(exact / (S.shape[1] * S.shape[2]))
+        idx[i:i + chunk] = k
+    return dist, idx
 from motiongen.represent.dataset import Dataset  # noqa: E402
 from motiongen.represent.features import SEED_LAYOUT, decode  # noqa: E402
 

@@ -9,7 +9,6 @@ choice, the exporters, the read-back and the eval's sources follow from it.
 from __future__ import annotations
 
 import importlib
-import importlib.util
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -26,7 +25,6 @@ class FormatSpec:
         module: dotted path of the writer module (``gather(motion, *, mesh, metadata, **options)`` and
             ``write(document, tmp_path, path)``).
         reader: ``module:function`` reading a written file back (a ``ReadBack``).
-        requires: importable names of the Python packages the writer needs.
         supports_mesh: whether the format can carry the skinned body mesh.
         description: one line for ``--help`` and listings.
         options: names of the format-specific keyword options its writer takes.
@@ -36,18 +34,10 @@ class FormatSpec:
     extensions: tuple[str, ...]
     module: str
     reader: str
-    requires: tuple[str, ...]
     supports_mesh: bool
     description: str
     aliases: dict[str, str] = field(default_factory=dict)
     options: tuple[str, ...] = ()
-
-    def missing(self) -> list[str]:
-        """The required packages that cannot be imported (without importing them)."""
-        return [pkg for pkg in self.requires if importlib.util.find_spec(pkg) is None]
-
-    def available(self) -> bool:
-        return not self.missing()
 
     def read(self, path):
         """Read a written file back through the format's own library (``ReadBack``)."""
@@ -56,16 +46,12 @@ class FormatSpec:
 
 
 FORMATS: dict[str, FormatSpec] = {
-    "usd": FormatSpec("usd", (".usd", ".usda", ".usdc"), "motiongen.exporters.usd", "motiongen.exporters.readback:read_usd",
-                      ("pxr", "trimesh"), True, "UsdSkel stage: .usd (binary crate), ASCII .usda, crate .usdc",
+    "usd": FormatSpec("usd", (".usd", ".usda", ".usdc"), "motiongen.exporters.usd", "motiongen.exporters.readback:read_usd", True, "UsdSkel stage: .usd (binary crate), ASCII .usda, crate .usdc",
                       aliases={"usda": ".usda", "usdc": ".usdc"}),
-    "usdz": FormatSpec("usdz", (".usdz",), "motiongen.exporters.usd", "motiongen.exporters.readback:read_usd",
-                       ("pxr", "trimesh"), True, "UsdSkel stage packaged as a .usdz archive (crate inside)"),
-    "gltf": FormatSpec("gltf", (".gltf",), "motiongen.exporters.gltf", "motiongen.exporters.readback:read_gltf",
-                       ("pygltflib", "trimesh"), True, "glTF 2.0 JSON with the binary buffer embedded (base64 data URI)"),
-    "glb": FormatSpec("glb", (".glb",), "motiongen.exporters.gltf", "motiongen.exporters.readback:read_gltf",
-                      ("pygltflib", "trimesh"), True, "glTF 2.0 binary container"),
-    "bvh": FormatSpec("bvh", (".bvh",), "motiongen.exporters.bvh", "motiongen.exporters.readback:read_bvh", (), False,
+    "usdz": FormatSpec("usdz", (".usdz",), "motiongen.exporters.usd", "motiongen.exporters.readback:read_usd", True, "UsdSkel stage packaged as a .usdz archive (crate inside)"),
+    "gltf": FormatSpec("gltf", (".gltf",), "motiongen.exporters.gltf", "motiongen.exporters.readback:read_gltf", True, "glTF 2.0 JSON with the binary buffer embedded (base64 data URI)"),
+    "glb": FormatSpec("glb", (".glb",), "motiongen.exporters.gltf", "motiongen.exporters.readback:read_gltf", True, "glTF 2.0 binary container"),
+    "bvh": FormatSpec("bvh", (".bvh",), "motiongen.exporters.bvh", "motiongen.exporters.readback:read_bvh", False,
                       "Biovision hierarchy; centimeters by default, CMU units for CMU skeletons (scale= meters per unit)",
                       options=("scale",)),
 }

@@ -12,9 +12,10 @@ import numpy as np
 from motiongen.errors import ValidationError
 from motiongen.mocap.canonical import FEATURE_JOINTS, default_feature_skeleton
 
-FOOT_JOINTS = tuple(FEATURE_JOINTS.index(n) for n in ("LeftFoot", "LeftToeBase", "RightFoot", "RightToeBase"))
-SKATE_HEIGHT_M = 0.05
-SKATE_SPEED_MS = 0.5
+from motiongen.represent.feet import FOOT_INDEX, SKATE_HEIGHT_M, SKATE_SPEED_MPS, TOE_INDEX, skating_ratio  # noqa: E402
+
+FOOT_JOINTS = tuple(int(i) for i in FOOT_INDEX)  # indices in the feature joints
+SKATE_SPEED_MS = SKATE_SPEED_MPS
 
 
 # ------------------------------------------------------------------------------------------------
@@ -22,19 +23,8 @@ SKATE_SPEED_MS = 0.5
 
 
 def foot_skating_ratio(positions: np.ndarray, fps: float, *, height_m: float = SKATE_HEIGHT_M, speed_ms: float = SKATE_SPEED_MS) -> float:
-    """Share of (foot joint, frame) pairs in contact (below ``height_m``) that slide faster than ``speed_ms``.
-
-    The ratio is over frames where a foot is near the floor; 0 when no foot ever is. A foot that
-    slides along the floor for the whole clip gives 1.
-    """
-    p = np.asarray(positions, dtype=np.float64)
-    feet = p[:, :, FOOT_JOINTS]  # (N, T, 4, 3)
-    vel = np.linalg.norm(np.diff(feet[..., [0, 2]], axis=1), axis=-1) * fps  # (N, T-1, 4) horizontal m/s
-    low = (feet[:, 1:, :, 1] < height_m) & (feet[:, :-1, :, 1] < height_m)
-    n = int(low.sum())
-    if n == 0:
-        return 0.0
-    return float(((vel > speed_ms) & low).sum() / n)
+    """Foot skating (:func:`motiongen.represent.feet.skating_ratio`) of clips (N, T, 19, 3)."""
+    return skating_ratio(np.asarray(positions)[:, :, FOOT_INDEX], fps, height_m=height_m, speed_mps=speed_ms)
 
 
 def foot_penetration_m(positions: np.ndarray) -> float:
@@ -215,7 +205,7 @@ def mean_joint_jerk(positions: np.ndarray, fps: float) -> float:
     return float(np.linalg.norm(np.diff(p, n=3, axis=1), axis=-1).mean() * fps ** 3)
 
 
-TOE_JOINTS = tuple(FEATURE_JOINTS.index(n) for n in ("LeftToeBase", "RightToeBase"))
+TOE_JOINTS = tuple(int(i) for i in TOE_INDEX)
 
 
 def toe_contact_share(positions: np.ndarray, *, height_m: float = SKATE_HEIGHT_M) -> float:

@@ -1,18 +1,19 @@
 """Writers for motion assets: UsdSkel (.usda/.usdc/.usd/.usdz), glTF 2.0 (.gltf/.glb) and BVH.
 
 One module per format (:mod:`~motiongen.exporters.usd`, :mod:`~motiongen.exporters.gltf`,
-:mod:`~motiongen.exporters.bvh`) merged into one registry, :data:`FORMATS` (the trimesh ``exchange/``
-pattern). Importing this package imports neither pxr nor pygltflib nor torch: a format's module and
-its library are imported when that format is used, and a missing library raises
-:class:`~motiongen.errors.MissingDependencyError` with an install hint then, not before.
+:mod:`~motiongen.exporters.bvh`), listed once in :data:`motiongen.registry.FORMATS` (the trimesh
+``exchange/`` pattern). usd-core, pygltflib and trimesh are required dependencies; importing this
+package imports none of them (nor torch): a format's module and its library are imported when that
+format is used.
 
-Every writer works in three steps (DESIGN §7):
+:func:`export` is the one entry point; every format goes through the same three steps (DESIGN §7):
 
 1. **gather** the native document — a ``pxr.Usd.Stage`` in memory, a ``pygltflib.GLTF2``, or a
    :class:`~motiongen.exporters.bvh.BVHDocument` — with one small function per spec object;
 2. call ``on_document(doc)``, which may edit the document in place or return a replacement;
-3. **write** atomically: a temporary file in the destination folder, then ``os.replace``; no partial
-   file is left on failure.
+3. **write** atomically through :func:`motiongen.fileio.atomic_output` (a temp file in the destination
+   folder, then one rename): a format module's ``write(doc, tmp, path)`` fills the temp file; no
+   partial file is left on failure.
 
 Conventions of every asset: meters, +Y up, the character faces +Z; frame ``i`` is time code ``i``
 (USD) or ``i / fps`` seconds (glTF). A body mesh (:mod:`~motiongen.exporters.mesh`) makes the asset
@@ -32,19 +33,10 @@ import os
 from pathlib import Path
 from typing import Any, Callable
 
-from motiongen.errors import ExportError, MissingDependencyError
+from motiongen.errors import ExportError
 
 
 from motiongen.registry import FORMATS, FormatSpec, known_extensions, spec_for_choice, spec_for_path  # noqa: E402,F401 - the one list
-
-# pip names of the importable packages (for the install hint).
-_PIP_NAMES = {"pxr": "usd-core", "pygltflib": "pygltflib", "trimesh": "trimesh"}
-
-
-def _missing_dependency(spec: FormatSpec, missing: list[str]) -> MissingDependencyError:
-    pip = " ".join(_PIP_NAMES.get(m, m) for m in missing)
-    return MissingDependencyError(pip, f"writing {spec.name} files ({', '.join(spec.extensions)})")
-
 
 def formats() -> list[FormatSpec]:
     """All registered formats, in registry order."""
@@ -108,7 +100,6 @@ def export(
 
     Raises:
         ExportError: unknown extension or format, existing file, unwritable folder, write failure.
-        MissingDependencyError: the format's Python package is not installed.
     """
     spec = get_format(format) if format is not None else format_for_path(path)
     ext = Path(path).suffix.lower()
@@ -117,11 +108,6 @@ def export(
             f"{os.fspath(path)!r} has the extension {ext or '(none)'!r}, but the {spec.name} format writes "
             f"{', '.join(spec.extensions)}"
         )
-    missing = spec.missing()
-    if mesh is None or not spec.supports_mesh or not isinstance(mesh, str):
-        missing = [m for m in missing if m != "trimesh"]  # trimesh only builds the default mesh
-    if missing:
-        raise _missing_dependency(spec, missing)
     if isinstance(mesh, str) and mesh != "default":
         raise ExportError(f"mesh must be 'default', None or a BodyMesh, got {mesh!r}")
     unknown = sorted(set(options) - set(spec.options))

@@ -37,14 +37,11 @@ import numpy as np
 
 from motiongen.core.motion import Motion
 from motiongen.core.skeleton import Skeleton
-from motiongen.errors import ExportError, MissingDependencyError
-from motiongen.exporters import _io
+import pygltflib  # a required dependency; imported only when a glTF format is used
+from pygltflib import GLTF2
 
-try:
-    import pygltflib
-    from pygltflib import GLTF2
-except ImportError:  # pragma: no cover - exercised only without pygltflib
-    raise MissingDependencyError("pygltflib", "writing glTF files (.gltf, .glb)") from None
+from motiongen.errors import ExportError
+from motiongen.exporters import _io
 
 GLTF_EXTENSIONS = (".gltf", ".glb")
 

@@ -21,7 +21,7 @@ import numpy as np
 
 from motiongen.core import rotations as R
 from motiongen.core.skeleton import Skeleton
-from motiongen.errors import MissingDependencyError, ValidationError
+from motiongen.errors import ValidationError
 
 #: fraction of a bone's length, at each end, over which weights blend into the neighbouring bone.
 BLEND_ZONE = 0.25
@@ -116,10 +116,7 @@ def body_mesh(skeleton: Skeleton, *, segments: int = 8) -> BodyMesh:
 
 @functools.lru_cache(maxsize=32)
 def _body_mesh_cached(skeleton: Skeleton, segments: int) -> BodyMesh:
-    try:
-        import trimesh
-    except ImportError:
-        raise MissingDependencyError("trimesh", "the default body mesh") from None
+    import trimesh  # a required dependency, imported when the default mesh is first built
 
     rest = skeleton.rest_positions()
     parents = skeleton.parents

@@ -34,13 +34,11 @@ import numpy as np
 
 from motiongen.core.motion import Motion
 from motiongen.core.skeleton import Skeleton
-from motiongen.errors import ExportError, MissingDependencyError
-from motiongen.exporters import _io
+# a required dependency; the module is imported only when a USD format is used (motiongen.exporters stays light)
+from pxr import Gf, Sdf, Tf, Usd, UsdGeom, UsdSkel, UsdUtils, Vt
 
-try:  # the module is imported only when a USD format is used (motiongen.exporters stays light)
-    from pxr import Gf, Sdf, Tf, Usd, UsdGeom, UsdSkel, UsdUtils, Vt
-except ImportError:  # pragma: no cover - exercised only without usd-core
-    raise MissingDependencyError("usd-core", "writing USD files (.usda, .usdc, .usd, .usdz)") from None
+from motiongen.errors import ExportError
+from motiongen.exporters import _io
 
 USD_EXTENSIONS = (".usda", ".usdc", ".usd", ".usdz")
 

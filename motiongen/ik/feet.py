@@ -5,9 +5,8 @@
   below ``contact_speed_mps``, and lasts until height or speed exceed those thresholds times
   ``contact_hysteresis`` (so a contact does not flicker at the threshold); contacts shorter than
   ``contact_min_frames`` are dropped. The floor is y = 0 (DESIGN §2: +Y up; CMU's floor is at 0).
-* **Foot skating** (the figure :func:`foot_skating` reports): the fraction of frame steps in which some
-  foot joint is below ``skate_height_m`` (5 cm) and moves faster than ``skate_speed_mps`` (0.5 m/s)
-  horizontally, speeds from consecutive frames at the data's fps.
+* **Foot skating** (the figure :func:`foot_skating` reports): the project's one definition,
+  :func:`motiongen.represent.feet.skating_ratio` (the share of low foot-joint frame pairs that slide).
 * **Given contacts**: a generator that knows its contacts (the example-based one takes them from the
   real patches it blends) passes them in; they are used instead of the detection (contacts shorter
   than ``contact_min_frames`` still dropped, wandering ones still split).
@@ -37,7 +36,8 @@ from motiongen.core.motion import Motion
 from motiongen.ik import _geometry as g
 from motiongen.ik.limbs import JOINT as _J, aim as _aim, hinge as _hinge, runs
 
-FOOT_JOINTS = ("LeftFoot", "LeftToeBase", "RightFoot", "RightToeBase")
+from motiongen.mocap.canonical import FOOT_JOINTS  # noqa: E402,F401 - the one list (re-exported)
+from motiongen.represent.feet import skating_ratio  # noqa: E402
 
 
 def horizontal_speed(positions: np.ndarray, fps: float) -> np.ndarray:
@@ -49,13 +49,8 @@ def horizontal_speed(positions: np.ndarray, fps: float) -> np.ndarray:
 
 
 def foot_skating(positions: np.ndarray, fps: float, height_m: float = 0.05, speed_mps: float = 0.5) -> float:
-    """Fraction of frame steps with some foot joint below ``height_m`` moving faster than ``speed_mps``
-    horizontally. ``positions`` (T, K, 3) are the foot joints' world positions (K = 4 usually)."""
-    if positions.shape[0] < 2:
-        return 0.0
-    v = np.linalg.norm(np.diff(positions[..., [0, 2]], axis=0), axis=-1) * fps  # (T-1, K)
-    low = np.minimum(positions[1:, :, 1], positions[:-1, :, 1]) < height_m
-    return float(np.mean(np.any(low & (v > speed_mps), axis=1)))
+    """Foot skating of foot-joint positions (T, K, 3): :func:`motiongen.represent.feet.skating_ratio`."""
+    return skating_ratio(positions, fps, height_m=height_m, speed_mps=speed_mps)
 
 
 def detect_contacts(positions: np.ndarray, fps: float, heights, speed_mps: float, hysteresis: float = 1.25,

@@ -38,17 +38,14 @@ _DELTA_REF = 0.1
 
 
 def resolve_device(device: str):
-    import torch
+    """The refinement's torch device: :func:`motiongen.models.base.resolve_device` (one definition)."""
+    from motiongen.errors import ValidationError
+    from motiongen.models.base import resolve_device as resolve
 
-    if device == "auto":
-        return torch.device("cuda" if torch.cuda.is_available() else "cpu")
     try:
-        dev = torch.device(device)
-    except (RuntimeError, TypeError):
-        raise IKError(f"unknown refinement device {device!r} (use 'auto', 'cpu' or 'cuda')") from None
-    if dev.type == "cuda" and not torch.cuda.is_available():
-        raise IKError("refinement device 'cuda' requested but CUDA is not available")
-    return dev
+        return resolve(device)
+    except ValidationError as e:
+        raise IKError(f"refinement device: {e}") from None
 
 
 # Quaternions and vectors are tuples of (T,) tensors (components first): per-component arithmetic keeps

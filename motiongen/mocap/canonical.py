@@ -52,6 +52,9 @@ EXPORT_HIERARCHY: tuple[tuple[str, str | None], ...] = (
     ("RightShoulder", "Spine1"), ("RightArm", "RightShoulder"), ("RightForeArm", "RightArm"), ("RightHand", "RightForeArm"),
 )
 EXPORT_JOINTS: tuple[str, ...] = tuple(n for n, _ in EXPORT_HIERARCHY)
+# The foot joints (ankle and toe of each side): contacts, skating and grounding are about these.
+FOOT_JOINTS: tuple[str, ...] = ("LeftFoot", "LeftToeBase", "RightFoot", "RightToeBase")
+TOE_JOINTS: tuple[str, ...] = ("LeftToeBase", "RightToeBase")
 IN_BETWEEN_JOINTS: tuple[str, ...] = ("LowerBack", "Neck", "LeftShoulder", "RightShoulder")
 # Index of each feature joint in the export skeleton.
 FEATURE_IN_EXPORT = np.array([EXPORT_JOINTS.index(n) for n in FEATURE_JOINTS])

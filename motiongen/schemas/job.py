@@ -52,7 +52,6 @@ class Hooks(_Strict):
 class IKOptions(_Strict):
     refine: bool = Field(default=False, description="run the optimisation stage after the closed form")
     clean_feet: bool = Field(default=True, description="detect foot contacts and pin the feet while in contact")
-    skeleton: Literal["mean"] = Field(default="mean", description="export skeleton proportions")
 
 
 def _check_template(template: str) -> str:

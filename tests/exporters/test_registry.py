@@ -39,7 +39,6 @@ def test_registry_contents():
     assert format_for_path("x.gltf").name == "gltf" and format_for_path("x.glb").name == "glb"
     assert get_format("usda").name == "usd" and get_format(".BVH").name == "bvh"
     for spec in formats():
-        assert spec.available(), spec.missing()
         assert spec.description and spec.module.startswith("motiongen.exporters.")
 
 
@@ -191,29 +190,13 @@ def test_written_files_get_ordinary_permissions(tmp_path, motion):
     try:
         import importlib
 
-        import motiongen.exporters._io as io
+        import motiongen.fileio as fileio
 
-        importlib.reload(io)
+        importlib.reload(fileio)  # the umask is read once, at import
         path = export(motion, tmp_path / "p.bvh")
     finally:
         os.umask(old)
     assert path.stat().st_mode & 0o777 == 0o644
-
-
-def test_missing_dependency_fails_only_for_that_format(tmp_path, motion, monkeypatch):
-    real = exporters.importlib.util.find_spec
-
-    def fake_find_spec(name, *a, **kw):
-        return None if name in ("pygltflib", "trimesh") else real(name, *a, **kw)
-
-    monkeypatch.setattr(exporters.importlib.util, "find_spec", fake_find_spec)
-    assert FORMATS["glb"].missing() == ["pygltflib", "trimesh"]
-    with pytest.raises(MissingDependencyError, match="pip install pygltflib trimesh"):
-        export(motion, tmp_path / "a.glb")
-    with pytest.raises(MissingDependencyError, match="pip install pygltflib"):
-        export(motion, tmp_path / "a.glb", mesh=None)  # the bare skeleton needs no trimesh
-    export(motion, tmp_path / "a.bvh")  # BVH needs neither
-    assert leftovers(tmp_path) == ["a.bvh"]
 
 
 # on_document: one editing hook per format; a new format must add one here.

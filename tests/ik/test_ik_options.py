@@ -15,7 +15,7 @@ from motiongen.core.motion import Motion
 from motiongen.errors import IKError
 from motiongen.ik import IKConfig, solve
 from motiongen.ik.feet import FOOT_JOINTS, clean_feet, detect_contacts, foot_skating, pinned_targets
-from motiongen.ik.jacobian import solve_dls
+from benchmarks.baselines.jacobian import solve_dls
 from motiongen.ik.reference import export_motion
 from motiongen.ik.limbs import JOINT as _J
 from motiongen.mocap.canonical import EXPORT_JOINTS, default_export_skeleton, feature_positions
@@ -239,3 +239,24 @@ def test_floor_lifts_a_foot_that_dips_under_it():
     assert X[:, _J["LeftToeBase"], 1].min() >= cfg.floor_min_m[1] - 1e-3
     assert X[:, _J["LeftFoot"], 1].min() >= cfg.floor_min_m[0] - 1e-3
     assert res.stats["floored_frames"] >= 10
+
+
+def test_the_three_forward_kinematics_agree():
+    """core.kinematics (numpy, the reference), the refinement's torch FK (kept separate: per-component
+    autograd) and the DLS baseline's matrix FK give the same joint positions."""
+    import torch
+
+    from benchmarks.baselines.jacobian import _fk as dls_fk
+    from motiongen.ik.refine import _fk as torch_fk
+
+    m = random_motion(default_export_skeleton(), 7, np.random.default_rng(3))
+    X = positions(m)
+    sk = m.skeleton
+    q = torch.tensor(np.array(m.rotations))
+    comps = [tuple(q[:, j, c] for c in range(4)) for j in range(sk.num_joints)]
+    offsets = [tuple(torch.tensor(float(v), dtype=torch.float64) for v in o) for o in sk.offsets]
+    root = tuple(torch.tensor(np.array(m.root_positions[:, c])) for c in range(3))
+    Xt = np.stack([np.stack([c.numpy() for c in p], axis=-1) for p in torch_fk(comps, sk.parents, offsets, root)], axis=1)
+    np.testing.assert_allclose(Xt, X, atol=1e-9)
+    _, Xd = dls_fk(sk.parents, sk.offsets, R.to_matrix(m.rotations), m.root_positions)
+    np.testing.assert_allclose(Xd, X, atol=1e-9)

@@ -6,7 +6,7 @@ import pytest
 
 from motiongen.errors import MotionFormatError
 from motiongen.mocap.bvh import read_bvh
-from motiongen.mocap.fuzz import fuzz, seed_files
+from benchmarks.baselines.fuzz import fuzz, seed_files
 
 
 def test_fuzzed_readers_parse_or_raise_motion_format_error(cmu_dir):

@@ -24,14 +24,14 @@ from dataclasses import dataclass
 import numpy as np
 
 from motiongen.errors import ValidationError
-from motiongen.ik.feet import FOOT_JOINTS as FOOT_JOINT_NAMES
-from motiongen.mocap.canonical import FEATURE_IN_EXPORT, FEATURE_JOINTS
+from motiongen.mocap.canonical import FEATURE_IN_EXPORT, FEATURE_JOINTS, FOOT_JOINTS as FOOT_JOINT_NAMES
+from motiongen.represent.feet import FOOT_INDEX
 from motiongen.represent.features import SEED_LAYOUT, FeatureLayout, encode
 from motiongen.represent.normalize import Normalizer
 
 CONTACT_BLOCK = "foot_contacts"
 BANK_LAYOUT = FeatureLayout(SEED_LAYOUT.blocks + ((CONTACT_BLOCK, len(FOOT_JOINT_NAMES)),))
-FOOT_FEATURE_INDEX = np.array([FEATURE_JOINTS.index(n) for n in FOOT_JOINT_NAMES])
+FOOT_FEATURE_INDEX = FOOT_INDEX
 _F = {n: i for i, n in enumerate(FEATURE_JOINTS)}
 
 
