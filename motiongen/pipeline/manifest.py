@@ -103,11 +103,7 @@ def is_complete(out_dir: Path, record: AssetRecord | None, recipe_sha256: str | 
         return False
     if recipe_sha256 is not None and record.recipe_sha256 != recipe_sha256:
         return False
-    p = out_dir / record.path
-    try:
-        return p.is_file() and p.stat().st_size == record.bytes and sha256_file(p) == record.sha256
-    except OSError:
-        return False
+    return file_verifies(out_dir, record)
 
 
 def write_manifest(out_dir: Path, records: list[AssetRecord], job_sha256: str, shard: tuple[int, int] | None, order) -> Path:

@@ -12,7 +12,7 @@ import pytest
 
 from pipeline_helpers import job_dict
 from motiongen.errors import MotiongenError
-from motiongen.pipeline.manifest import FolderLock, LockError, sha256_file
+from motiongen.pipeline.manifest import LockError, sha256_file
 from motiongen.pipeline.run import run_job
 from motiongen.schemas.job import Job, Manifest
 
@@ -84,21 +84,25 @@ def test_sigterm_finishes_the_asset_in_flight_and_exits_cleanly(tiny_model, tmp_
     out = tmp_path / "out"
     job = tmp_path / "job.json"
     n = 40
-    job.write_text(json.dumps(job_dict(tiny_model, out, count=n, formats=("usda",))))
-    env = dict(os.environ, PYTHONPATH=str(REPO))
+    marker, release = tmp_path / "at5", tmp_path / "go"
+    d = job_dict(tiny_model, out, count=n, formats=("usda",))
+    d["hooks"] = {"after_export": [{"hook": "slow_hooks:pause_at", "kwargs": {"n": 5, "marker": str(marker), "release": str(release)}}]}
+    job.write_text(json.dumps(d))
+    env = dict(os.environ, PYTHONPATH=f"{REPO}{os.pathsep}{Path(__file__).parent}")
     proc = subprocess.Popen([sys.executable, "-m", "motiongen.cli", "run", str(job), "--quiet"], env=env,
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    deadline = time.time() + 60
-    while time.time() < deadline and len(list(out.glob("*.usda"))) < 5:
-        time.sleep(0.01)
-    proc.send_signal(signal.SIGTERM)
-    stdout, stderr = proc.communicate(timeout=60)
+    deadline = time.time() + 300
+    while not marker.exists() and proc.poll() is None and time.time() < deadline:
+        time.sleep(0.01)  # the child says when it is at asset 5 (and holds there)
+    assert marker.exists()
+    proc.send_signal(signal.SIGTERM)  # arrives while asset 5 is in flight
+    release.write_text("go")
+    stdout, stderr = proc.communicate(timeout=120)
     assert proc.returncode == 143, (stdout, stderr)
     assert "interrupted by a signal" in stdout
     m = _consistent(out)
     files = {p.name for p in out.glob("*.usda")}
-    assert {r.path for r in m.assets} == files  # every finished file is in the manifest
-    assert len(files) < n
+    assert {r.path for r in m.assets} == files and len(files) == 5  # the asset in flight finished, nothing after it
     res = subprocess.run([sys.executable, "-m", "motiongen.cli", "run", str(job), "--quiet"], env=env, capture_output=True, text=True)
     assert res.returncode == 0, res.stderr
     assert len(_consistent(out).assets) == n

@@ -73,26 +73,31 @@ def test_a_killed_run_redoes_only_the_asset_in_flight_and_matches_an_uninterrupt
     _run(job_dict(tiny_model, ref, count=n, formats=("glb",)))
     digest = lambda folder: {p.name: hashlib.sha256(p.read_bytes()).hexdigest() for p in folder.glob("*.glb")  # noqa: E731
                              if not p.name.startswith(".")}
-    env = dict(os.environ, PYTHONPATH=str(REPO))
+    env = dict(os.environ, PYTHONPATH=f"{REPO}{os.pathsep}{Path(__file__).parent}")
     for target in (3, 7, 12):  # kill at several points, each in a fresh folder
         out = tmp_path / f"out{target}"
+        marker, release = tmp_path / f"at{target}", tmp_path / f"go{target}"
         job = tmp_path / f"job{target}.json"
-        job.write_text(json.dumps(job_dict(tiny_model, out, count=n, formats=("glb",))))
+        d = job_dict(tiny_model, out, count=n, formats=("glb",))
+        d["hooks"] = {"after_export": [{"hook": "slow_hooks:pause_at",
+                                        "kwargs": {"n": target, "marker": str(marker), "release": str(release)}}]}
+        job.write_text(json.dumps(d))
         cmd = [sys.executable, "-m", "motiongen.cli", "run", str(job), "--quiet"]
         proc = subprocess.Popen(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-        deadline = time.time() + 120
-        while time.time() < deadline and len(_mtimes(out)) < target:
-            time.sleep(0.005)
+        deadline = time.time() + 300
+        while not marker.exists() and proc.poll() is None and time.time() < deadline:
+            time.sleep(0.01)  # the child signals the moment: `target` assets are written, the last not journaled
+        assert marker.exists(), "the run never reached the chosen asset"
         proc.send_signal(signal.SIGKILL)
         proc.wait()
         before = _mtimes(out)
-        assert 0 < len(before) < n
+        assert len(before) == target
+        release.write_text("go")  # the same job again (same recipe), its hook no longer waits
         res = subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=300)
         assert res.returncode == 0, res.stderr
         after = _mtimes(out)
         rewritten = [name for name, t in before.items() if after[name] != t]
-        assert len(rewritten) <= 1, rewritten  # at most the asset written but not yet journaled at the kill
+        assert len(rewritten) == 1, rewritten  # exactly the asset in flight (written, not yet journaled)
         assert digest(out) == digest(ref)      # the resumed folder equals an uninterrupted run's
         assert not list(out.glob(".motiongen-journal-*"))
-        final = Manifest.model_validate_json((out / "manifest.json").read_text())
-        assert len(final.assets) == n
+        assert len(Manifest.model_validate_json((out / "manifest.json").read_text()).assets) == n

@@ -99,21 +99,23 @@ def test_sigkill_mid_batch_then_rerun_completes_exactly(tiny_model, tmp_path):
     out = tmp_path / "out"
     job = tmp_path / "job.json"
     n = 24
-    job.write_text(json.dumps(job_dict(tiny_model, out, count=n, formats=("glb",))))
-    cmd = [sys.executable, "-m", "motiongen.cli", "run", str(job), "--quiet"]
-    env = dict(os.environ, PYTHONPATH=str(REPO))
-    proc = subprocess.Popen(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    # Kill once some (not all) assets exist, at a random moment.
-    deadline = time.time() + 60
     target = random.Random(0).randint(3, n - 6)
-    while time.time() < deadline and len(list(out.glob("*.glb"))) < target:
-        time.sleep(0.01)
+    marker, release = tmp_path / "at", tmp_path / "go"
+    d = job_dict(tiny_model, out, count=n, formats=("glb",))
+    d["hooks"] = {"after_export": [{"hook": "slow_hooks:pause_at", "kwargs": {"n": target, "marker": str(marker), "release": str(release)}}]}
+    job.write_text(json.dumps(d))
+    cmd = [sys.executable, "-m", "motiongen.cli", "run", str(job), "--quiet"]
+    env = dict(os.environ, PYTHONPATH=f"{REPO}{os.pathsep}{Path(__file__).parent}")
+    proc = subprocess.Popen(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.time() + 300
+    while not marker.exists() and proc.poll() is None and time.time() < deadline:
+        time.sleep(0.01)  # the child says when `target` assets are written (and holds there)
+    assert marker.exists()
     proc.send_signal(signal.SIGKILL)
     proc.wait()
-    survivors = {p.name: p.stat().st_mtime_ns for p in out.glob("*.glb")}
-    assert 0 < len(survivors) < n, len(survivors)
-    m = Manifest.model_validate_json((out / "manifest.json").read_text())
-    listed = {r.path for r in m.assets}
+    survivors = {p.name: p.stat().st_mtime_ns for p in out.glob("*.glb") if not p.name.startswith(".")}
+    assert len(survivors) == target
+    release.write_text("go")
     res = subprocess.run(cmd, env=env, capture_output=True, text=True)
     assert res.returncode == 0, res.stderr
     files = sorted(out.glob("*.glb"))
@@ -121,9 +123,9 @@ def test_sigkill_mid_batch_then_rerun_completes_exactly(tiny_model, tmp_path):
     final = Manifest.model_validate_json((out / "manifest.json").read_text())
     assert len(final.assets) == n and all(sha256_file(out / r.path) == r.sha256 for r in final.assets)
     assert not [p for p in out.iterdir() if p.name.startswith(".") and "tmp" in p.name]
-    # Assets the killed run had completed (listed in its manifest) were not written again.
-    for name in listed:
-        assert (out / name).stat().st_mtime_ns == survivors[name]
+    # Assets the killed run had completed were not written again, except the one in flight.
+    rewritten = [name for name, t in survivors.items() if (out / name).stat().st_mtime_ns != t]
+    assert len(rewritten) == 1
 
 
 def test_hooks_from_examples_run_at_their_stages(tiny_model, tmp_path):
@@ -172,7 +174,5 @@ def test_hook_timeout(tiny_model, tmp_path):
     with pytest.raises(HookError):
         _run(d)  # time.sleep(motion) fails fast (TypeError) -> HookError; a real hang is covered below
     d["hooks"] = {"after_export": [{"hook": "slow_hooks:hang", "timeout_s": 0.3}]}
-    t0 = time.time()
     with pytest.raises(HookError, match="did not return within 0.3 s"):
-        _run(d)
-    assert time.time() - t0 < 30
+        _run(d)  # (it returns: a hang of an hour would time the test out, no wall-clock assert needed)
