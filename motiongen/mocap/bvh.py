@@ -19,6 +19,7 @@
 from __future__ import annotations
 
 import re
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -46,6 +47,17 @@ def _tokens_with_lines(text: str, end: int):
         yield m.group(0), line
 
 
+@dataclass
+class _Hierarchy:
+    """The HIERARCHY section: joints in file order (parents before children), in file units."""
+
+    names: list[str]
+    parents: list[int]
+    offsets: list[np.ndarray]
+    channels: list[list[str]]
+    end_sites: dict[str, list[float]]
+
+
 def read_bvh(path: str | Path, *, fps: float | None = None, scale: float | None = None, drop_tpose="auto",
              data: bytes | str | None = None, name: str | None = None) -> Motion:
     """Parse a BVH file -> Motion (meters, joint frames aligned with the world at rest).
@@ -56,15 +68,56 @@ def read_bvh(path: str | Path, *, fps: float | None = None, scale: float | None 
         scale: meters per file unit (default: CMU factor for CMU conversions, else centimeters).
         drop_tpose: "auto" (drop a detected synthetic T-pose first frame), True (always drop frame 0)
             or False (keep every frame).
+
+    Steps: :func:`_bvh_text` (size limit, binary check) -> :func:`_parse_hierarchy` ->
+    :func:`_parse_motion` (the value table, checked) -> :func:`_channels_to_motion` (Euler angles and
+    position channels to rotations and translations) -> synthetic lead frames dropped.
     """
+    text = _bvh_text(path, data)
+    m_motion = re.search(r"^\s*MOTION\s*$", text, re.MULTILINE)
+    h = _parse_hierarchy(text, path, m_motion.start() if m_motion is not None else len(text))
+    if m_motion is None:
+        raise MotionFormatError("no MOTION section (truncated file?)", path, text.count("\n") + 1)
+    table, frame_time, first_line = _parse_motion(text, m_motion.end(), h, path)
+    is_cmu = is_cmu_bvh_names(h.names)
+    scale = float(CMU_SCALE if is_cmu else DEFAULT_BVH_SCALE) if scale is None else float(scale)
+    header_fps = 1.0 / frame_time
+    rounded = round(header_fps)
+    if abs(header_fps - rounded) < 1e-3 * max(1.0, rounded):
+        header_fps = float(rounded)
+    rot, root_pos, translations = _channels_to_motion(table, h, scale)
+    # Only the CMU conversions add a synthetic T-pose (some also an all-zero rest frame after it);
+    # other files keep their first frame.
+    dropped = 1 if drop_tpose is True else (_synthetic_lead_frames(table, h.channels) if drop_tpose == "auto" and is_cmu else 0)
+    if dropped:
+        if table.shape[0] <= dropped:
+            raise MotionFormatError("the motion has only its T-pose frame", path, first_line)
+        rot, root_pos = rot[dropped:], root_pos[dropped:]
+        translations = None if translations is None else translations[dropped:]
+    rot = R.make_continuous(rot, axis=0)
+    skel = Skeleton(tuple(h.names), np.array(h.parents), np.asarray(h.offsets) * scale)
+    meta = {
+        "source": str(path), "format": "bvh", "scale_m_per_unit": scale, "header_fps": header_fps,
+        "fps_source": "caller" if fps is not None else "header", "dropped_tpose": bool(dropped),
+        "dropped_lead_frames": int(dropped),
+        "end_sites": {n: (np.asarray(v) * scale).tolist() for n, v in h.end_sites.items()}, "cmu": is_cmu,
+    }
+    return Motion(skel, header_fps if fps is None else float(fps), rot, root_pos, name or Path(str(path)).stem, meta, translations)
+
+
+def _bvh_text(path, data) -> str:
+    """The file's text (size-limited read; binary content refused)."""
     data = read_bytes_limited(path, data)
     if isinstance(data, bytes):
         if b"\x00" in data[:4096]:
             raise MotionFormatError("binary data where a BVH text file was expected", path)
-        text = data.decode("utf-8", errors="replace")
-    else:
-        text = data
-    m_motion = re.search(r"^\s*MOTION\s*$", text, re.MULTILINE)
+        return data.decode("utf-8", errors="replace")
+    return data
+
+
+def _parse_hierarchy(text: str, path, stop: int) -> _Hierarchy:
+    """The HIERARCHY section (up to character ``stop``: the MOTION line, or the end of a file without
+    one: an error in the hierarchy is then the more precise report)."""
     if not re.match(r"\s*HIERARCHY\b", text):
         raise MotionFormatError("expected 'HIERARCHY' at the start of a BVH file", path, 1)
     names: list[str] = []
@@ -72,8 +125,7 @@ def read_bvh(path: str | Path, *, fps: float | None = None, scale: float | None 
     offsets: list[np.ndarray] = []
     channels: list[list[str]] = []
     end_sites: dict[str, list[float]] = {}
-    # Without MOTION, parse the hierarchy to the end first: an error in it is the more precise report.
-    toks = list(_tokens_with_lines(text, m_motion.start() if m_motion is not None else len(text)))
+    toks = list(_tokens_with_lines(text, stop))
     i = 1  # after HIERARCHY
     stack: list[int] = []  # joint indices; -2 marks an End Site block
     pending: tuple[str, int, int] | None = None  # (kind, parent, line) awaiting '{'
@@ -165,15 +217,18 @@ def read_bvh(path: str | Path, *, fps: float | None = None, scale: float | None 
             i += 2 + n
         else:
             raise MotionFormatError(f"unexpected token {tok!r} in the hierarchy", path, ln)
-    if m_motion is None:
-        raise MotionFormatError("no MOTION section (truncated file?)", path, text.count("\n") + 1)
     if stack or pending is not None:
         raise MotionFormatError("hierarchy ends with an unclosed block (missing '}')", path, last_line)
     if not names:
         raise MotionFormatError("the hierarchy has no joints", path, 1)
-    # MOTION section.
-    body = text[m_motion.end():]
-    base_line = text.count("\n", 0, m_motion.end()) + 1
+    return _Hierarchy(names, parents, offsets, channels, end_sites)
+
+
+def _parse_motion(text: str, start: int, h: _Hierarchy, path) -> tuple[np.ndarray, float, int]:
+    """The MOTION section after character ``start``: (table (frames, channels) in file units and
+    degrees, frame time s, line of the first frame). Nothing is allocated from the header's count."""
+    body = text[start:]
+    base_line = text.count("\n", 0, start) + 1
     body_lines = body.split("\n")
     k = 0
     while k < len(body_lines) and not body_lines[k].strip():
@@ -206,7 +261,7 @@ def read_bvh(path: str | Path, *, fps: float | None = None, scale: float | None 
     data_lines = [ln for ln in body_lines[k:]]
     while data_lines and not data_lines[-1].strip():
         data_lines.pop()
-    width = sum(len(c) for c in channels)
+    width = sum(len(c) for c in h.channels)
     if declared == 0 or not data_lines:
         raise MotionFormatError("the motion has no frames", path, base_line + k)
     if len(data_lines) < declared:
@@ -240,21 +295,19 @@ def read_bvh(path: str | Path, *, fps: float | None = None, scale: float | None 
     if np.any(np.abs(table) > MAX_ABS_VALUE):
         r = int(np.argwhere(np.abs(table) > MAX_ABS_VALUE)[0][0])
         raise MotionFormatError(f"implausibly large value (limit ±{MAX_ABS_VALUE:g})", path, base_line + k + r)
-    is_cmu = is_cmu_bvh_names(names)
-    if scale is None:
-        scale = CMU_SCALE if is_cmu else DEFAULT_BVH_SCALE
-    scale = float(scale)
-    header_fps = 1.0 / frame_time
-    rounded = round(header_fps)
-    if abs(header_fps - rounded) < 1e-3 * max(1.0, rounded):
-        header_fps = float(rounded)
-    T = declared
-    J = len(names)
+    return table, frame_time, base_line + k
+
+
+def _channels_to_motion(table: np.ndarray, h: _Hierarchy, scale: float):
+    """(rotations (T, J, 4) xyzw, root positions (T, 3) m, joint translations (T, J, 3) m or None) of the
+    table: each joint's rotation channels are intrinsic Euler angles in the file's order; position
+    channels of the root move it, those of other joints replace their offsets."""
+    T, J = table.shape[0], len(h.names)
     rot = R.identity((T, J))
-    root_pos = np.tile(offsets[0] * scale, (T, 1))
+    root_pos = np.tile(h.offsets[0] * scale, (T, 1))
     translations = None
     col = 0
-    for j, chans in enumerate(channels):
+    for j, chans in enumerate(h.channels):
         rot_axes = ""
         rot_cols = []
         pos_cols = {}
@@ -273,30 +326,10 @@ def read_bvh(path: str | Path, *, fps: float | None = None, scale: float | None 
                     root_pos[:, axis] = table[:, c] * scale
             else:
                 if translations is None:
-                    translations = np.tile(np.asarray(offsets) * scale, (T, 1, 1))
+                    translations = np.tile(np.asarray(h.offsets) * scale, (T, 1, 1))
                 for axis, c in pos_cols.items():
                     translations[:, j, axis] = table[:, c] * scale
-    dropped = 0
-    # Only the CMU conversions add a synthetic T-pose (some also an all-zero rest frame after it);
-    # other files keep their first frame.
-    if drop_tpose is True:
-        dropped = 1
-    elif drop_tpose == "auto" and is_cmu:
-        dropped = _synthetic_lead_frames(table, channels)
-    if dropped:
-        if T <= dropped:
-            raise MotionFormatError("the motion has only its T-pose frame", path, base_line + k)
-        rot, root_pos = rot[dropped:], root_pos[dropped:]
-        translations = None if translations is None else translations[dropped:]
-    rot = R.make_continuous(rot, axis=0)
-    skel = Skeleton(tuple(names), np.array(parents), np.asarray(offsets) * scale)
-    meta = {
-        "source": str(path), "format": "bvh", "scale_m_per_unit": scale, "header_fps": header_fps,
-        "fps_source": "caller" if fps is not None else "header", "dropped_tpose": bool(dropped),
-        "dropped_lead_frames": int(dropped),
-        "end_sites": {n: (np.asarray(v) * scale).tolist() for n, v in end_sites.items()}, "cmu": is_cmu,
-    }
-    return Motion(skel, header_fps if fps is None else float(fps), rot, root_pos, name or Path(str(path)).stem, meta, translations)
+    return rot, root_pos, translations
 
 
 def is_cmu_bvh_names(names) -> bool:
