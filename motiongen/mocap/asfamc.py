@@ -125,8 +125,31 @@ def read_asf(path: str | Path, *, scale: float | None = None, data: bytes | str 
 
     ``data`` may hold the file's content (e.g. read from a zip member); ``path`` then only names it.
     Raises MotionFormatError with file and line on malformed input.
+
+    Steps: :func:`_asf_sections` (units, root, bones, hierarchy lines) -> :func:`_asf_order` (parents
+    before children, no cycles) -> the Skeleton in meters.
     """
-    text = _read_text(path, data)
+    name, units, root, bones, hierarchy = _asf_sections(_read_text(path, data), path)
+    order, parent_of = _asf_order(bones, hierarchy, path)
+    angle_scale = np.pi / 180.0 if units["angle"] == "deg" else 1.0
+    for b in bones.values():
+        b.axis_angles = b.axis_angles * angle_scale
+    meters = 0.0254 / units["length"] if scale is None else float(scale)
+    index = {b: i for i, b in enumerate(order)}
+    parents = np.array([-1] + [index[parent_of[b]] for b in order[1:]])
+    offsets = np.zeros((len(order), 3))
+    offsets[0] = root["position"] * meters
+    for i, b in enumerate(order[1:], start=1):
+        p = parent_of[b]
+        if p != "root":
+            offsets[i] = bones[p].direction * bones[p].length * meters
+    skel = Skeleton(tuple(order), parents, offsets)
+    return AsfSkeleton(str(path), name, bones, root["order"], root["axis"], root["orientation"] * angle_scale,
+                       root["position"], units["angle"], units["length"], meters, skel, order)
+
+
+def _asf_sections(text: str, path):
+    """(name, units, root, bones, hierarchy lines) of an ASF text."""
     lines = text.splitlines()
     section = None
     units = {"length": 1.0, "angle": "deg"}
@@ -135,7 +158,6 @@ def read_asf(path: str | Path, *, scale: float | None = None, data: bytes | str 
     hierarchy: list[tuple[str, list[str], int]] = []
     name = Path(str(path)).stem
     cur: dict | None = None
-    pending_limits = 0
     for lineno, raw in enumerate(lines, start=1):
         line = raw.split("#", 1)[0].strip()
         if not line:
@@ -144,86 +166,15 @@ def read_asf(path: str | Path, *, scale: float | None = None, data: bytes | str 
         key = tokens[0].lower()
         if key.startswith(":"):
             section = key[1:]
-            pending_limits = 0
             if section == "name" and len(tokens) > 1:
                 name = tokens[1]
             continue
         if section == "units":
-            if key == "length":
-                units["length"] = float(_floats(tokens[1:], 1, path, lineno, "units length")[0])
-                if units["length"] <= 0:
-                    raise MotionFormatError("units length must be positive", path, lineno)
-            elif key == "angle":
-                if len(tokens) < 2 or tokens[1].lower() not in ("deg", "rad"):
-                    raise MotionFormatError(f"angle unit must be deg or rad, found {line!r}", path, lineno)
-                units["angle"] = tokens[1].lower()
+            _asf_unit(units, key, tokens, line, path, lineno)
         elif section == "root":
-            if key == "order":
-                order = [t.lower() for t in tokens[1:]]
-                bad = [t for t in order if t not in _ROT_DOFS and t not in _TRANS_DOFS]
-                if bad or not order:
-                    raise MotionFormatError(f"root order must list tx ty tz rx ry rz channels, found {line!r}", path, lineno)
-                root["order"] = order
-            elif key == "axis":
-                root["axis"] = _order_token(tokens[1] if len(tokens) > 1 else "", path, lineno)
-            elif key == "position":
-                root["position"] = _floats(tokens[1:], 3, path, lineno, "root position")
-            elif key == "orientation":
-                root["orientation"] = _floats(tokens[1:], 3, path, lineno, "root orientation")
+            _asf_root(root, key, tokens, line, path, lineno)
         elif section == "bonedata":
-            if key == "begin":
-                if cur is not None:
-                    raise MotionFormatError("'begin' inside a bone that has no 'end'", path, lineno)
-                cur = {"line": lineno, "dof": []}
-                pending_limits = 0
-            elif key == "end":
-                if cur is None:
-                    raise MotionFormatError("'end' without 'begin'", path, lineno)
-                for req in ("name", "direction", "length"):
-                    if req not in cur:
-                        raise MotionFormatError(f"bone is missing '{req}'", path, cur["line"])
-                if cur["name"] in bones or cur["name"] == "root":
-                    raise MotionFormatError(f"bone name {cur['name']!r} is used twice", path, cur["line"])
-                direction = cur["direction"]
-                n = np.linalg.norm(direction)
-                direction = direction / n if n > 1e-12 else direction
-                bones[cur["name"]] = AsfBone(cur["name"], direction, cur["length"], cur.get("axis", np.zeros(3)),
-                                             cur.get("axis_order", "XYZ"), cur["dof"], cur["line"])
-                cur = None
-            elif cur is None:
-                raise MotionFormatError(f"bone data outside 'begin'/'end': {line!r}", path, lineno)
-            elif key == "name":
-                if len(tokens) < 2:
-                    raise MotionFormatError("bone 'name' needs a value", path, lineno)
-                cur["name"] = tokens[1]
-            elif key == "id":
-                pass
-            elif key == "direction":
-                cur["direction"] = _floats(tokens[1:], 3, path, lineno, "bone direction")
-            elif key == "length":
-                cur["length"] = float(_floats(tokens[1:], 1, path, lineno, "bone length")[0])
-                if cur["length"] < 0:
-                    raise MotionFormatError("bone length must not be negative", path, lineno)
-            elif key == "axis":
-                cur["axis"] = _floats(tokens[1:], 3, path, lineno, "bone axis")
-                cur["axis_order"] = _order_token(tokens[4] if len(tokens) > 4 else "XYZ", path, lineno)
-            elif key == "dof":
-                dof = [t.lower() for t in tokens[1:]]
-                for t in dof:
-                    if t in _TRANS_DOFS or t == "l":
-                        raise MotionFormatError(f"dof {t!r} (bone translation/stretch) is not supported; only rx ry rz", path, lineno)
-                    if t not in _ROT_DOFS:
-                        raise MotionFormatError(f"unknown dof {t!r}; expected rx, ry or rz", path, lineno)
-                if len(set(dof)) != len(dof):
-                    raise MotionFormatError(f"repeated dof in {line!r}", path, lineno)
-                cur["dof"] = dof
-                pending_limits = len(dof)
-            elif key == "limits" or (key.startswith("(") and pending_limits):
-                pass  # joint limits are not used
-            elif key.startswith("("):
-                pass
-            else:
-                pass  # unknown bone keywords (bodymass, cofmass) are ignored
+            cur = _asf_bone_line(cur, bones, key, tokens, line, path, lineno)
         elif section == "hierarchy":
             if key in ("begin", "end"):
                 continue
@@ -234,6 +185,90 @@ def read_asf(path: str | Path, *, scale: float | None = None, data: bytes | str 
         raise MotionFormatError("no :bonedata bones found", path)
     if not hierarchy:
         raise MotionFormatError("no :hierarchy section found", path)
+    return name, units, root, bones, hierarchy
+
+
+def _asf_unit(units: dict, key, tokens, line, path, lineno) -> None:
+    """One line of :units (length, angle)."""
+    if key == "length":
+        units["length"] = float(_floats(tokens[1:], 1, path, lineno, "units length")[0])
+        if units["length"] <= 0:
+            raise MotionFormatError("units length must be positive", path, lineno)
+    elif key == "angle":
+        if len(tokens) < 2 or tokens[1].lower() not in ("deg", "rad"):
+            raise MotionFormatError(f"angle unit must be deg or rad, found {line!r}", path, lineno)
+        units["angle"] = tokens[1].lower()
+
+
+def _asf_root(root: dict, key, tokens, line, path, lineno) -> None:
+    """One line of :root (order, axis, position, orientation)."""
+    if key == "order":
+        order = [t.lower() for t in tokens[1:]]
+        bad = [t for t in order if t not in _ROT_DOFS and t not in _TRANS_DOFS]
+        if bad or not order:
+            raise MotionFormatError(f"root order must list tx ty tz rx ry rz channels, found {line!r}", path, lineno)
+        root["order"] = order
+    elif key == "axis":
+        root["axis"] = _order_token(tokens[1] if len(tokens) > 1 else "", path, lineno)
+    elif key == "position":
+        root["position"] = _floats(tokens[1:], 3, path, lineno, "root position")
+    elif key == "orientation":
+        root["orientation"] = _floats(tokens[1:], 3, path, lineno, "root orientation")
+
+
+def _asf_bone_line(cur: dict | None, bones: dict, key, tokens, line, path, lineno) -> dict | None:
+    """One line of :bonedata: updates the bone being read (``cur``) or completes it into ``bones``;
+    returns the bone being read after this line (None between bones)."""
+    if key == "begin":
+        if cur is not None:
+            raise MotionFormatError("'begin' inside a bone that has no 'end'", path, lineno)
+        cur = {"line": lineno, "dof": []}
+    elif key == "end":
+        if cur is None:
+            raise MotionFormatError("'end' without 'begin'", path, lineno)
+        for req in ("name", "direction", "length"):
+            if req not in cur:
+                raise MotionFormatError(f"bone is missing '{req}'", path, cur["line"])
+        if cur["name"] in bones or cur["name"] == "root":
+            raise MotionFormatError(f"bone name {cur['name']!r} is used twice", path, cur["line"])
+        direction = cur["direction"]
+        n = np.linalg.norm(direction)
+        direction = direction / n if n > 1e-12 else direction
+        bones[cur["name"]] = AsfBone(cur["name"], direction, cur["length"], cur.get("axis", np.zeros(3)),
+                                     cur.get("axis_order", "XYZ"), cur["dof"], cur["line"])
+        cur = None
+    elif cur is None:
+        raise MotionFormatError(f"bone data outside 'begin'/'end': {line!r}", path, lineno)
+    elif key == "name":
+        if len(tokens) < 2:
+            raise MotionFormatError("bone 'name' needs a value", path, lineno)
+        cur["name"] = tokens[1]
+    elif key == "direction":
+        cur["direction"] = _floats(tokens[1:], 3, path, lineno, "bone direction")
+    elif key == "length":
+        cur["length"] = float(_floats(tokens[1:], 1, path, lineno, "bone length")[0])
+        if cur["length"] < 0:
+            raise MotionFormatError("bone length must not be negative", path, lineno)
+    elif key == "axis":
+        cur["axis"] = _floats(tokens[1:], 3, path, lineno, "bone axis")
+        cur["axis_order"] = _order_token(tokens[4] if len(tokens) > 4 else "XYZ", path, lineno)
+    elif key == "dof":
+        dof = [t.lower() for t in tokens[1:]]
+        for t in dof:
+            if t in _TRANS_DOFS or t == "l":
+                raise MotionFormatError(f"dof {t!r} (bone translation/stretch) is not supported; only rx ry rz", path, lineno)
+            if t not in _ROT_DOFS:
+                raise MotionFormatError(f"unknown dof {t!r}; expected rx, ry or rz", path, lineno)
+        if len(set(dof)) != len(dof):
+            raise MotionFormatError(f"repeated dof in {line!r}", path, lineno)
+        cur["dof"] = dof
+    # id, limits (and their continuation lines) and unknown keywords (bodymass, cofmass) are not used
+    return cur
+
+
+def _asf_order(bones: dict, hierarchy, path) -> tuple[list[str], dict[str, str]]:
+    """(bones depth-first from the root, parents before children; each bone's parent); errors for unknown
+    bones, two parents, cycles and bones not connected to the root."""
     children: dict[str, list[str]] = {}
     parent_of: dict[str, str] = {}
     for parent, kids, lineno in hierarchy:
@@ -260,21 +295,7 @@ def read_asf(path: str | Path, *, scale: float | None = None, data: bytes | str 
     unreachable = [b for b in bones if b not in seen]
     if unreachable:
         raise MotionFormatError(f"bones not connected to the root: {unreachable}", path)
-    angle_scale = np.pi / 180.0 if units["angle"] == "deg" else 1.0
-    for b in bones.values():
-        b.axis_angles = b.axis_angles * angle_scale
-    meters = 0.0254 / units["length"] if scale is None else float(scale)
-    index = {b: i for i, b in enumerate(order)}
-    parents = np.array([-1] + [index[parent_of[b]] for b in order[1:]])
-    offsets = np.zeros((len(order), 3))
-    offsets[0] = root["position"] * meters
-    for i, b in enumerate(order[1:], start=1):
-        p = parent_of[b]
-        if p != "root":
-            offsets[i] = bones[p].direction * bones[p].length * meters
-    skel = Skeleton(tuple(order), parents, offsets)
-    return AsfSkeleton(str(path), name, bones, root["order"], root["axis"], root["orientation"] * angle_scale,
-                       root["position"], units["angle"], units["length"], meters, skel, order)
+    return order, parent_of
 
 
 def read_amc(path: str | Path, asf: AsfSkeleton, *, fps: float | None = None, data: bytes | str | None = None,
@@ -283,14 +304,32 @@ def read_amc(path: str | Path, asf: AsfSkeleton, *, fps: float | None = None, da
 
     ``fps`` is the capture rate (CMU: 120, the default, unless the trial index says otherwise).
     Every bone with a dof must appear once in every frame. Raises MotionFormatError with file and line.
+
+    Steps: :func:`_amc_header` (angle unit) -> :func:`_amc_lines` (bone lines grouped in frames) ->
+    :func:`_amc_table` (the values, checked against the ASF's dofs) -> :func:`_amc_rotations`.
     """
     text = _read_text(path, data)
     fps_source = "default" if fps is None else "caller"
     fps = DEFAULT_AMC_FPS if fps is None else float(fps)
     if not np.isfinite(fps) or fps <= 0:
         raise MotionFormatError(f"fps must be positive, got {fps}", path)
-    angle_scale = np.pi / 180.0
     lines = text.splitlines()
+    angle_scale, header_end = _amc_header(lines)
+    # Expected channels per bone in a frame.
+    dof_bones = {"root": len(asf.root_order)}
+    for bname, b in asf.bones.items():
+        if b.dof:
+            dof_bones[bname] = len(b.dof)
+    frame_starts, names, values, counts, line_of = _amc_lines(lines, header_end, path)
+    table, first = _amc_table(path, asf, lines, dof_bones, frame_starts, names, values, counts, line_of)
+    rot, root_pos = _amc_rotations(asf, table, first, dof_bones, angle_scale)
+    meta = {"source": str(path), "format": "amc", "asf": asf.path, "scale_m_per_unit": asf.scale, "fps_source": fps_source}
+    return Motion(asf.skeleton, fps, rot, root_pos, name or Path(str(path)).stem, meta)
+
+
+def _amc_header(lines: list[str]) -> tuple[float, int]:
+    """(radians per file angle unit, index of the first line after the header)."""
+    angle_scale = np.pi / 180.0
     i = 0
     while i < len(lines):
         s = lines[i].strip()
@@ -302,12 +341,11 @@ def read_amc(path: str | Path, asf: AsfSkeleton, *, fps: float | None = None, da
             i += 1
             continue
         break
-    header_end = i
-    # Expected channels per bone in a frame.
-    dof_bones = {"root": len(asf.root_order)}
-    for bname, b in asf.bones.items():
-        if b.dof:
-            dof_bones[bname] = len(b.dof)
+    return angle_scale, i
+
+
+def _amc_lines(lines: list[str], header_end: int, path):
+    """(frame_starts, bone names, values (strings), value counts, line numbers): every bone line of every frame."""
     frame_starts: list[int] = []
     names: list[str] = []
     values: list[str] = []
@@ -328,10 +366,14 @@ def read_amc(path: str | Path, asf: AsfSkeleton, *, fps: float | None = None, da
         line_of.append(k + 1)
     if not frame_starts:
         raise MotionFormatError("the motion has no frames", path)
-    num_frames = len(frame_starts)
     frame_starts.append(len(names))
-    bone_order = list(dof_bones)
-    index = {b: n for n, b in enumerate(bone_order)}
+    return frame_starts, names, values, counts, line_of
+
+
+def _amc_table(path, asf: AsfSkeleton, lines, dof_bones, frame_starts, names, values, counts, line_of):
+    """(table (frames, channels) of finite, plausible values, bones in the frames' order)."""
+    num_frames = len(frame_starts) - 1
+    index = {b: n for n, b in enumerate(dof_bones)}
     # Fast path: every frame lists the same bones in the same order; verify it and count channels.
     first = names[frame_starts[0]:frame_starts[1]]
     for n in first:
@@ -344,9 +386,6 @@ def read_amc(path: str | Path, asf: AsfSkeleton, *, fps: float | None = None, da
     ) and names == first * num_frames
     if not uniform or len(set(first)) != len(first) or set(first) != set(dof_bones):
         _check_frames(path, names, counts, line_of, frame_starts, dof_bones)
-    for n, c, ln in zip(names[:per_frame], counts[:per_frame], line_of[:per_frame]):
-        if c != dof_bones[n]:
-            raise MotionFormatError(f"bone {n!r} needs {dof_bones[n]} values, found {c}", path, ln)
     expected_counts = [dof_bones[n] for n in first] * num_frames
     if counts != expected_counts:
         for n, c, ln in zip(names, counts, line_of):
@@ -366,15 +405,19 @@ def read_amc(path: str | Path, asf: AsfSkeleton, *, fps: float | None = None, da
     if np.any(np.abs(table) > MAX_ABS_VALUE):
         row = int(np.argwhere(np.abs(table) > MAX_ABS_VALUE)[0][0])
         raise MotionFormatError(f"implausibly large value (limit ±{MAX_ABS_VALUE:g})", path, line_of[row * per_frame])
-    # Column ranges per bone.
+    return table, first
+
+
+def _amc_rotations(asf: AsfSkeleton, table: np.ndarray, first: list[str], dof_bones, angle_scale: float):
+    """(rotations (T, J, 4) xyzw in world-aligned joint frames, root positions (T, 3) m) of the table:
+    extrinsic Euler angles in the dof order, conjugated by each bone's ASF axis."""
     cols: dict[str, slice] = {}
     c0 = 0
     for n in first:
         cols[n] = slice(c0, c0 + dof_bones[n])
         c0 += dof_bones[n]
-    skel = asf.skeleton
-    J = skel.num_joints
-    rot = R.identity((num_frames, J))
+    num_frames = table.shape[0]
+    rot = R.identity((num_frames, asf.skeleton.num_joints))
     root_pos = np.tile(asf.root_position * asf.scale, (num_frames, 1))
     # Root: translations and rotations in the order of :root order.
     root_vals = table[:, cols["root"]]
@@ -398,10 +441,7 @@ def read_amc(path: str | Path, asf: AsfSkeleton, *, fps: float | None = None, da
         m = R.from_euler(table[:, cols[bname]] * angle_scale, axes, intrinsic=False)
         c = asf.bone_axis_rotation(bname)
         rot[:, j] = R.multiply(R.multiply(c, m), R.inverse(c))
-    rot = R.make_continuous(rot, axis=0)
-    meta = {"source": str(path), "format": "amc", "asf": asf.path, "scale_m_per_unit": asf.scale, "fps_source": fps_source}
-    return Motion(skel, fps, rot, root_pos, name or Path(str(path)).stem, meta)
-
+    return R.make_continuous(rot, axis=0), root_pos
 
 def _check_frames(path, names, counts, line_of, frame_starts, dof_bones):
     """Slow path: find the first frame whose bones are not exactly the dof bones, once each."""
