@@ -15,11 +15,12 @@ from motiongen.core.motion import Motion
 
 
 def generate(model: str = "default", *, count: int = 8, seconds: float = 4.0, seed: int = 0, clean_feet: bool = True,
-             refine: bool = False, project: bool = True, chunk_size: int = 16) -> list[Motion]:
+             refine: bool = False, project: bool = True, kind=None, chunk_size: int = 16) -> list[Motion]:
     """Sample ``count`` clips and solve IK -> Motions on the 23-joint export skeleton (30 fps).
 
     ``model``: "genmm" (the default), "wgan-gp", "vrnn" or a checkpoint path; ``project`` re-makes a
-    seed model's clips from real motion patches (ignored for genmm, whose clips are made that way).
+    seed model's clips from real motion patches (ignored for genmm, whose clips are made that way);
+    ``kind``: a kind of motion or a list of them (genmm; ``motiongen.mocap.kinds``).
 
     Clip i uses seed ``seed + i`` and equals the clip ``motiongen export`` writes for the same model,
     seed and chunk size. IK residuals are in each Motion's ``meta["ik"]``.
@@ -36,7 +37,7 @@ def generate(model: str = "default", *, count: int = 8, seconds: float = 4.0, se
     motions = []
     for start in range(0, count, chunk_size):
         seeds = [seed + i for i in range(start, min(start + chunk_size, count))]
-        batch = sample_clips(gen, seeds, seconds, project=project)
+        batch = sample_clips(gen, seeds, seconds, project=project, kinds=kind)
         for k in range(len(seeds)):
             motion, residuals = solve_clip(batch, k, start + k, label, cfg)
             meta = dict(motion.meta)

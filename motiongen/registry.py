@@ -97,3 +97,5 @@ MODELS: dict[str, tuple[str, str]] = {
     "vrnn": ("motiongen.models.vrnn.generator:VRNNGenerator", "motiongen.models.vrnn.train"),
 }
 DEFAULT_MODEL = "genmm"
+#: generators that can be asked for kinds of motion (``--kind``); the others refuse a kind
+KIND_MODELS = frozenset({"genmm"})

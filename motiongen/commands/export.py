@@ -15,6 +15,9 @@ from motiongen.registry import CHOICES
 @click.option("--model", default="default", show_default=True, help="'genmm', 'wgan-gp', 'vrnn', 'default' (the shipped default, genmm) or a checkpoint path.")
 @click.option("--project/--no-project", default=True, show_default=True,
               help="wgan-gp/vrnn: re-make each clip from real motion patches (projection onto the genmm bank).")
+@click.option("--kind", "kinds", multiple=True, metavar="KIND",
+              help="Kind of motion (genmm); repeat to mix: walk, run, jump, dance, boxing, martial_arts, sports, "
+                   "acrobatics, everyday, pantomime, playground, other (see `motiongen kinds`).")
 @click.option("--count", default=8, show_default=True, type=click.IntRange(1, 1_000_000), help="Number of clips.")
 @click.option("--seconds", default=4.0, show_default=True, type=click.FloatRange(0, 600, min_open=True), help="Length of each clip.")
 @click.option("--seed", default=0, show_default=True, type=click.IntRange(0), help="Seed of clip 0; clip i uses seed + i.")
@@ -35,7 +38,7 @@ from motiongen.registry import CHOICES
 @click.option("--ray-address", default=None, help="Address of an existing Ray cluster (with --executor ray).")
 @click.option("--preview", type=click.Path(dir_okay=False, path_type=Path), default=None, help="Also write a PNG filmstrip grid of the clips.")
 @click.option("--quiet", is_flag=True, help="No progress bar.")
-def command(formats, model, project, count, seconds, seed, out, name, fps, mesh, clean_feet, refine, on_change, overwrite, workers, shard,
+def command(formats, model, kinds, project, count, seconds, seed, out, name, fps, mesh, clean_feet, refine, on_change, overwrite, workers, shard,
             executor, ray_address, preview, quiet):
     """Generate COUNT clips and write them as USD, glTF or BVH assets, with a manifest.
 
@@ -47,6 +50,7 @@ def command(formats, model, project, count, seconds, seed, out, name, fps, mesh,
     \b
     Examples:
       motiongen export --format usd
+      motiongen export --format glb --kind walk --kind run --count 40 --seconds 6
       motiongen export --format glb --format usdz --count 64 --seconds 6 --seed 100 --out clips/
       motiongen export --format bvh --model wgan-gp --no-project   # the network's raw output
       motiongen export --format glb --count 2000 --shard 3/8     # one of 8 farm tasks
@@ -59,7 +63,7 @@ def command(formats, model, project, count, seconds, seed, out, name, fps, mesh,
     from motiongen.errors import JobError
 
     try:
-        group = AssetGroup(model=model, project=project, count=count, seconds=seconds, seed=seed, formats=[f.lower() for f in formats],
+        group = AssetGroup(model=model, kind=list(kinds) or None, project=project, count=count, seconds=seconds, seed=seed, formats=[f.lower() for f in formats],
                            name=name, fps=fps, mesh=mesh, ik=IKOptions(refine=refine, clean_feet=clean_feet))
         job = Job(output=str(out), assets=[group])
     except PydanticValidationError as e:  # name the command-line option, not the job field

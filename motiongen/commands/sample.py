@@ -41,10 +41,13 @@ def write_samples_npz(path: Path, batch, **extra) -> Path:
 @click.option("--interpolate", "interp", type=click.IntRange(min=0), nargs=2, default=None, metavar="A B",
               help="Latent interpolation between the clips of seeds A and B (replaces --n/--seed).")
 @click.option("--steps", type=click.IntRange(min=2), default=8, show_default=True, help="Clips of the interpolation (ends included).")
+@click.option("--kind", "kinds", multiple=True, metavar="KIND",
+              help="Kind of motion (genmm); repeat to mix: walk, run, jump, dance, boxing, martial_arts, sports, "
+                   "acrobatics, everyday, pantomime, playground, other (see `motiongen kinds`).")
 @click.option("--project/--no-project", default=True, show_default=True,
               help="wgan-gp/vrnn: re-make the clips from real motion patches (projection onto the genmm bank).")
 @click.option("--device", default="cpu", show_default=True, help="cpu, cuda[:k] or auto.")
-def command(model_or_ckpt, n, seconds, seed, out, preview, interp, steps, project, device):
+def command(model_or_ckpt, n, seconds, seed, out, preview, interp, steps, kinds, project, device):
     """Sample clips from MODEL_OR_CKPT ("genmm", "wgan-gp", "vrnn" or a checkpoint path) into an .npz.
 
     \b
@@ -62,6 +65,7 @@ def command(model_or_ckpt, n, seconds, seed, out, preview, interp, steps, projec
     \b
     Examples:
       motiongen sample genmm --n 16 --seconds 4 --seed 0 --out samples.npz --preview grid.png
+      motiongen sample genmm --kind dance --n 8 --out dance.npz
       motiongen sample vrnn --n 16 --seconds 4 --seed 0 --out samples.npz --preview grid.png
       motiongen sample wgan-gp --interpolate 3 7 --steps 8 --out interp.npz --preview interp.png
     """
@@ -76,7 +80,7 @@ def command(model_or_ckpt, n, seconds, seed, out, preview, interp, steps, projec
         labels = [f"{a}->{b} {t:.2f}" for t in batch.meta["alphas"]]
         title = f"{gen.name}: seed {a} -> seed {b}"
     else:
-        batch = gen.sample(n, seconds, seed, device=device)
+        batch = gen.sample(n, seconds, seed, device=device, kinds=list(kinds) or None)
         labels = [str(s) for s in batch.seeds]
         title = f"{gen.name}: seeds {seed}..{seed + n - 1}, {seconds:g} s"
     if project and not hasattr(gen, "project"):

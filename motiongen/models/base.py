@@ -208,31 +208,54 @@ class Generator:
         return [seed + i for i in range(int(n))]
 
     # ---- the interface ------------------------------------------------------------------------
+    #: whether ``kinds=`` (kinds of motion, :mod:`motiongen.mocap.kinds`) can steer this generator
+    supports_kinds: ClassVar[bool] = False
+
+    def check_kinds(self, kinds) -> tuple[str, ...]:
+        """Validated kinds; a generator that cannot be steered by kind refuses any."""
+        from motiongen.mocap.kinds import check_kinds
+
+        try:
+            kinds = check_kinds(kinds)
+        except ValueError as e:
+            raise ValidationError(str(e)) from None
+        if kinds and not self.supports_kinds:
+            raise ValidationError(f"{self.name} cannot be asked for a kind of motion (it has no class conditioning that "
+                                  f"measurably works); use genmm for --kind {' --kind '.join(kinds)}")
+        return kinds
+
+    def _sample_kinds(self, seeds, frames, dev, kinds: tuple[str, ...]):
+        return self._sample(seeds, frames, dev, kinds=kinds) if kinds else self._sample(seeds, frames, dev)
+
     @torch.no_grad()
-    def sample_normalized(self, n: int, frames: int, seed: int, *, device="cpu") -> torch.Tensor:
+    def sample_normalized(self, n: int, frames: int, seed: int, *, device="cpu", kinds=None) -> torch.Tensor:
         """(n, frames, 58) z-scored features; clip i from seed ``seed + i``."""
+        kinds = self.check_kinds(kinds)
         dev = self._device(device)
         with reproducible(dev):
-            return self._sample(self._seeds(n, seed), int(frames), dev)
+            return self._sample_kinds(self._seeds(n, seed), int(frames), dev, kinds)
 
-    def sample(self, n: int, seconds: float, seed: int, *, device: str = "cpu") -> PositionBatch:
-        """``n`` clips of ``seconds`` at ``fps``; clip i is reproducible from seed ``seed + i``."""
+    def sample(self, n: int, seconds: float, seed: int, *, device: str = "cpu", kinds=None) -> PositionBatch:
+        """``n`` clips of ``seconds`` at ``fps``; clip i is reproducible from seed ``seed + i``; ``kinds``:
+        kinds of motion to make (generators with ``supports_kinds``)."""
         seeds = self._seeds(n, seed)
         frames = self.frames_for(seconds)
-        z = self.sample_normalized(n, frames, seed, device=device)
-        return self.batch(z, seeds, seconds=float(seconds), device=str(resolve_device(device)))
+        kinds = self.check_kinds(kinds)
+        z = self.sample_normalized(n, frames, seed, device=device, kinds=kinds)
+        return self.batch(z, seeds, seconds=float(seconds), device=str(resolve_device(device)), **({"kinds": list(kinds)} if kinds else {}))
 
-    def sample_seeds(self, seeds, seconds: float, *, device: str = "cpu") -> PositionBatch:
+    def sample_seeds(self, seeds, seconds: float, *, device: str = "cpu", kinds=None) -> PositionBatch:
         """One clip per given seed (clip i equals ``sample(1, seconds, seeds[i])``)."""
         seeds = [check_seed(s) for s in seeds]
         if not seeds:
             raise ValidationError("sample_seeds needs at least one seed")
         frames = self.frames_for(seconds)
+        kinds = self.check_kinds(kinds)
         dev = self._device(device)
         with torch.no_grad():
             with reproducible(dev):
-                z = self._sample(seeds, frames, dev)
-        return self.batch(z, seeds, seconds=float(seconds), device=str(dev))
+                z = self._sample_kinds(seeds, frames, dev, kinds)
+        return self.batch(z, seeds, seconds=float(seconds), device=str(dev), **({"kinds": list(kinds)} if kinds else {}))
 
     def encode(self, motion, *, device: str = "cpu") -> np.ndarray:
         """Latents of motions (see subclasses for their shape)."""

@@ -126,7 +126,7 @@ def recipe_sha256(job: Job, group: AssetGroup, seed: int, fmt: str, facts: dict[
     recipe = {
         "motiongen": __version__, "generator": generator, "checkpoint_sha256": ckpt,
         "projection_sha256": facts[PROJECTOR_MODEL][1] if projected else None,
-        "seed": int(seed), "seconds": group.seconds, "fps": group.fps, "format": fmt, "mesh": group.mesh,
+        "seed": int(seed), "seconds": group.seconds, "fps": group.fps, "format": fmt, "mesh": group.mesh, "kind": group.kind,
         "ik": group.ik.model_dump(mode="json"), "hooks": job.hooks.model_dump(mode="json"),
     }
     return hashlib.sha256(json.dumps(recipe, sort_keys=True).encode()).hexdigest()
@@ -134,7 +134,13 @@ def recipe_sha256(job: Job, group: AssetGroup, seed: int, fmt: str, facts: dict[
 
 def plan(job: Job, out_dir: Path) -> list[Chunk]:
     """All chunks of the job, in a fixed order; checks every asset path stays inside ``out_dir``."""
+    from motiongen.registry import KIND_MODELS
+
     facts = {m: checkpoint_facts(m) for m in {g.model for g in job.assets} | {PROJECTOR_MODEL}}
+    for gi, group in enumerate(job.assets):
+        if group.kind and facts[group.model][0] not in KIND_MODELS:
+            raise JobError(f"assets[{gi}].kind: {facts[group.model][0]} cannot be asked for a kind of motion; "
+                           f"use model genmm for kind {', '.join(group.kind)}")
     chunks = []
     seen_paths: dict[str, str] = {}
     ordinal = 0
@@ -249,7 +255,7 @@ def process_chunk(job: Job, chunk: Chunk, out_dir: str, skip: frozenset[str], ho
         hooks = load_hooks(job.hooks)
     group: AssetGroup = job.assets[chunk.group_index]
     gen = generator_for(group.model)
-    batch = sample_clips(gen, list(chunk.seeds), group.seconds, project=group.project)
+    batch = sample_clips(gen, list(chunk.seeds), group.seconds, project=group.project, kinds=group.kind)
     ckpt_sha = str(batch.meta.get("checkpoint_sha256", ""))
     label = model_label(group.model)
     records: list[AssetRecord] = []
@@ -323,16 +329,17 @@ def _provenance(batch, k: int) -> dict:
     return out
 
 
-def sample_clips(gen, seeds: list[int], seconds: float, *, project: bool = False):
-    """Sample one clip per seed; with ``project``, a seed model's clips are projected onto real motion
-    (the genmm bank; generators that already are example-based are left as they are)."""
-    batch = _sample_clips(gen, seeds, seconds)
+def sample_clips(gen, seeds: list[int], seconds: float, *, project: bool = False, kinds=None):
+    """Sample one clip per seed (of ``kinds`` of motion, for generators that support it); with
+    ``project``, a seed model's clips are projected onto real motion (the genmm bank; generators that
+    already are example-based are left as they are)."""
+    batch = _sample_clips(gen, seeds, seconds, kinds)
     if project and not hasattr(gen, "project"):
         batch = generator_for(PROJECTOR_MODEL).project(batch)
     return batch
 
 
-def _sample_clips(gen, seeds: list[int], seconds: float):
+def _sample_clips(gen, seeds: list[int], seconds: float, kinds=None):
     """One clip per seed. The example-based generator is batch- and thread-independent by construction;
     a network is sampled one clip at a time on one thread, because a batched or multi-threaded
     convolution may round differently with the batch shape or the thread count (a clip's bytes must
@@ -341,8 +348,10 @@ def _sample_clips(gen, seeds: list[int], seconds: float):
 
     from motiongen.core.motion import PositionBatch
 
+    if kinds:
+        gen.check_kinds(kinds)  # a seed model refuses a kind before any work
     if hasattr(gen, "project"):
-        return gen.sample_seeds(seeds, seconds)
+        return gen.sample_seeds(seeds, seconds, kinds=kinds)
     if hasattr(gen, "sample_seeds"):
         import torch
 

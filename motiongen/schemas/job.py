@@ -73,6 +73,9 @@ class AssetGroup(_Strict):
 
     group: str = Field(default="clips", min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_.-]+$", description="group label, usable in names as {group}")
     model: str = Field(default="default", min_length=1, max_length=MAX_TEXT, description="'genmm', 'wgan-gp', 'vrnn', 'default' (genmm) or a checkpoint path")
+    kind: list[str] | None = Field(default=None, description="kinds of motion to make (genmm): one or several of "
+                                   "walk, run, jump, dance, boxing, martial_arts, sports, acrobatics, everyday, pantomime, "
+                                   "playground, other (`motiongen kinds`); a single string is one kind")
     project: bool = Field(default=True, description="seed models (wgan-gp, vrnn): re-make each clip from real motion patches (manifold projection onto the genmm bank); genmm clips are made that way already")
     count: int = Field(default=8, ge=1, le=MAX_COUNT, description="number of clips")
     seconds: float = Field(default=4.0, gt=0, le=MAX_SECONDS, description="clip length in seconds")
@@ -88,6 +91,16 @@ class AssetGroup(_Strict):
     @classmethod
     def _name(cls, v: str) -> str:
         return _check_template(v)
+
+    @field_validator("kind", mode="before")
+    @classmethod
+    def _kind(cls, v):
+        from motiongen.mocap.kinds import check_kinds
+
+        if v is None:
+            return None
+        kinds = check_kinds(v)  # ValueError names the known kinds
+        return list(kinds) or None
 
     @field_validator("seconds")
     @classmethod

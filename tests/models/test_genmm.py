@@ -219,3 +219,42 @@ def test_cli_sample_writes_contacts_and_ik_pins_them(tmp_path):
     assert res.exit_code == 0, res.output
     res = runner.invoke(cli, ["sample", "genmm", "--interpolate", "1", "2", "--out", str(tmp_path / "i.npz")])
     assert isinstance(res.exception, ValidationError) and "no latent space" in str(res.exception)
+
+
+# ---- kinds ----------------------------------------------------------------------------------------
+
+def test_kinds_restrict_the_takes_a_clip_is_made_from(genmm):
+    from motiongen.mocap.kinds import kinds_of
+
+    for kinds in (["walk"], ["dance"], ["walk", "run"]):
+        b = genmm.sample(4, 4.0, seed=11, kinds=kinds)
+        assert b.meta["kinds"] == kinds
+        for sources in b.meta["sources"]:
+            assert all(kinds_of(s["tags"]) & set(kinds) for s in sources), sources
+    # still one clip per seed: the same seed and kind give the same clip in any batch
+    one = genmm.sample_seeds([13], 4.0, kinds=["walk"])
+    np.testing.assert_array_equal(one.positions[0], genmm.sample(4, 4.0, seed=11, kinds=["walk"]).positions[2])
+
+
+def test_kind_requests_that_cannot_be_met_are_refused(genmm):
+    with pytest.raises(ValidationError, match="too little to make new clips"):
+        genmm.sample(1, 4.0, seed=0, kinds=["playground"])
+    with pytest.raises(ValidationError, match="unknown kind 'swim'; known kinds: walk"):
+        genmm.sample(1, 4.0, seed=0, kinds=["swim"])
+    with pytest.raises(ValidationError, match="vrnn cannot be asked for a kind"):
+        load("vrnn").sample(1, 4.0, seed=0, kinds=["walk"])
+
+
+def test_kinds_command_and_job_field(tmp_path):
+    from motiongen.errors import JobError
+    from motiongen.pipeline.run import plan
+    from motiongen.schemas.job import Job
+
+    res = CliRunner().invoke(cli, ["kinds"])
+    assert res.exit_code == 0 and "walk" in res.output and "too little to generate from" in res.output
+    job = Job.model_validate({"assets": [{"kind": "walk", "count": 1}, {"group": "b", "kind": ["run", "jump"], "count": 1, "seed": 5}]})
+    assert job.assets[0].kind == ["walk"] and job.assets[1].kind == ["run", "jump"]
+    a, b = plan(job, tmp_path)[0].assets[0][0].recipe, plan(Job.model_validate({"assets": [{"count": 1}]}), tmp_path)[0].assets[0][0].recipe
+    assert a != b  # the kind is part of an asset's recipe
+    with pytest.raises(JobError, match=r"assets\[0\].kind: vrnn cannot"):
+        plan(Job.model_validate({"assets": [{"model": "vrnn", "kind": "walk", "count": 1}]}), tmp_path)

@@ -58,6 +58,7 @@ class BankModule(torch.nn.Module):
 class GenMMGenerator(Generator):
     name = "genmm"
     config_cls = GenMMConfig
+    supports_kinds = True
 
     @classmethod
     def net_from_state(cls, config: GenMMConfig, state_dict: dict) -> BankModule:
@@ -130,12 +131,33 @@ class GenMMGenerator(Generator):
         return self.novelty_index().is_copy(self.to_positions(raw), self.novelty_threshold_m)
 
     # ---- sampling ----------------------------------------------------------------------------
-    def _sample(self, seeds, frames, dev):
+    def kind_trials(self, kinds) -> np.ndarray:
+        """(K,) bool: the bank trials of any of ``kinds``; refuses a set with too little motion to make
+        new clips from (:data:`motiongen.mocap.kinds.MIN_KIND_SECONDS`)."""
+        from motiongen.mocap.kinds import MIN_KIND_SECONDS, kinds_of
+
+        wanted = set(kinds)
+        tags = self.meta.get("trial_tags") or []
+        offs = self.net.offsets.cpu().numpy()
+        mask = np.array([bool(kinds_of(t) & wanted) for t in tags], dtype=bool)
+        if mask.shape[0] != len(offs) - 1:
+            raise ValidationError("this genmm bank records no trial tags, so it cannot select kinds; rebuild it from a dataset "
+                                  "prepared with an index (subset.tsv)")
+        seconds = float(np.diff(offs)[mask].sum() / self.fps)
+        if seconds < MIN_KIND_SECONDS:
+            raise ValidationError(f"kind {', '.join(kinds)}: the bank has only {seconds:.0f} s of it ({int(mask.sum())} takes), "
+                                  f"too little to make new clips from without copying (at least {MIN_KIND_SECONDS:g} s); "
+                                  "see `motiongen kinds`")
+        return mask
+
+    def _sample(self, seeds, frames, dev, kinds: tuple[str, ...] = ()):
         syn = self.synthesizer
+        trials = self.kind_trials(kinds) if kinds else None
         reject = self._is_copy if self.novelty_threshold_m is not None else None
         out, runs, sources = [], [], []
         for s in range(0, len(seeds), SYNTH_CHUNK):
-            out.append(syn.run([np.random.default_rng(int(x)) for x in seeds[s:s + SYNTH_CHUNK]], int(frames), reject=reject))
+            out.append(syn.run([np.random.default_rng(int(x)) for x in seeds[s:s + SYNTH_CHUNK]], int(frames), reject=reject,
+                               trials=trials))
             runs.append(syn.last_runs)
             sources += [self._source_summary(row) for row in syn.last_trials]
         self._last_runs = np.concatenate(runs)

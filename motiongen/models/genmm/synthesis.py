@@ -190,7 +190,7 @@ def exact_choice(level: Level, queries: np.ndarray, candidates: np.ndarray, weig
 
 
 def code_search(level: Level, index: CodeIndex, queries: np.ndarray, k: int, exclude_trial: np.ndarray | None = None,
-                block: int = 16384) -> np.ndarray:
+                block: int = 16384, allowed: np.ndarray | None = None) -> np.ndarray:
     """The k nearest patch indices of queries (M, p, F) by integer code distance: (M, k + TIE_MARGIN), in no
     order, -1 filled.
 
@@ -199,7 +199,8 @@ def code_search(level: Level, index: CodeIndex, queries: np.ndarray, k: int, exc
     BLAS blocking or thread count. The set returned is every patch scoring at least the k-th best
     score (so all of a group tied at the k-th place: the set never depends on the order topk happens
     to meet equal scores); a tie group too large for the margin is redone with the bank index as
-    tie-breaker. ``exclude_trial`` (M,): a trial whose patches query m must not use (-1: none).
+    tie-breaker. ``exclude_trial`` (M,): a trial whose patches query m must not use (-1: none);
+    ``allowed`` (B,) bool: the only patches any query may use (the requested kinds), None for all.
     """
     M = queries.shape[0]
     q = index.encode(queries.reshape(M, -1))
@@ -210,12 +211,15 @@ def code_search(level: Level, index: CodeIndex, queries: np.ndarray, k: int, exc
     if exclude_trial is not None:
         trials = torch.from_numpy(level.patch_trial(np.arange(B)))
         excl = torch.from_numpy(np.asarray(exclude_trial, dtype=np.int64))
+    barred = None if allowed is None else torch.from_numpy(~np.asarray(allowed, dtype=bool))
     vals, idxs = [], []
     for s in range(0, B, block):
         e = min(B, s + block)
         score = qa @ index.augmented[s:e].T                               # (M, e-s) exact integers
         if exclude_trial is not None:
             score[trials[None, s:e] == excl[:, None]] = float("-inf")
+        if barred is not None:
+            score[:, barred[s:e]] = float("-inf")
         v, i = torch.topk(score, min(kk, e - s), dim=1, largest=True, sorted=False)
         vals.append(v)
         idxs.append(i + s)
@@ -228,12 +232,13 @@ def code_search(level: Level, index: CodeIndex, queries: np.ndarray, k: int, exc
         overflow = np.nonzero((v[:, -1] == kth[:, 0]) & np.isfinite(kth[:, 0]))[0]   # the tie group may go on
         if overflow.size:
             redo = np.full((overflow.size, kk), -1, dtype=np.int64)
-            redo[:, :k] = _exact_topk_rows(qa[overflow], index, k, None if exclude_trial is None else (trials, excl[overflow]))
+            redo[:, :k] = _exact_topk_rows(qa[overflow], index, k, None if exclude_trial is None else (trials, excl[overflow]),
+                                           barred=barred)
             idx[overflow] = redo
     return idx
 
 
-def _exact_topk_rows(qa: torch.Tensor, index: CodeIndex, k: int, exclude, block: int = 16384) -> np.ndarray:
+def _exact_topk_rows(qa: torch.Tensor, index: CodeIndex, k: int, exclude, block: int = 16384, barred=None) -> np.ndarray:
     """Rows whose k-th best score ties: their k best with ties broken by the lower bank index."""
     B = index.augmented.shape[0]
     keys, idxs = [], []
@@ -243,6 +248,8 @@ def _exact_topk_rows(qa: torch.Tensor, index: CodeIndex, k: int, exclude, block:
         if exclude is not None:
             trials, t = exclude
             score[trials[None, s:e] == t[:, None]] = float("-inf")
+        if barred is not None:
+            score[:, barred[s:e]] = float("-inf")
         key = score * B - torch.arange(s, e, dtype=torch.float64)[None, :]   # exact: |score| < 2^24, B < 2^29
         val, ind = torch.topk(key, min(k, e - s), dim=1, largest=True, sorted=False)
         keys.append(val)
@@ -253,24 +260,16 @@ def _exact_topk_rows(qa: torch.Tensor, index: CodeIndex, k: int, exclude, block:
     return out
 
 
-FOLD_SIGMA = None  # experiment hook: None = uniform average
-
-
-def fold(patches: np.ndarray, length: int, sigma: float | None = None) -> np.ndarray:
-    """Blend overlapping patches (N, Q, p, F) into sequences (N, length, F), Q = length - p + 1.
-
-    Each frame is the weighted mean of the patch frames that cover it; a patch frame's weight is
-    exp(-d^2 / 2 sigma^2) for its distance d (frames) from the patch centre (``sigma=None``: equal
-    weights, GenMM's average)."""
-    sigma = FOLD_SIGMA if sigma is None else sigma
+def fold(patches: np.ndarray, length: int) -> np.ndarray:
+    """Average overlapping patches (N, Q, p, F) into sequences (N, length, F), Q = length - p + 1: each
+    frame is the mean of the patch frames that cover it (GenMM's blending; sharper, centre-weighted
+    blends measured worse for foot skating)."""
     N, Q, p, F = patches.shape
     out = np.zeros((N, length, F))
     count = np.zeros((length, 1))
-    c = (p - 1) / 2.0
     for k in range(p):
-        w = 1.0 if sigma is None else float(np.exp(-0.5 * ((k - c) / sigma) ** 2))
-        out[:, k:k + Q] += w * patches[:, :, k]
-        count[k:k + Q] += w
+        out[:, k:k + Q] += patches[:, :, k]
+        count[k:k + Q] += 1.0
     return out / count
 
 
@@ -312,7 +311,8 @@ class Synthesizer:
         return out
 
     # ---- step 2: the initial collage ---------------------------------------------------------------
-    def collage(self, rngs: list[np.random.Generator], total: int, first: np.ndarray | None = None) -> np.ndarray:
+    def collage(self, rngs: list[np.random.Generator], total: int, first: np.ndarray | None = None,
+                allowed: np.ndarray | None = None) -> np.ndarray:
         """(N, total, F) frames of the coarsest level: chained real segments (see module doc).
 
         Clips are advanced together (one batched search per transition round); each clip's draws
@@ -328,8 +328,10 @@ class Synthesizer:
         trial = np.zeros(N, dtype=np.int64)
         start = np.zeros(N, dtype=np.int64)
 
+        starts = np.arange(lev.num_patches) if allowed is None else np.nonzero(allowed)[0]
+
         def restart(c):
-            b = np.array([rngs[c].integers(lev.num_patches)])
+            b = np.array([starts[rngs[c].integers(len(starts))]])
             trial[c] = lev.patch_trial(b)[0]
             start[c] = lev.patch_start_frame(b)[0]
 
@@ -348,7 +350,7 @@ class Synthesizer:
             if not active:
                 break
             tails = np.stack([np.concatenate(pieces[c])[-p:] for c in active])
-            cands = code_search(lev, self.index, tails, self.rerank, exclude_trial=trial[active])
+            cands = code_search(lev, self.index, tails, self.rerank, exclude_trial=trial[active], allowed=allowed)
             for row, c in enumerate(active):
                 cand = cands[row][cands[row] >= 0]
                 # exact order among the code candidates; continue after the matched patch, where there is room
@@ -412,12 +414,12 @@ class Synthesizer:
         return out
 
     # ---- step 3: match and blend -----------------------------------------------------------------
-    def _full_step(self, X: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    def _full_step(self, X: np.ndarray, allowed: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
         lev = self.levels[0]
         q = unfold(X, self.patch)
         N, Q = q.shape[:2]
         flat = q.reshape(N * Q, self.patch, -1)
-        cand = code_search(lev, self.index, flat, self.rerank)
+        cand = code_search(lev, self.index, flat, self.rerank, allowed=allowed)
         choice = exact_choice(lev, flat, cand).reshape(N, Q)
         return fold(lev.gather(choice), X.shape[1]), choice
 
@@ -460,7 +462,8 @@ class Synthesizer:
         f = np.rint(f_src * ratio).astype(np.int64)
         return k, np.clip(f, 0, np.maximum(b.lengths[k] - self.patch, 0))
 
-    def run(self, rngs: list[np.random.Generator], frames: int, init: np.ndarray | None = None, reject=None) -> np.ndarray:
+    def run(self, rngs: list[np.random.Generator], frames: int, init: np.ndarray | None = None, reject=None,
+            trials: np.ndarray | None = None) -> np.ndarray:
         """Clips (N, frames, F) in the matching space: one rng per clip (from its seed) for the collage,
         or ``init`` (N, T0, F) sequences that the coarsest level starts from instead (manifold projection).
 
@@ -471,7 +474,8 @@ class Synthesizer:
         segment, i.e. its activity, is kept), up to ``attempts`` times; the best attempt is kept (not
         flagged, then shortest run). ``self.last_runs`` holds each clip's run (fraction of its length),
         ``self.last_rejected`` whether the kept attempt is still flagged, ``self.last_trials`` (N, Q) the
-        bank trial each finest-level patch came from.
+        bank trial each finest-level patch came from. ``trials`` (K,) bool: the only bank trials the clips
+        may be made from (the requested kinds), None for all.
         """
         N = len(rngs) if init is None else int(np.shape(init)[0])
         out = np.zeros((N, frames, self.width))
@@ -479,16 +483,17 @@ class Synthesizer:
         flagged = np.ones(N, dtype=bool)
         todo = np.arange(N)
         first = None
-        trials = None
+        kept_trials = None
+        allowed = None if trials is None else self._allowed_patches(np.asarray(trials, dtype=bool))
         for attempt in range(self.attempts if init is None else 1):
             X, runs = self._run_once([rngs[i] for i in todo] if rngs else None, frames,
-                                     None if init is None else np.asarray(init)[todo], first)
+                                     None if init is None else np.asarray(init)[todo], first, allowed)
             copy = np.zeros(len(todo), dtype=bool) if (reject is None or init is not None) else np.asarray(reject(X), dtype=bool)
             better = (~copy & flagged[todo]) | ((copy == flagged[todo]) & (runs < best[todo]))
             out[todo[better]] = X[better]
-            if trials is None:
-                trials = np.zeros((N, self._last_trial.shape[1]), dtype=np.int64)
-            trials[todo[better]] = self._last_trial[better]
+            if kept_trials is None:
+                kept_trials = np.zeros((N, self._last_trial.shape[1]), dtype=np.int64)
+            kept_trials[todo[better]] = self._last_trial[better]
             best[todo[better]] = runs[better]
             flagged[todo[better]] = copy[better]
             again = (runs > self.max_run) | copy
@@ -498,14 +503,24 @@ class Synthesizer:
             if todo.size == 0:
                 break
         self.last_runs = best
-        self.last_trials = trials
+        self.last_trials = kept_trials
         self.last_rejected = flagged & (best < np.inf) if init is None and reject is not None else np.zeros(N, dtype=bool)
         return out
 
-    def _run_once(self, rngs, frames: int, init, first=None) -> tuple[np.ndarray, np.ndarray]:
+    def _allowed_patches(self, trials: np.ndarray) -> np.ndarray:
+        """(B,) bool: the coarsest level's patches that lie in the allowed trials (K,)."""
+        lev = self.levels[0]
+        if not trials.any() or lev.num_patches == 0:
+            raise ValidationError("no bank trial is allowed for these clips")
+        allowed = trials[lev.patch_trial(np.arange(lev.num_patches))]
+        if not allowed.any():
+            raise ValidationError("the allowed bank trials are all too short for a patch at the coarsest level")
+        return allowed
+
+    def _run_once(self, rngs, frames: int, init, first=None, allowed=None) -> tuple[np.ndarray, np.ndarray]:
         lengths = self.lengths(frames)
         if init is None:
-            X = self.collage(rngs, lengths[0], first)
+            X = self.collage(rngs, lengths[0], first, allowed)
         else:
             X = self.guided_collage(resample_linear(np.asarray(init, dtype=np.float64), lengths[0]), rngs)
         trial = local = None
@@ -515,7 +530,7 @@ class Synthesizer:
                 trial, local = self._map_sources(level - 1, level, trial, local, n - self.patch + 1, lengths[level - 1], n)
             for _ in range(self.steps):
                 if level == 0:
-                    X, choice = self._full_step(X)
+                    X, choice = self._full_step(X, allowed)
                 else:
                     X, choice = self._propagate_step(level, X, trial, local)
                 trial, local = self._sources(level, choice)
