@@ -48,9 +48,11 @@ def check_kinds(kinds) -> tuple[str, ...]:
         return ()
     if isinstance(kinds, str):
         kinds = [kinds]
+    if not isinstance(kinds, (list, tuple)) or not all(isinstance(k, str) for k in kinds):
+        raise ValueError(f"kind must be a kind name or a list of them, got {kinds!r}; known kinds: {', '.join(KINDS)}")
     out: list[str] = []
     for k in kinds:
-        key = str(k).strip().lower().replace("-", "_").replace(" ", "_")
+        key = k.strip().lower().replace("-", "_").replace(" ", "_")
         if key not in KINDS:
             raise ValueError(f"unknown kind {k!r}; known kinds: {', '.join(KINDS)}")
         if key not in out:

@@ -258,3 +258,13 @@ def test_kinds_command_and_job_field(tmp_path):
     assert a != b  # the kind is part of an asset's recipe
     with pytest.raises(JobError, match=r"assets\[0\].kind: vrnn cannot"):
         plan(Job.model_validate({"assets": [{"model": "vrnn", "kind": "walk", "count": 1}]}), tmp_path)
+
+
+def test_kind_field_rejects_what_is_not_a_kind_name():
+    from pydantic import ValidationError as PydanticError
+
+    from motiongen.schemas.job import Job
+
+    for bad in (False, 3, [1], {"a": 1}, "swim"):
+        with pytest.raises(PydanticError, match="kind"):
+            Job.model_validate({"assets": [{"kind": bad}]})
