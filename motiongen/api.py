@@ -15,12 +15,17 @@ from motiongen.core.motion import Motion
 
 
 def generate(model: str = "default", *, count: int = 8, seconds: float = 4.0, seed: int = 0, clean_feet: bool = True,
-             refine: bool = False, project: bool = True, kind=None, chunk_size: int = 16) -> list[Motion]:
+             refine: bool = False, project: bool = True, kind=None, sequence=None, prompt: str | None = None,
+             loop: bool = False, in_place: bool = False, chunk_size: int = 16) -> list[Motion]:
     """Sample ``count`` clips and solve IK -> Motions on the 23-joint export skeleton (30 fps).
 
     ``model``: "genmm" (the default), "wgan-gp", "vrnn" or a checkpoint path; ``project`` re-makes a
     seed model's clips from real motion patches (ignored for genmm, whose clips are made that way);
-    ``kind``: a kind of motion or a list of them (genmm; ``motiongen.mocap.kinds``).
+    ``kind``: a kind of motion or a list of them (genmm; ``motiongen.mocap.kinds``); ``sequence``: segments
+    of kinds in one clip ("walk:4,run:6" or a list of ``Segment``; ``seconds`` then comes from it);
+    ``prompt``: a text turned into a sequence by keyword matching ("a person walks, then runs");
+    ``loop``: seamless cyclic clips (``meta["loop"]`` holds the root travel per cycle), ``in_place``
+    without the travel. Every Motion from a sequence has ``meta["segments"]`` (named time ranges).
 
     Clip i uses seed ``seed + i`` and equals the clip ``motiongen export`` writes for the same model,
     seed and chunk size. IK residuals are in each Motion's ``meta["ik"]``.
@@ -29,17 +34,29 @@ def generate(model: str = "default", *, count: int = 8, seconds: float = 4.0, se
     from motiongen.ik import IKConfig
     from motiongen.pipeline.run import generator_for, model_label, sample_clips, solve_clip
 
+    from motiongen.mocap.kinds import parse_prompt, parse_sequence
+
     if count < 1:
         raise ValidationError(f"count must be at least 1, got {count}")
+    if prompt is not None and sequence is not None:
+        raise ValidationError("give a sequence or a prompt, not both")
+    try:
+        segments = parse_prompt(prompt) if prompt is not None else (parse_sequence(sequence) if isinstance(sequence, str) else sequence)
+    except ValueError as e:
+        raise ValidationError(str(e)) from None
+    if in_place and not loop:
+        raise ValidationError("in_place applies to loops: pass loop=True too")
+    if segments is not None:
+        seconds = float(sum(s.seconds for s in segments))
     gen = generator_for(model)
     label = model_label(model)
     cfg = IKConfig(refine=refine, clean_feet=clean_feet)
     motions = []
     for start in range(0, count, chunk_size):
         seeds = [seed + i for i in range(start, min(start + chunk_size, count))]
-        batch = sample_clips(gen, seeds, seconds, project=project, kinds=kind)
+        batch = sample_clips(gen, seeds, seconds, project=project, kinds=kind, sequence=segments, loop=loop)
         for k in range(len(seeds)):
-            motion, residuals = solve_clip(batch, k, start + k, label, cfg)
+            motion, residuals = solve_clip(batch, k, start + k, label, cfg, in_place=in_place)
             meta = dict(motion.meta)
             meta["ik"] = residuals.model_dump()
             motions.append(motion.replace(meta=meta))

@@ -65,3 +65,42 @@ def train_extractor_cmd(data, out, epochs, seed):
 
     last = train_extractor(data, out, ExtractorConfig(epochs=epochs, seed=seed))
     click.echo(f"wrote {out}: {last}")
+
+
+@command.command("kinds")
+@click.option("--data", type=click.Path(dir_okay=False, path_type=Path), default=Path("data/cmu30.npz"), show_default=True,
+              help="Prepared dataset (motiongen data prepare).")
+@click.option("--n", default=100, show_default=True, type=click.IntRange(10), help="Clips per kind.")
+@click.option("--seed", default=0, show_default=True, help="Seed of the first clip.")
+@click.option("--sequence", default="walk:4,run:4,jump:4", show_default=True, help="Sequence checked per segment (4 s each).")
+@click.option("--out", type=click.Path(dir_okay=False, path_type=Path), default=None, help="Write the tables (Markdown) here.")
+def kinds_cmd(data, n, seed, sequence, out):
+    """Per kind (walk, run, jump, dance, boxing): genmm clips asked for that kind against the real held-out
+    windows of the kind (hand-crafted FID vs the kind's Real row; the tag classifier's labels and
+    confusion table), and a sequence's segments and transitions.
+
+    \b
+    Example:
+      motiongen eval kinds --data data/cmu30.npz --n 100
+    """
+    if not data.is_file():
+        raise click.ClickException(f"{data} not found; create it with: motiongen data prepare --source CMU_FOLDER_OR_ZIP --out {data}")
+    from motiongen.eval.kinds import confusion_markdown, evaluate_kinds, kinds_markdown, sequence_check
+    from motiongen.models import load
+
+    t0 = time.perf_counter()
+    rows, info, classifier = evaluate_kinds(data, n=n, seed=seed, log=click.echo)
+    seq = sequence_check(load("genmm"), classifier, sequence, n=max(10, n // 2), seed=seed)
+    acc = ", ".join(f"{a:.0%}" for a in seq["segment_accuracy"])
+    text = (f"{kinds_markdown(rows)}\n\nConfusion (share of clips — generated — or 2-s windows — real — by the classifier's label):\n\n{confusion_markdown(rows)}\n\n"
+            f"Sequence `{seq['sequence']}`, {seq['n']} clips: segments labelled as requested {acc}; all in order "
+            f"{seq['all_in_order']:.0%}; boundary frame change / the clip's 99th percentile: median {seq['boundary_ratio_median']:.2f}, "
+            f"max {seq['boundary_ratio_max']:.2f}, over 1 at {seq['boundary_over_p99']:.0%} of boundaries.\n\n"
+            f"_motiongen eval kinds --data {data} --n {n} --seed {seed}_ — kind classifier on {info['classifier_windows']} training windows, "
+            f"{time.perf_counter() - t0:.0f} s.\n")
+    click.echo(text)
+    if out is not None:
+        from motiongen.eval.report import write_table
+
+        write_table(out, text)
+        click.echo(f"wrote {out}")

@@ -18,8 +18,17 @@ from motiongen.registry import CHOICES
 @click.option("--kind", "kinds", multiple=True, metavar="KIND",
               help="Kind of motion (genmm); repeat to mix: walk, run, jump, dance, boxing, martial_arts, sports, "
                    "acrobatics, everyday, pantomime, playground, other (see `motiongen kinds`).")
+@click.option("--sequence", default=None, metavar="TEXT",
+              help="genmm: one clip of segments, 'KIND:SECONDS' comma-separated, e.g. 'walk:4,run:6,slow walk:2' "
+                   "(the clip lasts their total; boundaries are in the asset and the manifest).")
+@click.option("--prompt", default=None, metavar="TEXT",
+              help="genmm: e.g. 'a person walks slowly, then runs and jumps' -> a sequence, by keyword matching on the "
+                   "dataset's kinds (not a language model); 4 s per segment unless it says 'for N seconds'.")
+@click.option("--loop", is_flag=True, help="genmm: seamless cyclic clips (the last frame leads into the first).")
+@click.option("--in-place", is_flag=True, help="With --loop: remove the root's travel (a treadmill cycle).")
 @click.option("--count", default=8, show_default=True, type=click.IntRange(1, 1_000_000), help="Number of clips.")
-@click.option("--seconds", default=4.0, show_default=True, type=click.FloatRange(0, 600, min_open=True), help="Length of each clip.")
+@click.option("--seconds", default=None, type=click.FloatRange(0, 600, min_open=True),
+              help="Length of each clip  [default: 4; a --sequence or --prompt sets it].")
 @click.option("--seed", default=0, show_default=True, type=click.IntRange(0), help="Seed of clip 0; clip i uses seed + i.")
 @click.option("--out", default="motiongen-out", show_default=True, type=click.Path(file_okay=False, path_type=Path), help="Output folder.")
 @click.option("--name", default="{model}_{seed}_{index:04d}", show_default=True, help="File name template (fields: model, seed, index, group, format).")
@@ -38,7 +47,7 @@ from motiongen.registry import CHOICES
 @click.option("--ray-address", default=None, help="Address of an existing Ray cluster (with --executor ray).")
 @click.option("--preview", type=click.Path(dir_okay=False, path_type=Path), default=None, help="Also write a PNG filmstrip grid of the clips.")
 @click.option("--quiet", is_flag=True, help="No progress bar.")
-def command(formats, model, kinds, project, count, seconds, seed, out, name, fps, mesh, clean_feet, refine, on_change, overwrite, workers, shard,
+def command(formats, model, kinds, sequence, prompt, loop, in_place, project, count, seconds, seed, out, name, fps, mesh, clean_feet, refine, on_change, overwrite, workers, shard,
             executor, ray_address, preview, quiet):
     """Generate COUNT clips and write them as USD, glTF or BVH assets, with a manifest.
 
@@ -51,6 +60,9 @@ def command(formats, model, kinds, project, count, seconds, seed, out, name, fps
     Examples:
       motiongen export --format usd
       motiongen export --format glb --kind walk --kind run --count 40 --seconds 6
+      motiongen export --format glb --kind walk --loop --seconds 3 --count 10   # seamless walk cycles
+      motiongen export --format usd --sequence "walk:4,run:6,jump:2"
+      motiongen export --format glb --prompt "a person walks slowly, then runs and jumps"
       motiongen export --format glb --format usdz --count 64 --seconds 6 --seed 100 --out clips/
       motiongen export --format bvh --model wgan-gp --no-project   # the network's raw output
       motiongen export --format glb --count 2000 --shard 3/8     # one of 8 farm tasks
@@ -63,12 +75,20 @@ def command(formats, model, kinds, project, count, seconds, seed, out, name, fps
     from motiongen.errors import JobError
 
     try:
-        group = AssetGroup(model=model, kind=list(kinds) or None, project=project, count=count, seconds=seconds, seed=seed, formats=[f.lower() for f in formats],
-                           name=name, fps=fps, mesh=mesh, ik=IKOptions(refine=refine, clean_feet=clean_feet))
+        length = {} if seconds is None else {"seconds": seconds}
+        group = AssetGroup(model=model, kind=list(kinds) or None, sequence=sequence, prompt=prompt, loop=loop, in_place=in_place,
+                           project=project, count=count, seed=seed, formats=[f.lower() for f in formats],
+                           name=name, fps=fps, mesh=mesh, ik=IKOptions(refine=refine, clean_feet=clean_feet), **length)
         job = Job(output=str(out), assets=[group])
     except PydanticValidationError as e:  # name the command-line option, not the job field
         err = e.errors()[0]
         option = "--" + str(err["loc"][0]).replace("_", "-") if err["loc"] else "--out"
+        if not err["loc"] and "kind, sequence and prompt" in err["msg"]:
+            option = "--kind/--sequence/--prompt"
+        elif not err["loc"] and "in_place" in err["msg"]:
+            option = "--in-place"
+        elif not err["loc"] and "seconds" in err["msg"]:
+            option = "--seconds"
         raise JobError(f"{option}: {err['msg'].removeprefix('Value error, ')}") from None
     if overwrite:
         for p in Path(out).glob("manifest*.json"):

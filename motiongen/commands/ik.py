@@ -92,8 +92,19 @@ def command(inp, out, skeleton_spec, refine, clean_feet, device, fps):
     skeleton = _load_skeleton(skeleton_spec, data)
     config = IKConfig(refine=refine, clean_feet=clean_feet, refine_device=device)
     results = []
+    travel = None
+    if "loop_root_travel_m" in data.files:  # loops from `sample --loop`: solved as rings (motiongen.ik.loop)
+        travel = np.asarray(data["loop_root_travel_m"], dtype=np.float64).reshape(-1, 3)
+        if travel.shape[0] != positions.shape[0]:
+            raise MotionFormatError(f"'loop_root_travel_m' must have one row per clip ({positions.shape[0]}), got {travel.shape[0]}", inp)
     for n in range(positions.shape[0]):
-        res = solve(positions[n], skeleton, fps, config, contacts=None if contacts is None else contacts[n])
+        c = None if contacts is None else contacts[n]
+        if travel is not None:
+            from motiongen.ik.loop import solve_loop
+
+            res = solve_loop(positions[n], skeleton, fps, config, travel=travel[n], contacts=c)
+        else:
+            res = solve(positions[n], skeleton, fps, config, contacts=c)
         results.append(res)
         prefix = f"clip {n}: " if not single else ""
         click.echo(prefix + res.summary())

@@ -9,7 +9,8 @@ import click
 
 def write_samples_npz(path: Path, batch, **extra) -> Path:
     """positions (N, T, J, 3) m, fps, seeds, parents, joint_names, generator, checkpoint_sha256, contacts
-    (N, T, 4) when the generator gives them (+ extra); atomic."""
+    (N, T, 4) when the generator gives them, ``loop_root_travel_m`` (N, 3) for loops and ``segments`` (JSON)
+    for sequences (+ extra); atomic."""
     import numpy as np
 
     arrays = {
@@ -20,6 +21,12 @@ def write_samples_npz(path: Path, batch, **extra) -> Path:
     }
     if batch.contacts is not None:
         arrays["contacts"] = batch.contacts
+    if batch.meta.get("loop") and batch.meta.get("loop_root_travel_m") is not None:
+        arrays["loop_root_travel_m"] = np.asarray(batch.meta["loop_root_travel_m"], dtype=np.float64)   # (N, 3) per cycle
+    if batch.meta.get("segments"):
+        import json
+
+        arrays["segments"] = np.array(json.dumps(batch.meta["segments"]))
     arrays.update({k: np.asarray(v) for k, v in extra.items()})
     path = Path(path)
     from motiongen.fileio import atomic_output
@@ -32,8 +39,8 @@ def write_samples_npz(path: Path, batch, **extra) -> Path:
 @click.command(name="sample")
 @click.argument("model_or_ckpt")
 @click.option("--n", "n", type=click.IntRange(min=1), default=64, show_default=True, help="Number of clips.")
-@click.option("--seconds", type=click.FloatRange(0, 600, min_open=True), default=4.0, show_default=True,
-              help="Clip length (30 fps); at most 600 s, as for export.")
+@click.option("--seconds", type=click.FloatRange(0, 600, min_open=True), default=None,
+              help="Clip length (30 fps); at most 600 s, as for export  [default: 4; a --sequence or --prompt sets it].")
 @click.option("--seed", type=click.IntRange(min=0), default=0, show_default=True, help="Clip i uses seed SEED + i.")
 @click.option("--out", type=click.Path(dir_okay=False, path_type=Path), default=Path("samples.npz"), show_default=True,
               help="Output .npz (positions, fps, seeds, parents, joint_names, ...).")
@@ -44,10 +51,13 @@ def write_samples_npz(path: Path, batch, **extra) -> Path:
 @click.option("--kind", "kinds", multiple=True, metavar="KIND",
               help="Kind of motion (genmm); repeat to mix: walk, run, jump, dance, boxing, martial_arts, sports, "
                    "acrobatics, everyday, pantomime, playground, other (see `motiongen kinds`).")
+@click.option("--sequence", default=None, metavar="TEXT", help="genmm: segments 'KIND:SECONDS', e.g. 'walk:4,run:6' (sets the length).")
+@click.option("--prompt", default=None, metavar="TEXT", help="genmm: 'a person walks, then runs' -> a sequence (keyword matching).")
+@click.option("--loop", is_flag=True, help="genmm: seamless cyclic clips (root travel per cycle in loop_root_travel_m).")
 @click.option("--project/--no-project", default=True, show_default=True,
               help="wgan-gp/vrnn: re-make the clips from real motion patches (projection onto the genmm bank).")
 @click.option("--device", default="cpu", show_default=True, help="cpu, cuda[:k] or auto.")
-def command(model_or_ckpt, n, seconds, seed, out, preview, interp, steps, kinds, project, device):
+def command(model_or_ckpt, n, seconds, seed, out, preview, interp, steps, kinds, sequence, prompt, loop, project, device):
     """Sample clips from MODEL_OR_CKPT ("genmm", "wgan-gp", "vrnn" or a checkpoint path) into an .npz.
 
     \b
@@ -66,23 +76,37 @@ def command(model_or_ckpt, n, seconds, seed, out, preview, interp, steps, kinds,
     Examples:
       motiongen sample genmm --n 16 --seconds 4 --seed 0 --out samples.npz --preview grid.png
       motiongen sample genmm --kind dance --n 8 --out dance.npz
+      motiongen sample genmm --sequence "walk:4,run:4" --n 4 --out seq.npz
+      motiongen sample genmm --kind walk --loop --seconds 3 --n 4 --out loops.npz
       motiongen sample vrnn --n 16 --seconds 4 --seed 0 --out samples.npz --preview grid.png
       motiongen sample wgan-gp --interpolate 3 7 --steps 8 --out interp.npz --preview interp.png
     """
+    from motiongen.errors import ValidationError
+    from motiongen.mocap.kinds import parse_prompt
     from motiongen.models import load
 
     gen = load(model_or_ckpt, device=device)
     extra = {}
     if interp is not None:
         a, b = interp
-        batch = gen.interpolate_seeds(a, b, steps, seconds, device=device)
+        batch = gen.interpolate_seeds(a, b, steps, 4.0 if seconds is None else seconds, device=device)
         extra = {"alphas": batch.meta["alphas"], "interpolate": [a, b]}
         labels = [f"{a}->{b} {t:.2f}" for t in batch.meta["alphas"]]
         title = f"{gen.name}: seed {a} -> seed {b}"
     else:
-        batch = gen.sample(n, seconds, seed, device=device, kinds=list(kinds) or None)
+        segments = sequence
+        if prompt is not None:
+            if sequence is not None:
+                raise ValidationError("--sequence and --prompt: give one of them")
+            try:
+                segments = parse_prompt(prompt)
+            except ValueError as e:
+                raise ValidationError(f"--prompt: {e}") from None
+        if seconds is None and segments is None:
+            seconds = 4.0
+        batch = gen.sample(n, seconds, seed, device=device, kinds=list(kinds) or None, sequence=segments, loop=loop)
         labels = [str(s) for s in batch.seeds]
-        title = f"{gen.name}: seeds {seed}..{seed + n - 1}, {seconds:g} s"
+        title = f"{gen.name}: seeds {seed}..{seed + n - 1}, {batch.num_frames / batch.fps:g} s"
     if project and not hasattr(gen, "project"):
         from motiongen.pipeline.run import PROJECTOR_MODEL, generator_for
 

@@ -204,12 +204,27 @@ def gather_weights(weights: np.ndarray) -> np.ndarray:
 
 def gather_animation(gltf: "GLTF2", builder: BufferBuilder, motion: Motion) -> int:
     """One animation: per-joint rotation channels, translation channels for the root (world) and for
-    joints with animated translations; LINEAR, input ``arange(T) / fps`` seconds."""
+    joints with animated translations; LINEAR, input ``arange(T) / fps`` seconds (a loop: ``arange(T + 1)``,
+    the closing key being the first pose again)."""
     from motiongen.exporters.bvh import translated_joints
 
-    times = np.arange(motion.num_frames, dtype=np.float64) / motion.fps
-    inp = gather_accessor(builder, times.astype(np.float32), FLOAT, minmax=True)
     translations = motion.local_translations()
+    q = motion.rotations.astype(np.float32)
+    q /= np.linalg.norm(q, axis=-1, keepdims=True)
+    loop = motion.meta.get("loop")
+    keys = motion.num_frames
+    if isinstance(loop, dict) and loop.get("cyclic"):
+        # a loop's closing key at T/fps: the first pose (sign-continuous with the last), the root moved by
+        # the travel per cycle, so a player looping over the keys' range never skips or repeats a frame
+        t = loop["root_travel_m"]
+        closing = translations[:1].copy()
+        closing[0, 0] += np.array([t["x"], t["y"], t["z"]])
+        translations = np.concatenate([translations, closing])
+        first = q[:1] * np.where(np.sum(q[:1] * q[-1:], axis=-1, keepdims=True) < 0, -1.0, 1.0).astype(np.float32)
+        q = np.concatenate([q, first])
+        keys += 1
+    times = np.arange(keys, dtype=np.float64) / motion.fps
+    inp = gather_accessor(builder, times.astype(np.float32), FLOAT, minmax=True)
     moving = translated_joints(motion)
     moving[0] = True
     samplers, channels = [], []
@@ -220,8 +235,6 @@ def gather_animation(gltf: "GLTF2", builder: BufferBuilder, motion: Motion) -> i
         channels.append(pygltflib.AnimationChannel(
             sampler=len(samplers) - 1, target=pygltflib.AnimationChannelTarget(node=node, path=prop)))
 
-    q = motion.rotations.astype(np.float32)
-    q /= np.linalg.norm(q, axis=-1, keepdims=True)
     for j in range(motion.skeleton.num_joints):
         if moving[j]:
             channel(j, "translation", translations[:, j])

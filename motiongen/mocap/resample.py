@@ -41,3 +41,23 @@ def resample(motion: Motion, fps: float) -> Motion:
     meta = dict(motion.meta)
     meta["resampled_from_fps"] = motion.fps
     return Motion(motion.skeleton, fps, rot, root, motion.name, meta, tr)
+
+
+def resample_loop(motion: Motion, fps: float, travel) -> Motion:
+    """A loop (T frames; frame T would be frame 0 with the root moved by ``travel`` (3,) m) at ``fps``.
+
+    The cycle must be a whole number of frames at the new rate (T · fps / motion.fps integral), so the
+    new loop is seamless too; ValidationError otherwise."""
+    fps = float(fps)
+    if abs(fps - motion.fps) < 1e-9:
+        return motion
+    T = motion.num_frames
+    n = T * fps / motion.fps
+    if abs(n - round(n)) > 1e-6 or round(n) < 2:
+        raise ValidationError(f"a loop of {T} frames at {motion.fps:g} fps lasts {T / motion.fps:g} s, which is not a whole "
+                              f"number of frames at {fps:g} fps; choose a length that is")
+    tr = None if motion.joint_translations is None else np.concatenate([motion.joint_translations, motion.joint_translations[:1]])
+    closed = Motion(motion.skeleton, motion.fps, np.concatenate([motion.rotations, motion.rotations[:1]]),
+                    np.concatenate([motion.root_positions, motion.root_positions[:1] + np.asarray(travel, dtype=np.float64)]),
+                    motion.name, motion.meta, tr)
+    return resample(closed, fps).slice(0, int(round(n)))

@@ -224,8 +224,55 @@ class Generator:
                                   f"measurably works); use genmm for --kind {' --kind '.join(kinds)}")
         return kinds
 
-    def _sample_kinds(self, seeds, frames, dev, kinds: tuple[str, ...]):
-        return self._sample(seeds, frames, dev, kinds=kinds) if kinds else self._sample(seeds, frames, dev)
+    #: whether ``loop=True`` (seamless cyclic clips) is supported
+    supports_loop: ClassVar[bool] = False
+
+    def check_request(self, seconds, kinds=None, sequence=None, loop: bool = False):
+        """Validated (seconds, kinds, segments, loop) of a request: ``sequence`` is a text like
+        "walk:4,run:6" or a list of :class:`~motiongen.mocap.kinds.Segment` (then ``seconds`` may be None:
+        the segments' total); kinds and sequence exclude each other."""
+        from motiongen.mocap.kinds import Segment, parse_sequence
+
+        kinds = self.check_kinds(kinds)
+        segments = None
+        if sequence is not None:
+            if kinds:
+                raise ValidationError("give kinds or a sequence, not both (a sequence names the kind of each segment)")
+            try:
+                segments = parse_sequence(sequence) if isinstance(sequence, str) else tuple(sequence)
+            except ValueError as e:
+                raise ValidationError(str(e)) from None
+            if not segments or not all(isinstance(x, Segment) for x in segments):
+                raise ValidationError("sequence must be a text like 'walk:4,run:6' or a list of Segment")
+            self.check_kinds([k for x in segments for k in x.kinds] or None)
+            if not self.supports_kinds:
+                raise ValidationError(f"{self.name} cannot make sequences of kinds; use genmm")
+            total = float(sum(x.seconds for x in segments))
+            if seconds is not None and abs(float(seconds) - total) > 1e-6:
+                raise ValidationError(f"seconds ({seconds:g}) and the sequence's total ({total:g} s) differ; give one of them")
+            seconds = total
+        if seconds is None:
+            raise ValidationError("seconds is required (or a sequence, whose segments give the length)")
+        if loop and not self.supports_loop:
+            raise ValidationError(f"{self.name} cannot make seamless loops; use genmm for --loop")
+        return seconds, kinds, segments, bool(loop)
+
+    def _sample_request(self, seeds, frames, dev, kinds: tuple[str, ...], segments=None, loop: bool = False):
+        extra = {"kinds": kinds} if kinds else {}
+        if segments is not None:
+            extra["segments"] = segments
+        if loop:
+            extra["loop"] = True
+        return self._sample(seeds, frames, dev, **extra)
+
+    @staticmethod
+    def _request_meta(kinds, segments, loop) -> dict:
+        from motiongen.mocap.kinds import segment_bounds
+
+        meta = {"kinds": list(kinds)} if kinds else {}
+        if segments is not None:
+            meta["segments"] = [{**s.to_dict(), "start_s": a, "end_s": b} for s, (a, b) in zip(segments, segment_bounds(segments))]
+        return meta
 
     @torch.no_grad()
     def sample_normalized(self, n: int, frames: int, seed: int, *, device="cpu", kinds=None) -> torch.Tensor:
@@ -233,29 +280,29 @@ class Generator:
         kinds = self.check_kinds(kinds)
         dev = self._device(device)
         with reproducible(dev):
-            return self._sample_kinds(self._seeds(n, seed), int(frames), dev, kinds)
+            return self._sample_request(self._seeds(n, seed), int(frames), dev, kinds)
 
-    def sample(self, n: int, seconds: float, seed: int, *, device: str = "cpu", kinds=None) -> PositionBatch:
-        """``n`` clips of ``seconds`` at ``fps``; clip i is reproducible from seed ``seed + i``; ``kinds``:
-        kinds of motion to make (generators with ``supports_kinds``)."""
-        seeds = self._seeds(n, seed)
-        frames = self.frames_for(seconds)
-        kinds = self.check_kinds(kinds)
-        z = self.sample_normalized(n, frames, seed, device=device, kinds=kinds)
-        return self.batch(z, seeds, seconds=float(seconds), device=str(resolve_device(device)), **({"kinds": list(kinds)} if kinds else {}))
+    def sample(self, n: int, seconds: float | None, seed: int, *, device: str = "cpu", kinds=None, sequence=None,
+               loop: bool = False) -> PositionBatch:
+        """``n`` clips of ``seconds`` at ``fps``; clip i is reproducible from seed ``seed + i``.
 
-    def sample_seeds(self, seeds, seconds: float, *, device: str = "cpu", kinds=None) -> PositionBatch:
+        ``kinds``: kinds of motion to make; ``sequence``: segments of kinds one after another ("walk:4,run:6",
+        ``seconds`` then comes from it); ``loop``: seamless cyclic clips (generators that support them)."""
+        return self.sample_seeds(self._seeds(n, seed), seconds, device=device, kinds=kinds, sequence=sequence, loop=loop)
+
+    def sample_seeds(self, seeds, seconds: float | None, *, device: str = "cpu", kinds=None, sequence=None,
+                     loop: bool = False) -> PositionBatch:
         """One clip per given seed (clip i equals ``sample(1, seconds, seeds[i])``)."""
         seeds = [check_seed(s) for s in seeds]
         if not seeds:
             raise ValidationError("sample_seeds needs at least one seed")
+        seconds, kinds, segments, loop = self.check_request(seconds, kinds, sequence, loop)
         frames = self.frames_for(seconds)
-        kinds = self.check_kinds(kinds)
         dev = self._device(device)
         with torch.no_grad():
             with reproducible(dev):
-                z = self._sample_kinds(seeds, frames, dev, kinds)
-        return self.batch(z, seeds, seconds=float(seconds), device=str(dev), **({"kinds": list(kinds)} if kinds else {}))
+                z = self._sample_request(seeds, frames, dev, kinds, segments, loop)
+        return self.batch(z, seeds, seconds=float(seconds), device=str(dev), **self._request_meta(kinds, segments, loop))
 
     def encode(self, motion, *, device: str = "cpu") -> np.ndarray:
         """Latents of motions (see subclasses for their shape)."""

@@ -126,7 +126,9 @@ def recipe_sha256(job: Job, group: AssetGroup, seed: int, fmt: str, facts: dict[
     recipe = {
         "motiongen": __version__, "generator": generator, "checkpoint_sha256": ckpt,
         "projection_sha256": facts[PROJECTOR_MODEL][1] if projected else None,
-        "seed": int(seed), "seconds": group.seconds, "fps": group.fps, "format": fmt, "mesh": group.mesh, "kind": group.kind,
+        "seed": int(seed), "seconds": group.clip_seconds(), "fps": group.fps, "format": fmt, "mesh": group.mesh, "kind": group.kind,
+        "segments": None if group.segments() is None else [x.to_dict() for x in group.segments()],
+        "loop": group.loop, "in_place": group.in_place,
         "ik": group.ik.model_dump(mode="json"), "hooks": job.hooks.model_dump(mode="json"),
     }
     return hashlib.sha256(json.dumps(recipe, sort_keys=True).encode()).hexdigest()
@@ -138,9 +140,17 @@ def plan(job: Job, out_dir: Path) -> list[Chunk]:
 
     facts = {m: checkpoint_facts(m) for m in {g.model for g in job.assets} | {PROJECTOR_MODEL}}
     for gi, group in enumerate(job.assets):
-        if group.kind and facts[group.model][0] not in KIND_MODELS:
-            raise JobError(f"assets[{gi}].kind: {facts[group.model][0]} cannot be asked for a kind of motion; "
-                           f"use model genmm for kind {', '.join(group.kind)}")
+        for name in ("kind", "sequence", "prompt", "loop"):
+            if getattr(group, name) and facts[group.model][0] not in KIND_MODELS:
+                what = {"kind": "a kind of motion", "sequence": "a sequence of kinds", "prompt": "a prompt",
+                        "loop": "a seamless loop"}[name]
+                raise JobError(f"assets[{gi}].{name}: {facts[group.model][0]} cannot be asked for {what}; use model genmm")
+        if group.segments():
+            gen = generator_for(group.model)
+            try:
+                gen.schedule_for(group.segments())   # a kind (or pace) with too little data fails before any work
+            except Exception as e:
+                raise JobError(f"assets[{gi}].{'sequence' if group.sequence else 'prompt'}: {e}") from None
     chunks = []
     seen_paths: dict[str, str] = {}
     ordinal = 0
@@ -217,21 +227,40 @@ def _export_skeleton():
     return _MODEL_CACHE["__export_skeleton__"]
 
 
-def solve_clip(batch, k: int, index: int, label: str, cfg):
+def solve_clip(batch, k: int, index: int, label: str, cfg, *, in_place: bool = False):
     """Clip ``k`` of a PositionBatch -> (Motion on the export skeleton, IKResiduals).
 
     The one place a generated clip becomes a Motion: name ``{label}_{seed}_{index:04d}`` and
-    provenance in ``meta`` (generator, seed, checkpoint SHA-256); used by jobs and ``motiongen.generate``.
+    provenance in ``meta`` (generator, seed, checkpoint SHA-256; a sequence's ``segments`` and a loop's
+    ``loop`` record, which the writers put in the asset); used by jobs and ``motiongen.generate``.
+    A loop (``batch.meta["loop"]``) is solved as a ring (:mod:`motiongen.ik.loop`); ``in_place``
+    then removes its horizontal travel.
     """
     import numpy as np
 
     from motiongen.ik import solve
+    from motiongen.ik.loop import in_place as make_in_place
+    from motiongen.ik.loop import solve_loop
 
     seed = int(batch.seeds[k])
     contacts = None if batch.contacts is None else batch.contacts[k]
-    result = solve(batch.positions[k], _export_skeleton(), batch.fps, cfg, contacts=contacts)
-    meta = dict(result.motion.meta)
+    travels = batch.meta.get("loop_root_travel_m")
+    if batch.meta.get("loop") and travels is not None:
+        travel = np.asarray(travels[k], dtype=np.float64)
+        result = solve_loop(batch.positions[k], _export_skeleton(), batch.fps, cfg, travel=travel, contacts=contacts)
+    else:
+        travel = None
+        result = solve(batch.positions[k], _export_skeleton(), batch.fps, cfg, contacts=contacts)
+    motion = result.motion
+    meta = dict(motion.meta)
     meta.update({"generator": batch.generator, "seed": seed, "checkpoint_sha256": str(batch.meta.get("checkpoint_sha256", ""))})
+    if travel is not None:
+        if in_place:
+            motion = make_in_place(motion, travel)
+            travel = travel * np.array([0.0, 1.0, 0.0])
+        meta["loop"] = loop_record(motion.num_frames, motion.fps, travel, in_place)
+    if batch.meta.get("segments"):
+        meta["segments"] = segment_record(batch.meta["segments"], motion.fps)
     residuals = IKResiduals(
         max_position_error_m=float(np.max(result.position_error_m)),
         mean_position_error_m=float(np.mean(result.position_error_m)),
@@ -239,7 +268,40 @@ def solve_clip(batch, k: int, index: int, label: str, cfg):
         foot_skating_before=result.stats.get("foot_skating_before"),
         foot_skating_after=result.stats.get("foot_skating_after"),
     )
-    return result.motion.replace(name=f"{label}_{seed}_{index:04d}", meta=meta), residuals
+    return motion.replace(name=f"{label}_{seed}_{index:04d}", meta=meta), residuals
+
+
+#: how loop assets are laid out (written into each loop asset's metadata)
+LOOP_CONVENTION = ("frames 0..T-1 are one cycle; the last frame does not repeat the first: frame T would be frame 0 "
+                   "with the root moved by root_travel_m. glTF adds a closing key at T/fps (the first pose, root moved), "
+                   "so players that loop over the keys' time range loop seamlessly")
+
+
+def loop_record(frames: int, fps: float, travel, in_place: bool) -> dict:
+    """The ``loop`` metadata of a loop asset (USD customData, glTF extras, the manifest)."""
+    x, y, z = (float(v) for v in travel)
+    return {"cyclic": True, "frames": int(frames), "period_s": frames / float(fps), "in_place": bool(in_place),
+            "root_travel_m": {"x": x, "y": y, "z": z}, "convention": LOOP_CONVENTION}
+
+
+def loop_travel(loop: dict):
+    """(3,) the root travel per cycle of a ``loop`` record."""
+    t = loop["root_travel_m"]
+    return [t["x"], t["y"], t["z"]]
+
+
+def segment_record(segments: list[dict], fps: float) -> dict:
+    """A sequence's segments as named time ranges, ``"<n>_<kind>": {kind, start_s, end_s, start_frame,
+    end_frame[, pace]}`` (nested dicts: USD customData and glTF extras keep them as they are)."""
+    out = {}
+    for n, seg in enumerate(segments):
+        kind = "+".join(seg["kind"]) or "any"
+        rec = {"kind": kind, "start_s": float(seg["start_s"]), "end_s": float(seg["end_s"]),
+               "start_frame": int(round(seg["start_s"] * fps)), "end_frame": int(round(seg["end_s"] * fps))}
+        if seg.get("pace"):
+            rec["pace"] = seg["pace"]
+        out[f"{n}_{kind}"] = rec
+    return out
 
 
 def process_chunk(job: Job, chunk: Chunk, out_dir: str, skip: frozenset[str], hooks=None) -> tuple[list[AssetRecord], list[str]]:
@@ -248,14 +310,15 @@ def process_chunk(job: Job, chunk: Chunk, out_dir: str, skip: frozenset[str], ho
     from motiongen.exporters import export as export_motion
     from motiongen.exporters.mesh import body_mesh
     from motiongen.ik import IKConfig
-    from motiongen.mocap.resample import resample
+    from motiongen.mocap.resample import resample, resample_loop
 
     out = Path(out_dir)
     if hooks is None:
         hooks = load_hooks(job.hooks)
     group: AssetGroup = job.assets[chunk.group_index]
     gen = generator_for(group.model)
-    batch = sample_clips(gen, list(chunk.seeds), group.seconds, project=group.project, kinds=group.kind)
+    batch = sample_clips(gen, list(chunk.seeds), group.clip_seconds(), project=group.project, kinds=group.kind,
+                         sequence=group.segments(), loop=group.loop)
     ckpt_sha = str(batch.meta.get("checkpoint_sha256", ""))
     label = model_label(group.model)
     records: list[AssetRecord] = []
@@ -282,7 +345,7 @@ def process_chunk(job: Job, chunk: Chunk, out_dir: str, skip: frozenset[str], ho
         if not todo:
             continue
         asset_name = f"{group.group}[{clip_index}]"
-        motion, residuals = solve_clip(batch, k, clip_index, label, cfg)
+        motion, residuals = solve_clip(batch, k, clip_index, label, cfg, in_place=group.in_place)
         motion = guarded(lambda: run_stage(hooks, "after_ik", motion, asset=asset_name), asset_name)
         if motion is None:
             continue
@@ -290,7 +353,8 @@ def process_chunk(job: Job, chunk: Chunk, out_dir: str, skip: frozenset[str], ho
         if motion is None:
             continue
         if abs(motion.fps - group.fps) > 1e-9:
-            motion = resample(motion, group.fps)
+            loop = motion.meta.get("loop")
+            motion = resample_loop(motion, group.fps, loop_travel(loop)) if isinstance(loop, dict) else resample(motion, group.fps)
         mesh = body_mesh(motion.skeleton) if group.mesh else None  # cached per skeleton
         for asset in todo:
             path = out / asset.path
@@ -322,6 +386,11 @@ def _provenance(batch, k: int) -> dict:
     (or a projected one) was made from, with their tags and share of the clip."""
     sources = batch.meta.get("sources")
     out = {}
+    if batch.meta.get("segments"):
+        out["segments"] = segment_record(batch.meta["segments"], batch.fps)
+    travels = batch.meta.get("loop_root_travel_m")
+    if batch.meta.get("loop") and travels is not None:
+        out["loop_root_travel_m"] = [float(v) for v in travels[k]]
     if sources is not None and k < len(sources):
         out["sources"] = sources[k]
     if batch.meta.get("projected_by"):
@@ -329,17 +398,19 @@ def _provenance(batch, k: int) -> dict:
     return out
 
 
-def sample_clips(gen, seeds: list[int], seconds: float, *, project: bool = False, kinds=None):
-    """Sample one clip per seed (of ``kinds`` of motion, for generators that support it); with
-    ``project``, a seed model's clips are projected onto real motion (the genmm bank; generators that
-    already are example-based are left as they are)."""
-    batch = _sample_clips(gen, seeds, seconds, kinds)
+def sample_clips(gen, seeds: list[int], seconds: float, *, project: bool = False, kinds=None, sequence=None,
+                 loop: bool = False):
+    """Sample one clip per seed (of ``kinds`` of motion, a ``sequence`` of segments, or seamless
+    ``loop`` clips, for generators that support them); with ``project``, a seed model's clips are
+    projected onto real motion (the genmm bank; generators that already are example-based are left as
+    they are)."""
+    batch = _sample_clips(gen, seeds, seconds, kinds, sequence, loop)
     if project and not hasattr(gen, "project"):
         batch = generator_for(PROJECTOR_MODEL).project(batch)
     return batch
 
 
-def _sample_clips(gen, seeds: list[int], seconds: float, kinds=None):
+def _sample_clips(gen, seeds: list[int], seconds: float, kinds=None, sequence=None, loop: bool = False):
     """One clip per seed. The example-based generator is batch- and thread-independent by construction;
     a network is sampled one clip at a time on one thread, because a batched or multi-threaded
     convolution may round differently with the batch shape or the thread count (a clip's bytes must
@@ -348,10 +419,11 @@ def _sample_clips(gen, seeds: list[int], seconds: float, kinds=None):
 
     from motiongen.core.motion import PositionBatch
 
-    if kinds:
-        gen.check_kinds(kinds)  # a seed model refuses a kind before any work
+    if kinds or sequence is not None or loop:
+        # a seed model refuses a kind, sequence or loop before any work
+        gen.check_request(None if sequence is not None else seconds, kinds, sequence, loop)
     if hasattr(gen, "project"):
-        return gen.sample_seeds(seeds, seconds, kinds=kinds)
+        return gen.sample_seeds(seeds, None if sequence is not None else seconds, kinds=kinds, sequence=sequence, loop=loop)
     if hasattr(gen, "sample_seeds"):
         import torch
 

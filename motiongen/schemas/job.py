@@ -76,6 +76,14 @@ class AssetGroup(_Strict):
     kind: list[str] | None = Field(default=None, description="kinds of motion to make (genmm): one or several of "
                                    "walk, run, jump, dance, boxing, martial_arts, sports, acrobatics, everyday, pantomime, "
                                    "playground, other (`motiongen kinds`); a single string is one kind")
+    sequence: str | None = Field(default=None, max_length=MAX_TEXT, description="genmm: one clip of segments of kinds, "
+                                 "'KIND:SECONDS' comma-separated, e.g. 'walk:4, run:6, slow walk:2'; the clip lasts their total")
+    prompt: str | None = Field(default=None, max_length=MAX_TEXT, description="genmm: a text like 'a person walks slowly, then "
+                               "runs and jumps', turned into a sequence by keyword matching on the dataset's kinds (not a "
+                               "language model); segments last 4 s unless it says 'for N seconds'")
+    loop: bool = Field(default=False, description="genmm: seamless cyclic clips (the last frame leads into the first; the "
+                       "root's travel per cycle is in the asset and the manifest)")
+    in_place: bool = Field(default=False, description="with loop: remove the root's horizontal travel (a treadmill cycle)")
     project: bool = Field(default=True, description="seed models (wgan-gp, vrnn): re-make each clip from real motion patches (manifold projection onto the genmm bank); genmm clips are made that way already")
     count: int = Field(default=8, ge=1, le=MAX_COUNT, description="number of clips")
     seconds: float = Field(default=4.0, gt=0, le=MAX_SECONDS, description="clip length in seconds")
@@ -117,6 +125,56 @@ class AssetGroup(_Strict):
         if v is not None and any(s < 0 or s >= 2**63 for s in v):
             raise ValueError("seeds must be in [0, 2**63)")
         return v
+
+    @field_validator("sequence")
+    @classmethod
+    def _sequence(cls, v):
+        from motiongen.mocap.kinds import parse_sequence
+
+        if v is not None:
+            parse_sequence(v)  # ValueError names the item and what was expected
+        return v
+
+    @field_validator("prompt")
+    @classmethod
+    def _prompt(cls, v):
+        from motiongen.mocap.kinds import parse_prompt
+
+        if v is not None:
+            parse_prompt(v)  # ValueError names the word and lists the known kinds
+        return v
+
+    def segments(self):
+        """The requested sequence of :class:`~motiongen.mocap.kinds.Segment` (from ``sequence`` or
+        ``prompt``), or None for one stretch of ``kind``."""
+        from motiongen.mocap.kinds import parse_prompt, parse_sequence
+
+        if self.sequence is not None:
+            return parse_sequence(self.sequence)
+        if self.prompt is not None:
+            return parse_prompt(self.prompt)
+        return None
+
+    def clip_seconds(self) -> float:
+        """The clip length: the segments' total for a sequence or prompt, else ``seconds``."""
+        segments = self.segments()
+        return float(sum(s.seconds for s in segments)) if segments else float(self.seconds)
+
+    @model_validator(mode="after")
+    def _request(self):
+        given = [n for n in ("kind", "sequence", "prompt") if getattr(self, n) is not None]
+        if len(given) > 1:
+            raise ValueError(f"give one of kind, sequence and prompt, not {' and '.join(given)}")
+        segments = self.segments()
+        if segments:
+            total = sum(s.seconds for s in segments)
+            if "seconds" in self.model_fields_set and abs(total - self.seconds) > 1e-6:
+                raise ValueError(f"seconds ({self.seconds:g}) differs from the {given[0]}'s total ({total:g} s); leave seconds out")
+            if total > MAX_SECONDS:
+                raise ValueError(f"the {given[0]} lasts {total:g} s, over the {MAX_SECONDS:g}-s limit")
+        if self.in_place and not self.loop:
+            raise ValueError("in_place applies to loops: set loop: true too")
+        return self
 
     @model_validator(mode="after")
     def _seeds_match_count(self):

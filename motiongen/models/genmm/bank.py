@@ -91,15 +91,16 @@ def label_contacts(positions: np.ndarray, fps: float, height_m: tuple[float, flo
                            hysteresis=1.25, min_frames=3, smooth_frames=1)
 
 
-def build_bank(dataset, config, *, progress: bool = False) -> BankData:
-    """The bank of a :class:`~motiongen.represent.dataset.Dataset`'s training split (mirrored copies skipped)."""
+def build_bank(dataset, config, *, progress: bool = False, exclude: tuple[str, ...] = ()) -> BankData:
+    """The bank of a :class:`~motiongen.represent.dataset.Dataset`'s training split (mirrored copies
+    skipped; ``exclude``: trial ids left out too, e.g. a kind's held-out take in the per-kind eval)."""
     from motiongen.mocap.canonical import default_export_skeleton
 
     skeleton = default_export_skeleton()
     fps = dataset.fps
     offs = dataset["trial_frame_offsets"]
     keep = [k for k in range(len(dataset["trial_splits"])) if int(dataset["trial_splits"][k]) == 0
-            and not bool(dataset["trial_mirrored"][k])]
+            and not bool(dataset["trial_mirrored"][k]) and str(dataset["trial_ids"][k]) not in set(exclude)]
     if not keep:
         raise ValidationError(f"{dataset.path}: the dataset has no training trials")
     try:

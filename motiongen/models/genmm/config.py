@@ -33,7 +33,7 @@ class GenMMConfig(ConfigMixin):
     rerank: int = 16                    # candidates re-ranked exactly per query in the full search
     propagate_radius: int = 1           # finer levels: candidates from the sources of queries within +-radius
     propagate_jitter: int = 1           # ... each shifted by -jitter..+jitter frames
-    init_noise: float = 0.0             # std (matching-space units) of noise added to the initial collage
+    init_noise: float = 0.0             # retired (noise on the initial collage measured worse); must stay 0
     max_run: float = 0.6                # novelty guard: longest verbatim run from one trial, fraction of the clip ...
     attempts: int = 4                   # ... else the clip is made again from a new collage, at most this often
     guide_weight: float = 1.0           # projection: weight of "follows the seed clip" against "smooth transition"
@@ -53,7 +53,9 @@ class GenMMConfig(ConfigMixin):
             raise ValidationError("steps_per_level, transition_candidates, code_dims and rerank must be >= 1")
         if self.code_dims > 48:
             raise ValidationError(f"code_dims must be at most 48 (exact integer search), got {self.code_dims}")
-        if self.propagate_radius < 0 or self.propagate_jitter < 0 or self.init_noise < 0:
-            raise ValidationError("propagate_radius, propagate_jitter and init_noise must be >= 0")
+        if self.propagate_radius < 0 or self.propagate_jitter < 0:
+            raise ValidationError("propagate_radius and propagate_jitter must be >= 0")
+        if self.init_noise != 0:
+            raise ValidationError("init_noise is retired (it measured worse) and must be 0")
         if self.segment_seconds <= 0 or self.max_seconds <= 0:
             raise ValidationError("segment_seconds and max_seconds must be positive")

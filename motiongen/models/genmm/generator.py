@@ -28,11 +28,23 @@ from motiongen.models.base import Generator
 from motiongen.models.genmm.bank import CONTACT_BLOCK, label_contacts, matching_weights
 from motiongen.models.genmm.config import GenMMConfig
 from motiongen.models.genmm.feet import lock_root_to_contacts
-from motiongen.models.genmm.synthesis import Synthesizer, level_factors
+from motiongen.models.genmm.synthesis import Schedule, Synthesizer, level_factors
 from motiongen.represent.features import encode
 
 #: clips synthesised together (memory ~ 30 MB per 4-s clip in flight; results do not depend on it)
 SYNTH_CHUNK = 16
+
+
+def remove_net_turn(raw: np.ndarray, layout, fps: float) -> np.ndarray:
+    """Loop clips' raw features (N, T, F) with the heading change per cycle (wrapped to (-pi, pi]) spread
+    evenly over the frames and removed, so every cycle faces where the first one did (a full pirouette
+    is kept: 2 pi is no change of heading)."""
+    yaw = layout.slice("root_yaw_rate")
+    out = np.array(raw, copy=True)
+    turn = out[..., yaw].sum(axis=1, keepdims=True) / fps              # (N, 1, 1) rad per cycle
+    residual = (turn + np.pi) % (2 * np.pi) - np.pi
+    out[..., yaw] -= residual * fps / out.shape[1]
+    return out
 
 
 class BankModule(torch.nn.Module):
@@ -59,6 +71,7 @@ class GenMMGenerator(Generator):
     name = "genmm"
     config_cls = GenMMConfig
     supports_kinds = True
+    supports_loop = True
 
     @classmethod
     def net_from_state(cls, config: GenMMConfig, state_dict: dict) -> BankModule:
@@ -93,7 +106,7 @@ class GenMMGenerator(Generator):
                 coarse_basis=self.net.coarse_basis.cpu().numpy().astype(np.float64), rerank=cfg.rerank,
                 radius=cfg.propagate_radius, jitter=cfg.propagate_jitter, steps=cfg.steps_per_level,
                 segment_frames=cfg.segment_seconds * self.fps, transition_candidates=cfg.transition_candidates,
-                init_noise=cfg.init_noise, max_run=cfg.max_run, attempts=cfg.attempts, guide_weight=cfg.guide_weight,
+                max_run=cfg.max_run, attempts=cfg.attempts, guide_weight=cfg.guide_weight,
                 guide_choices=cfg.guide_choices)
         return self._synth
 
@@ -131,50 +144,108 @@ class GenMMGenerator(Generator):
         return self.novelty_index().is_copy(self.to_positions(raw), self.novelty_threshold_m)
 
     # ---- sampling ----------------------------------------------------------------------------
-    def kind_trials(self, kinds) -> np.ndarray:
-        """(K,) bool: the bank trials of any of ``kinds``; refuses a set with too little motion to make
-        new clips from (:data:`motiongen.mocap.kinds.MIN_KIND_SECONDS`)."""
+    def kind_trials(self, kinds, pace: str | None = None) -> np.ndarray:
+        """(K,) bool: the bank trials of any of ``kinds`` (all trials for none), of them the slower or
+        faster half by mean joint speed for ``pace`` "slow" / "fast"; refuses a set with too little
+        motion to make new clips from (:data:`motiongen.mocap.kinds.MIN_KIND_SECONDS`)."""
         from motiongen.mocap.kinds import MIN_KIND_SECONDS, kinds_of
 
-        wanted = set(kinds)
-        tags = self.meta.get("trial_tags") or []
         offs = self.net.offsets.cpu().numpy()
-        mask = np.array([bool(kinds_of(t) & wanted) for t in tags], dtype=bool)
-        if mask.shape[0] != len(offs) - 1:
-            raise ValidationError("this genmm bank records no trial tags, so it cannot select kinds; rebuild it from a dataset "
-                                  "prepared with an index (subset.tsv)")
+        if kinds:
+            wanted = set(kinds)
+            tags = self.meta.get("trial_tags") or []
+            mask = np.array([bool(kinds_of(t) & wanted) for t in tags], dtype=bool)
+            if mask.shape[0] != len(offs) - 1:
+                raise ValidationError("this genmm bank records no trial tags, so it cannot select kinds; rebuild it from a "
+                                      "dataset prepared with an index (subset.tsv)")
+        else:
+            mask = np.ones(len(offs) - 1, dtype=bool)
+        label = ", ".join(kinds) if kinds else "any motion"
+        if pace is not None:
+            if pace not in ("slow", "fast"):
+                raise ValidationError(f"pace must be 'slow' or 'fast', got {pace!r}")
+            speed = self.trial_speeds()
+            median = float(np.median(speed[mask])) if mask.any() else 0.0
+            mask = mask & ((speed <= median) if pace == "slow" else (speed >= median))
+            label = f"{pace} {label}"
         seconds = float(np.diff(offs)[mask].sum() / self.fps)
         if seconds < MIN_KIND_SECONDS:
-            raise ValidationError(f"kind {', '.join(kinds)}: the bank has only {seconds:.0f} s of it ({int(mask.sum())} takes), "
+            raise ValidationError(f"kind {label}: the bank has only {seconds:.0f} s of it ({int(mask.sum())} takes), "
                                   f"too little to make new clips from without copying (at least {MIN_KIND_SECONDS:g} s); "
                                   "see `motiongen kinds`")
         return mask
 
-    def _sample(self, seeds, frames, dev, kinds: tuple[str, ...] = ()):
+    def trial_speeds(self) -> np.ndarray:
+        """(K,) mean joint speed (m/s, world) of each bank trial: what "slow" and "fast" sort by."""
+        if getattr(self, "_speeds", None) is None:
+            self._speeds = np.array([float(np.linalg.norm(np.diff(p, axis=0), axis=-1).mean() * self.fps) if len(p) > 1 else 0.0
+                                     for p in self.bank_positions()])
+        return self._speeds
+
+    def schedule_for(self, segments) -> Schedule:
+        """The synthesis schedule of a sequence of :class:`~motiongen.mocap.kinds.Segment`."""
+        total = float(sum(s.seconds for s in segments))
+        ends = tuple(float(e) for e in np.cumsum([s.seconds for s in segments]) / total)
+        masks = tuple(None if (not s.kinds and s.pace is None) else self.kind_trials(s.kinds, s.pace) for s in segments)
+        return Schedule(ends, masks)
+
+    def _sample(self, seeds, frames, dev, kinds: tuple[str, ...] = (), segments=None, loop: bool = False):
         syn = self.synthesizer
-        trials = self.kind_trials(kinds) if kinds else None
+        if segments is None:
+            trials = self.kind_trials(kinds) if kinds else None
+            schedule = Schedule((1.0,), (trials,))
+        else:
+            schedule = self.schedule_for(segments)
         reject = self._is_copy if self.novelty_threshold_m is not None else None
         out, runs, sources = [], [], []
         for s in range(0, len(seeds), SYNTH_CHUNK):
-            out.append(syn.run([np.random.default_rng(int(x)) for x in seeds[s:s + SYNTH_CHUNK]], int(frames), reject=reject,
-                               trials=trials))
-            runs.append(syn.last_runs)
-            sources += [self._source_summary(row) for row in syn.last_trials]
-        self._last_runs = np.concatenate(runs)
-        self._last_sources = sources
+            res = syn.run([np.random.default_rng(int(x)) for x in seeds[s:s + SYNTH_CHUNK]], int(frames), reject=reject,
+                          schedule=schedule, cyclic=loop)
+            out.append(res.X)
+            runs.append(res.runs)
+            sources += [self._source_summary(row) for row in res.trials]
+        # handed to batch() with the clips (see Generator._sample_request): provenance of each clip
+        self._made = {"longest_source_run": [float(r) for r in np.concatenate(runs)], "sources": sources, "loop": loop}
         return torch.from_numpy(np.concatenate(out) / self.weights)   # z-scores, float64
 
     def batch(self, normalized: torch.Tensor, seeds, **meta) -> PositionBatch:
         raw = self.denormalize(normalized)
-        contacts = raw[..., self.layout.slice(CONTACT_BLOCK)] > 0.5
-        positions = self._positions(raw, contacts)
-        runs = self.__dict__.pop("_last_runs", None)  # set by the _sample call that made these clips
-        sources = self.__dict__.pop("_last_sources", None)
-        if runs is not None and len(runs) == raw.shape[0]:
-            meta = {**meta, "longest_source_run": [float(r) for r in runs], "sources": sources}
+        made = self.__dict__.pop("_made", None) or {}  # set by the _sample call that made these clips
+        if made and len(made["sources"]) == raw.shape[0]:
+            meta = {**meta, "longest_source_run": made["longest_source_run"], "sources": made["sources"]}
+        if made.get("loop"):
+            raw = remove_net_turn(raw, self.layout, self.fps)
+            contacts = raw[..., self.layout.slice(CONTACT_BLOCK)] > 0.5
+            positions, travel = self._loop_positions(raw, contacts)
+            meta = {**meta, "loop": True, "loop_root_travel_m": travel.tolist()}
+        else:
+            contacts = raw[..., self.layout.slice(CONTACT_BLOCK)] > 0.5
+            positions = self._positions(raw, contacts)
         return PositionBatch(positions, self.skeleton, self.fps, np.asarray(seeds, dtype=np.int64), self.name,
                              {"checkpoint_sha256": self.sha256, "generator": self.name, "config": self.config.to_dict(), **meta},
                              contacts=contacts)
+
+    def _loop_positions(self, raw: np.ndarray, contacts: np.ndarray, margin: int = 8) -> tuple[np.ndarray, np.ndarray]:
+        """Loop clips (N, T, 62) -> positions (N, T, 19, 3) starting at the origin facing +Z, and each
+        loop's root travel per cycle (N, 3) m: frame T (the next cycle's frame 0) is frame 0 moved by it.
+
+        Decoded (and the root re-locked to the planted feet) over the loop extended by ``margin`` frames
+        on both sides, so the seam is decoded like any other frame."""
+        from motiongen.represent.features import _rotate_y, heading_angles
+
+        T = raw.shape[1]
+        m = min(margin, T)
+        ext = np.concatenate([raw[:, T - m:], raw, raw[:, :m + 1]], axis=1)
+        c_ext = np.concatenate([contacts[:, T - m:], contacts, contacts[:, :m + 1]], axis=1)
+        P = self._positions(ext, c_ext)
+        out, travel = [], []
+        for clip in P:
+            origin = clip[m, 0] * np.array([1.0, 0.0, 1.0])
+            theta = heading_angles(clip[m:m + 1])[0]
+            clip = _rotate_y(clip - origin, np.full(clip.shape[:2], -theta))
+            out.append(clip[m:m + T])
+            travel.append((clip[m + T, 0] - clip[m, 0]) * np.array([1.0, 0.0, 1.0]))
+        return np.stack(out), np.stack(travel)
 
     def _source_summary(self, trial_per_patch: np.ndarray) -> list[dict]:
         """The training trials a clip was made from: [{"trial", "tags", "share"}], largest share first."""
@@ -207,8 +278,9 @@ class GenMMGenerator(Generator):
         rngs = [np.random.default_rng([int(max(s, 0)), 1]) for s in batch.seeds]
         out, sources = [], []
         for s in range(0, len(init), SYNTH_CHUNK):
-            out.append(syn.run(rngs[s:s + SYNTH_CHUNK], frames, init=init[s:s + SYNTH_CHUNK]))
-            sources += [self._source_summary(row) for row in syn.last_trials]
+            res = syn.run(rngs[s:s + SYNTH_CHUNK], frames, init=init[s:s + SYNTH_CHUNK])
+            out.append(res.X)
+            sources += [self._source_summary(row) for row in res.trials]
         out = np.concatenate(out)
         raw = self.denormalize(torch.from_numpy(out / self.weights))
         contacts = raw[..., self.layout.slice(CONTACT_BLOCK)] > 0.5

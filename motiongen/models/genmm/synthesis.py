@@ -68,6 +68,33 @@ def unfold(x: np.ndarray, p: int) -> np.ndarray:
     return x[:, idx]
 
 
+def resample_periodic(x: np.ndarray, n: int) -> np.ndarray:
+    """Linear resampling along axis -2 of a *cyclic* sequence from T to n frames (frame T is frame 0)."""
+    T = x.shape[-2]
+    if T == n:
+        return np.array(x, dtype=np.float64, copy=True)
+    t = np.arange(n) * (T / n)
+    i0 = np.floor(t).astype(np.int64) % T
+    w = (t - np.floor(t))[:, None]
+    return (1.0 - w) * x[..., i0, :] + w * x[..., (i0 + 1) % T, :]
+
+
+def unfold_cyclic(x: np.ndarray, p: int) -> np.ndarray:
+    """(N, L, F) cyclic -> (N, L, p, F): the patch starting at every frame, wrapping past the end."""
+    L = x.shape[1]
+    idx = (np.arange(L)[:, None] + np.arange(p)[None, :]) % L
+    return x[:, idx]
+
+
+def fold_cyclic(patches: np.ndarray) -> np.ndarray:
+    """Average the wrapping patches (N, L, p, F) of :func:`unfold_cyclic` back into (N, L, F)."""
+    N, L, p, F = patches.shape
+    out = np.zeros((N, L, F))
+    for k in range(p):
+        out += np.roll(patches[:, :, k], k, axis=1)   # patch i's frame k is clip frame i + k
+    return out / p
+
+
 @dataclass
 class Level:
     """The bank at one pyramid level: trials resampled by ``factor``, and the valid patch starts.
@@ -155,11 +182,7 @@ def build_codes(level: Level, mean: np.ndarray, basis: np.ndarray) -> CodeIndex:
     return CodeIndex(mean, basis, scale, torch.from_numpy(augmented.astype(np.float32)))
 
 
-GUIDE_CANDIDATES = 16
-GUIDE_WEIGHTS = None
-
-
-def exact_choice(level: Level, queries: np.ndarray, candidates: np.ndarray, weights: np.ndarray | None = None) -> np.ndarray:
+def exact_choice(level: Level, queries: np.ndarray, candidates: np.ndarray) -> np.ndarray:
     """For queries (M, p, F) and candidate patch indices (M, C) (-1 = none), the nearest candidate (M,).
 
     Candidates are de-duplicated per query first (neighbouring queries propose the same sources);
@@ -175,8 +198,6 @@ def exact_choice(level: Level, queries: np.ndarray, candidates: np.ndarray, weig
         raise ValidationError("no valid candidate patch for some query")
     cand = order[rows, cols]
     diff = level.gather(cand) - queries[rows].astype(np.float32)
-    if weights is not None:
-        diff = diff * weights.astype(np.float32)
     d = (diff * diff).sum(axis=(-2, -1))
     # per query: smallest distance, then smallest index (cand is ascending within a row)
     pick = np.lexsort((cand, d, rows))
@@ -273,12 +294,42 @@ def fold(patches: np.ndarray, length: int) -> np.ndarray:
     return out / count
 
 
+@dataclass
+class Schedule:
+    """What each stretch of a clip may be made from: segment ``s`` covers the clip fractions
+    ``[ends[s-1], ends[s])`` and uses the bank trials ``trials[s]`` ((K,) bool, None = all)."""
+
+    ends: tuple[float, ...] = (1.0,)
+    trials: tuple[np.ndarray | None, ...] = (None,)
+
+    def bounds(self, length: int) -> np.ndarray:
+        """(S,) end frame of each segment in a sequence of ``length`` frames (the last is ``length``)."""
+        b = np.rint(np.asarray(self.ends) * length).astype(np.int64)
+        b[-1] = length
+        return b
+
+    def segment_of(self, frames: np.ndarray, length: int) -> np.ndarray:
+        return np.searchsorted(self.bounds(length), frames, side="right").clip(0, len(self.ends) - 1)
+
+
+@dataclass
+class SynthesisResult:
+    """Clips of one :meth:`Synthesizer.run`: ``X`` (N, frames, F) matching space; ``runs`` (N,) each
+    clip's longest verbatim run (fraction of its length); ``trials`` (N, Q) the bank trial each
+    finest-level patch came from; ``rejected`` (N,) whether the kept attempt is still a near copy."""
+
+    X: np.ndarray
+    runs: np.ndarray
+    trials: np.ndarray
+    rejected: np.ndarray
+
+
 class Synthesizer:
     """The bank's pyramid and coarse index, and :meth:`run` for clips of one length."""
 
     def __init__(self, trials: list[np.ndarray], *, patch: int, factors: list[float], coarse_mean: np.ndarray,
                  coarse_basis: np.ndarray, rerank: int, radius: int, jitter: int, steps: int,
-                 segment_frames: float, transition_candidates: int, init_noise: float, max_run: float = 1.0,
+                 segment_frames: float, transition_candidates: int, max_run: float = 1.0,
                  attempts: int = 1, guide_weight: float = 1.0, guide_choices: int = 1):
         if not trials:
             raise ValidationError("the exemplar bank is empty")
@@ -291,84 +342,108 @@ class Synthesizer:
         self.rerank, self.radius, self.jitter, self.steps = int(rerank), int(radius), int(jitter), int(steps)
         self.segment_frames = float(segment_frames)
         self.transition_candidates = int(transition_candidates)
-        self.init_noise = float(init_noise)
         self.max_run, self.attempts = float(max_run), max(1, int(attempts))
         self.guide_weight = float(guide_weight)
         self.guide_choices = max(1, int(guide_choices))
         self.width = trials[0].shape[1]
 
     # ---- the pyramid of one request -------------------------------------------------------------
-    def synthesis_frames(self, frames: int) -> int:
+    def synthesis_frames(self, frames: int, cyclic: bool = False) -> int:
         """Frames actually synthesised for a clip of ``frames``: short clips are cut from a clip whose
-        coarsest level still holds two patches."""
+        coarsest level still holds two patches (a loop is made at its own length)."""
+        if cyclic:
+            return int(frames)
         return max(int(frames), int(np.ceil(2 * self.patch / self.factors[0])))
 
-    def lengths(self, frames: int) -> list[int]:
+    def min_loop_frames(self) -> int:
+        """The shortest loop: its coarsest level must be longer than a patch."""
+        return int(np.ceil((self.patch + 1) / self.factors[0]))
+
+    def lengths(self, frames: int, cyclic: bool = False) -> list[int]:
         """Clip length at each level for a clip of ``frames`` (see :meth:`synthesis_frames`)."""
-        T = self.synthesis_frames(frames)
-        out = [max(2 * self.patch, int(round(T * f))) for f in self.factors]
+        T = self.synthesis_frames(frames, cyclic)
+        least = self.patch + 1 if cyclic else 2 * self.patch
+        out = [max(least, int(round(T * f))) for f in self.factors]
         out[-1] = T
         return out
 
     # ---- step 2: the initial collage ---------------------------------------------------------------
     def collage(self, rngs: list[np.random.Generator], total: int, first: np.ndarray | None = None,
-                allowed: np.ndarray | None = None) -> np.ndarray:
-        """(N, total, F) frames of the coarsest level: chained real segments (see module doc).
+                schedule: Schedule | None = None, allowed: list | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """(N, total, F) frames of the coarsest level: chained real segments (see module doc), and each
+        clip's first (trial, start frame) (N, 2), which a retry keeps.
 
-        Clips are advanced together (one batched search per transition round); each clip's draws
-        come from its own rng in a fixed order, and the search is exact, so a clip's collage does not
-        depend on the others.
+        With a :class:`Schedule`, a piece never crosses a segment boundary and the transition into the
+        next segment is matched among that segment's trials (``allowed``: its patch masks). Clips are
+        advanced together (one batched search per transition round and segment); each clip's draws come
+        from its own rng in a fixed order, and the search is exact, so a clip's collage does not depend
+        on the others.
         """
         lev = self.levels[0]
         p = self.patch
+        schedule = schedule or Schedule()
+        allowed = allowed or [None]
+        bounds = schedule.bounds(total)
         seg = max(p, int(round(self.segment_frames * self.factors[0])))
         N = len(rngs)
         pieces: list[list[np.ndarray]] = [[] for _ in range(N)]
         have = np.zeros(N, dtype=np.int64)
         trial = np.zeros(N, dtype=np.int64)
         start = np.zeros(N, dtype=np.int64)
+        starts = [np.arange(lev.num_patches) if a is None else np.nonzero(a)[0] for a in allowed]
 
-        starts = np.arange(lev.num_patches) if allowed is None else np.nonzero(allowed)[0]
-
-        def restart(c):
-            b = np.array([starts[rngs[c].integers(len(starts))]])
+        def restart(c, s):
+            b = np.array([starts[s][rngs[c].integers(len(starts[s]))]])
             trial[c] = lev.patch_trial(b)[0]
             start[c] = lev.patch_start_frame(b)[0]
 
         for c in range(N):
-            restart(c)
+            restart(c, 0)
             if first is not None:  # a retry keeps the clip's first segment (its activity) and redraws the rest
                 trial[c], start[c] = first[c]
-        self.last_first = np.stack([trial, start], axis=1)
+        first_out = np.stack([trial, start], axis=1)
         active = list(range(N))
         while active:
             for c in active:
-                end = min(int(lev.offsets[trial[c] + 1]), int(start[c]) + seg)
+                room = int(bounds[schedule.segment_of(np.array([have[c]]), total)[0]] - have[c])
+                end = min(int(lev.offsets[trial[c] + 1]), int(start[c]) + min(seg, max(room, 1)))
                 pieces[c].append(lev.frames[start[c]:end])
                 have[c] += end - start[c]
             active = [c for c in active if have[c] < total]
             if not active:
                 break
-            tails = np.stack([np.concatenate(pieces[c])[-p:] for c in active])
-            cands = code_search(lev, self.index, tails, self.rerank, exclude_trial=trial[active], allowed=allowed)
-            for row, c in enumerate(active):
-                cand = cands[row][cands[row] >= 0]
-                # exact order among the code candidates; continue after the matched patch, where there is room
-                d = ((lev.gather(cand) - tails[row]) ** 2).sum(axis=(-2, -1))
-                cand = cand[np.lexsort((cand, d))]
-                nk = lev.patch_trial(cand)
-                nxt = lev.patch_start_frame(cand) + p
-                room = nxt < lev.offsets[nk + 1]
-                if not room.any():  # nothing continues: restart anywhere
-                    restart(c)
-                    continue
-                nk, nxt = nk[room], nxt[room]
-                pick = int(rngs[c].integers(min(self.transition_candidates, len(nk))))
-                trial[c], start[c] = nk[pick], nxt[pick]
-        x = np.stack([np.concatenate(pc)[:total] for pc in pieces])
-        if self.init_noise > 0:
-            x = x + np.stack([r.standard_normal(x.shape[1:]) for r in rngs]) * self.init_noise
-        return x
+            segs = schedule.segment_of(have[active], total)
+            for s in np.unique(segs):   # one batched search per segment (one in all without a schedule)
+                group = [c for c, g in zip(active, segs) if g == s]
+                tails = np.stack([np.concatenate(pieces[c])[-p:] for c in group])
+                cands = code_search(lev, self.index, tails, self.rerank, exclude_trial=trial[group], allowed=allowed[s])
+                for row, c in enumerate(group):
+                    cand = cands[row][cands[row] >= 0]
+                    # exact order among the code candidates; continue after the matched patch, where there is room
+                    d = ((lev.gather(cand) - tails[row]) ** 2).sum(axis=(-2, -1))
+                    cand = cand[np.lexsort((cand, d))]
+                    nk = lev.patch_trial(cand)
+                    nxt = lev.patch_start_frame(cand) + p
+                    room = nxt < lev.offsets[nk + 1]
+                    if not room.any():  # nothing continues: restart anywhere in the segment
+                        restart(c, s)
+                        continue
+                    nk, nxt = nk[room], nxt[room]
+                    pick = int(rngs[c].integers(min(self.transition_candidates, len(nk))))
+                    trial[c], start[c] = nk[pick], nxt[pick]
+        return np.stack([np.concatenate(pc)[:total] for pc in pieces]), first_out
+
+    def loop_collage(self, rngs, total: int, first=None, schedule=None, allowed=None) -> tuple[np.ndarray, np.ndarray]:
+        """A loop's initial collage (N, total, F): a collage one segment longer is made, and each clip keeps
+        the window of ``total`` frames whose continuation past its end best matches its beginning
+        (the seam starts as the closest pair of poses a segment apart, as a motion graph finds loops)."""
+        p = self.patch
+        extra = max(p, int(round(self.segment_frames * self.factors[0])))
+        X, firsts = self.collage(rngs, total + extra + p, first, schedule, allowed)
+        shifts = np.arange(extra + 1)
+        d = np.stack([((X[:, a:a + p] - X[:, a + total:a + total + p]) ** 2).sum(axis=(1, 2)) for a in shifts], axis=1)
+        best = np.argmin(d, axis=1)               # first minimum: deterministic
+        return np.stack([X[n, a:a + total] for n, a in enumerate(best)]), firsts
 
     def guided_collage(self, X: np.ndarray, rngs=None) -> np.ndarray:
         """Manifold projection's start (N, L0, F): a chain of real segments that follows the coarse seed
@@ -414,35 +489,46 @@ class Synthesizer:
         return out
 
     # ---- step 3: match and blend -----------------------------------------------------------------
-    def _full_step(self, X: np.ndarray, allowed: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+    def _full_step(self, X: np.ndarray, schedule: Schedule, allowed: list, cyclic: bool) -> tuple[np.ndarray, np.ndarray]:
         lev = self.levels[0]
-        q = unfold(X, self.patch)
+        p = self.patch
+        q = unfold_cyclic(X, p) if cyclic else unfold(X, p)
         N, Q = q.shape[:2]
-        flat = q.reshape(N * Q, self.patch, -1)
-        cand = code_search(lev, self.index, flat, self.rerank, allowed=allowed)
-        choice = exact_choice(lev, flat, cand).reshape(N, Q)
-        return fold(lev.gather(choice), X.shape[1]), choice
+        flat = q.reshape(N * Q, p, -1)
+        # each query searches the trials of the segment its centre frame lies in
+        centre = (np.arange(Q) + p // 2) % X.shape[1]
+        segs = np.tile(schedule.segment_of(centre, X.shape[1]), N)
+        choice = np.empty(N * Q, dtype=np.int64)
+        for s in np.unique(segs):
+            rows = np.nonzero(segs == s)[0]
+            cand = code_search(lev, self.index, flat[rows], self.rerank, allowed=allowed[s])
+            choice[rows] = exact_choice(lev, flat[rows], cand)
+        choice = choice.reshape(N, Q)
+        patches = lev.gather(choice)
+        return (fold_cyclic(patches) if cyclic else fold(patches, X.shape[1])), choice
 
-    def _propagate_step(self, level: int, X: np.ndarray, trial: np.ndarray, local: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    def _propagate_step(self, level: int, X: np.ndarray, trial: np.ndarray, local: np.ndarray,
+                        cyclic: bool = False) -> tuple[np.ndarray, np.ndarray]:
         """One pass at a finer level from the current sources (trial, local start) of every query (N, Q)."""
         lev = self.levels[level]
         p = self.patch
-        q = unfold(X, p)
+        q = unfold_cyclic(X, p) if cyclic else unfold(X, p)
         N, Q = q.shape[:2]
         i = np.arange(Q)
         shifts = np.arange(-self.jitter, self.jitter + 1)
         cands = []
         for d in range(-self.radius, self.radius + 1):
-            src = np.clip(i + d, 0, Q - 1)
+            src = (i + d) % Q if cyclic else np.clip(i + d, 0, Q - 1)
             k = trial[:, src]                                            # (N, Q)
-            f = local[:, src] + (i - src)[None, :]
+            f = local[:, src] + ((-d) if cyclic else (i - src)[None, :])
             for s in shifts:
                 ff = f + s
                 ok = (ff >= 0) & (ff <= lev.lengths[k] - p)
                 cands.append(np.where(ok, lev.patch_offsets[k] + np.clip(ff, 0, None), -1))
         cand = np.stack(cands, axis=-1).reshape(N * Q, -1)
         choice = exact_choice(lev, q.reshape(N * Q, p, -1), cand).reshape(N, Q)
-        return fold(lev.gather(choice), X.shape[1]), choice
+        patches = lev.gather(choice)
+        return (fold_cyclic(patches) if cyclic else fold(patches, X.shape[1])), choice
 
     def _sources(self, level: int, choice: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         lev = self.levels[level]
@@ -450,33 +536,44 @@ class Synthesizer:
         return k, choice - lev.patch_offsets[k]
 
     def _map_sources(self, src_level: int, dst_level: int, trial: np.ndarray, local: np.ndarray, Q_dst: int,
-                     L_src: int, L_dst: int) -> tuple[np.ndarray, np.ndarray]:
+                     L_src: int, L_dst: int, cyclic: bool = False) -> tuple[np.ndarray, np.ndarray]:
         """Sources of the queries of a finer level, read off the coarser level's choice at the same clip time."""
         a, b = self.levels[src_level], self.levels[dst_level]
         Q_src = trial.shape[1]
         u = np.arange(Q_dst) * (L_src / L_dst)                 # query start in coarse-clip frames
-        i_src = np.clip(np.rint(u).astype(np.int64), 0, Q_src - 1)
+        near = np.rint(u).astype(np.int64)
+        i_src = near % Q_src if cyclic else np.clip(near, 0, Q_src - 1)
         k = trial[:, i_src]
-        f_src = local[:, i_src] + (u - i_src)[None, :]          # source frame (coarse trial frames)
+        f_src = local[:, i_src] + (u - (near if cyclic else i_src))[None, :]   # source frame (coarse trial frames)
         ratio = (b.lengths[k] - 1) / np.maximum(a.lengths[k] - 1, 1)
         f = np.rint(f_src * ratio).astype(np.int64)
         return k, np.clip(f, 0, np.maximum(b.lengths[k] - self.patch, 0))
 
     def run(self, rngs: list[np.random.Generator], frames: int, init: np.ndarray | None = None, reject=None,
-            trials: np.ndarray | None = None) -> np.ndarray:
-        """Clips (N, frames, F) in the matching space: one rng per clip (from its seed) for the collage,
-        or ``init`` (N, T0, F) sequences that the coarsest level starts from instead (manifold projection).
+            trials: np.ndarray | None = None, schedule: Schedule | None = None, cyclic: bool = False) -> SynthesisResult:
+        """Clips of ``frames`` in the matching space (:class:`SynthesisResult`): one rng per clip (from its
+        seed) for the collage, or ``init`` (N, T0, F) sequences that the coarsest level starts from
+        instead (manifold projection).
+
+        ``trials`` (K,) bool: the only bank trials the clips may be made from (the requested kinds), None
+        for all; or a :class:`Schedule` of segments, each with its own trials (a sequence of kinds).
+        ``cyclic``: the clip is a loop — patches wrap from the last frame into the first at every level,
+        so frame ``frames`` would be frame 0 again (collage clips only).
 
         Novelty guards (collage clips only): a clip whose longest verbatim run from one trial
         (consecutive frames of the finest level taken from consecutive frames of one source) exceeds
         ``max_run`` of its length, or that ``reject(clips (M, frames, F)) -> (M,) bool`` flags (the
         generator's near-copy test), is made again from a new collage (its rng continues; the first
         segment, i.e. its activity, is kept), up to ``attempts`` times; the best attempt is kept (not
-        flagged, then shortest run). ``self.last_runs`` holds each clip's run (fraction of its length),
-        ``self.last_rejected`` whether the kept attempt is still flagged, ``self.last_trials`` (N, Q) the
-        bank trial each finest-level patch came from. ``trials`` (K,) bool: the only bank trials the clips
-        may be made from (the requested kinds), None for all.
+        flagged, then shortest run).
         """
+        if schedule is None:
+            schedule = Schedule((1.0,), (None if trials is None else np.asarray(trials, dtype=bool),))
+        if init is not None and (cyclic or len(schedule.ends) > 1):
+            raise ValidationError("projection makes neither loops nor sequences")
+        if cyclic and frames < self.min_loop_frames():
+            raise ValidationError(f"a loop must be at least {self.min_loop_frames()} frames long, got {frames}")
+        allowed = [None if t is None else self._allowed_patches(np.asarray(t, dtype=bool)) for t in schedule.trials]
         N = len(rngs) if init is None else int(np.shape(init)[0])
         out = np.zeros((N, frames, self.width))
         best = np.full(N, np.inf)
@@ -484,28 +581,26 @@ class Synthesizer:
         todo = np.arange(N)
         first = None
         kept_trials = None
-        allowed = None if trials is None else self._allowed_patches(np.asarray(trials, dtype=bool))
         for attempt in range(self.attempts if init is None else 1):
-            X, runs = self._run_once([rngs[i] for i in todo] if rngs else None, frames,
-                                     None if init is None else np.asarray(init)[todo], first, allowed)
+            X, runs, patch_trials, firsts = self._run_once([rngs[i] for i in todo] if rngs else None, frames,
+                                                           None if init is None else np.asarray(init)[todo], first,
+                                                           schedule, allowed, cyclic)
             copy = np.zeros(len(todo), dtype=bool) if (reject is None or init is not None) else np.asarray(reject(X), dtype=bool)
             better = (~copy & flagged[todo]) | ((copy == flagged[todo]) & (runs < best[todo]))
             out[todo[better]] = X[better]
             if kept_trials is None:
-                kept_trials = np.zeros((N, self._last_trial.shape[1]), dtype=np.int64)
-            kept_trials[todo[better]] = self._last_trial[better]
+                kept_trials = np.zeros((N, patch_trials.shape[1]), dtype=np.int64)
+            kept_trials[todo[better]] = patch_trials[better]
             best[todo[better]] = runs[better]
             flagged[todo[better]] = copy[better]
             again = (runs > self.max_run) | copy
             if init is None:
-                first = self.last_first[again]
+                first = firsts[again]
             todo = todo[again]
             if todo.size == 0:
                 break
-        self.last_runs = best
-        self.last_trials = kept_trials
-        self.last_rejected = flagged & (best < np.inf) if init is None and reject is not None else np.zeros(N, dtype=bool)
-        return out
+        rejected = flagged & (best < np.inf) if init is None and reject is not None else np.zeros(N, dtype=bool)
+        return SynthesisResult(out, best, kept_trials, rejected)
 
     def _allowed_patches(self, trials: np.ndarray) -> np.ndarray:
         """(B,) bool: the coarsest level's patches that lie in the allowed trials (K,)."""
@@ -517,29 +612,38 @@ class Synthesizer:
             raise ValidationError("the allowed bank trials are all too short for a patch at the coarsest level")
         return allowed
 
-    def _run_once(self, rngs, frames: int, init, first=None, allowed=None) -> tuple[np.ndarray, np.ndarray]:
-        lengths = self.lengths(frames)
-        if init is None:
-            X = self.collage(rngs, lengths[0], first, allowed)
+    def _run_once(self, rngs, frames: int, init, first, schedule: Schedule, allowed: list, cyclic: bool):
+        """One attempt: (X (N, frames, F), runs (N,), patch trials (N, Q), first segments (N, 2) or None)."""
+        lengths = self.lengths(frames, cyclic)
+        firsts = None
+        if init is None and cyclic and len(schedule.ends) == 1:
+            X, firsts = self.loop_collage(rngs, lengths[0], first, schedule, allowed)
+        elif init is None:
+            X, firsts = self.collage(rngs, lengths[0], first, schedule, allowed)
         else:
             X = self.guided_collage(resample_linear(np.asarray(init, dtype=np.float64), lengths[0]), rngs)
+        resample = resample_periodic if cyclic else resample_linear
         trial = local = None
         for level, n in enumerate(lengths):
             if level > 0:
-                X = resample_linear(X, n)
-                trial, local = self._map_sources(level - 1, level, trial, local, n - self.patch + 1, lengths[level - 1], n)
+                X = resample(X, n)
+                Q = n if cyclic else n - self.patch + 1
+                trial, local = self._map_sources(level - 1, level, trial, local, Q, lengths[level - 1], n, cyclic)
             for _ in range(self.steps):
                 if level == 0:
-                    X, choice = self._full_step(X, allowed)
+                    X, choice = self._full_step(X, schedule, allowed, cyclic)
                 else:
-                    X, choice = self._propagate_step(level, X, trial, local)
+                    X, choice = self._propagate_step(level, X, trial, local, cyclic)
                 trial, local = self._sources(level, choice)
-        self._last_trial = trial
-        return X[:, :frames], self.longest_runs(trial, local) / lengths[-1]
+        runs = self.longest_runs(trial, local, cyclic)
+        return X[:, :frames], np.minimum(runs, lengths[-1]) / lengths[-1], trial, firsts
 
-    def longest_runs(self, trial: np.ndarray, local: np.ndarray) -> np.ndarray:
+    def longest_runs(self, trial: np.ndarray, local: np.ndarray, cyclic: bool = False) -> np.ndarray:
         """(N,) frames of the longest stretch of consecutive patches taken from consecutive frames of one
-        trial (the patch length included), from the finest level's sources (N, Q)."""
+        trial (the patch length included), from the finest level's sources (N, Q); a loop's runs may
+        go on across its seam."""
+        if cyclic:
+            trial, local = np.concatenate([trial, trial], axis=1), np.concatenate([local, local], axis=1)
         step = local[:, 1:] - local[:, :-1]
         # a source that stalls or skips a frame is still the same take (the jitter of the propagation)
         cont = (trial[:, 1:] == trial[:, :-1]) & (step >= 0) & (step <= 2)

@@ -21,8 +21,9 @@ CONFIG = GenMMConfig
 
 
 def build_checkpoint(*, data: str | Path, out: str | Path, overrides: tuple[str, ...] = (), progress: bool = True,
-                     log=print, **ignored) -> dict:
-    """Build the bank of dataset ``data`` into ``out/model.pt``; returns a summary like the trained models'."""
+                     log=print, exclude_trials: tuple[str, ...] = (), **ignored) -> dict:
+    """Build the bank of dataset ``data`` into ``out/model.pt`` (``exclude_trials``: training trial ids left
+    out); returns a summary like the trained models'."""
     from motiongen.mocap.canonical import default_export_skeleton, feature_skeleton_from
     from motiongen.models.checkpoint import save_checkpoint
     from motiongen.models.genmm.bank import BANK_LAYOUT, CONTACT_BLOCK, build_bank, fit_normalizer, matching_weights
@@ -37,7 +38,7 @@ def build_checkpoint(*, data: str | Path, out: str | Path, overrides: tuple[str,
     t0 = time.perf_counter()
     config = GenMMConfig().with_overrides(list(overrides))
     ds = Dataset(data)
-    bank = build_bank(ds, config, progress=progress)
+    bank = build_bank(ds, config, progress=progress, exclude=tuple(exclude_trials))
     norm = fit_normalizer(bank)
     weights = matching_weights(config, BANK_LAYOUT)
     trials = [norm.normalize(t) * weights for t in bank.trials()]

@@ -1,0 +1,109 @@
+"""Seamless loops, as players play them: the seam of ``--loop`` clips against the clip's own frame changes.
+
+Exports COUNT loops (glb, genmm; with root travel, and the same seeds ``--in-place``), plays each
+file in **three.js** (GLTFLoader + AnimationMixer, LoopRepeat; ``tests/exporters/threejs_sample.mjs``)
+at every frame time of two cycles and a bit — times past the end wrap, as a game loop plays them — and
+measures, per clip:
+
+* pose jump: mean joint displacement from one frame to the next (m);
+* velocity jump: mean joint |second difference| (m / frame²);
+
+at the seam (last frame -> first frame of the next cycle) against the clip's ordinary frames. For the
+root-travel loops the player puts the root back at its start each cycle; the root travel per cycle
+(from the manifest) is added back, as an engine with root motion does. The in-place loops are
+measured as played, in world space.
+
+    python benchmarks/loop_seams.py --count 100 --seconds 4
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+SAMPLER = ROOT / "tests" / "exporters" / "threejs_sample.mjs"
+FPS = 30.0
+
+
+def export(out: Path, count: int, seconds: float, seed: int, kind: str | None, in_place: bool) -> None:
+    cmd = [sys.executable, "-m", "motiongen.cli", "export", "--format", "glb", "--loop", "--count", str(count), "--seconds", str(seconds),
+           "--seed", str(seed), "--out", str(out), "--quiet", "--no-mesh"]
+    if kind:
+        cmd += ["--kind", kind]
+    if in_place:
+        cmd.append("--in-place")
+    subprocess.run(cmd, cwd=ROOT, check=True, capture_output=True)
+
+
+def played(path: Path, frames: int) -> np.ndarray:
+    """(2T + 3, J, 3) joint world positions three.js shows at t = k / fps."""
+    times = [f"{k / FPS:.9f}" for k in range(2 * frames + 3)]
+    out = subprocess.run(["node", str(SAMPLER), str(path), *times], cwd=ROOT, check=True, capture_output=True, text=True).stdout
+    return np.asarray(json.loads(out)["positions"], dtype=np.float64)
+
+
+def seam_figures(P: np.ndarray, T: int) -> dict:
+    step = np.linalg.norm(np.diff(P, axis=0), axis=-1).mean(axis=1)                 # step k: frame k -> k+1
+    acc = np.linalg.norm(P[2:] - 2 * P[1:-1] + P[:-2], axis=-1).mean(axis=1)        # acc k: around frame k+1
+    ordinary_step, ordinary_acc = step[:T - 1], acc[:T - 2]                          # inside the first cycle
+    return {"seam_step": float(step[T - 1]), "step_p95": float(np.percentile(ordinary_step, 95)),
+            "seam_acc": float(max(acc[T - 2], acc[T - 1])), "acc_p95": float(np.percentile(ordinary_acc, 95))}
+
+
+def measure(folder: Path, add_travel: bool) -> list[dict]:
+    manifest = json.loads((folder / "manifest.json").read_text())
+    rows = []
+    for rec in manifest["assets"]:
+        T = int(rec["frames"])
+        P = played(folder / rec["path"], T)
+        if add_travel:
+            travel = np.asarray(rec["extra"]["loop_root_travel_m"], dtype=np.float64)
+            cycle = np.arange(len(P)) // T
+            P = P + cycle[:, None, None] * travel[None, None, :]
+        rows.append(seam_figures(P, T))
+    return rows
+
+
+def report(name: str, rows: list[dict]) -> None:
+    def col(k):
+        return np.array([r[k] for r in rows])
+
+    print(f"{name}: {len(rows)} clips")
+    print(f"  pose jump (m/frame):      seam p95 {np.percentile(col('seam_step'), 95):.4f}  | ordinary p95 (median over clips) "
+          f"{np.median(col('step_p95')):.4f}; seam within its clip's p95: {np.mean(col('seam_step') <= col('step_p95')):.0%}")
+    print(f"  velocity jump (m/frame²): seam p95 {np.percentile(col('seam_acc'), 95):.4f}  | ordinary p95 (median over clips) "
+          f"{np.median(col('acc_p95')):.4f}; seam within its clip's p95: {np.mean(col('seam_acc') <= col('acc_p95')):.0%}")
+    print(f"  seam / clip p95, worst clip: pose {np.max(col('seam_step') / col('step_p95')):.2f}, velocity "
+          f"{np.max(col('seam_acc') / col('acc_p95')):.2f}")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--count", type=int, default=100)
+    ap.add_argument("--seconds", type=float, default=4.0)
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--kind", default=None, help="a kind of motion (default: any)")
+    args = ap.parse_args()
+    print(f"machine: {os.cpu_count()} CPUs; three.js {json.loads((ROOT / 'node_modules/three/package.json').read_text())['version']}")
+    with tempfile.TemporaryDirectory() as tmp:
+        for in_place in (False, True):
+            folder = Path(tmp) / ("in_place" if in_place else "travel")
+            t0 = time.perf_counter()
+            export(folder, args.count, args.seconds, args.seed, args.kind, in_place)
+            t1 = time.perf_counter()
+            rows = measure(folder, add_travel=not in_place)
+            label = "--loop --in-place, as played" if in_place else "--loop, root travel added per cycle"
+            report(f"{label} ({args.seconds:g} s, kind {args.kind or 'any'}; export {t1 - t0:.0f} s, playback {time.perf_counter() - t1:.0f} s)", rows)
+
+
+if __name__ == "__main__":
+    main()
