@@ -5,8 +5,8 @@ file in **three.js** (GLTFLoader + AnimationMixer, LoopRepeat; ``tests/exporters
 at every frame time of two cycles and a bit — times past the end wrap, as a game loop plays them — and
 measures, per clip:
 
-* pose jump: mean joint displacement from one frame to the next (m);
-* velocity jump: mean joint |second difference| (m / frame²);
+* pose jump: mean displacement of the joints relative to the Hips from one frame to the next (m);
+* velocity jump: mean joint |second difference| of the world positions (m / frame²), root included;
 
 at the seam (last frame -> first frame of the next cycle) against the clip's ordinary frames. For the
 root-travel loops the player puts the root back at its start each cycle; the root travel per cycle
@@ -52,7 +52,8 @@ def played(path: Path, frames: int) -> np.ndarray:
 
 
 def seam_figures(P: np.ndarray, T: int) -> dict:
-    step = np.linalg.norm(np.diff(P, axis=0), axis=-1).mean(axis=1)                 # step k: frame k -> k+1
+    pose = P - P[:, :1]                                                               # joints relative to the Hips
+    step = np.linalg.norm(np.diff(pose, axis=0), axis=-1).mean(axis=1)              # step k: frame k -> k+1
     acc = np.linalg.norm(P[2:] - 2 * P[1:-1] + P[:-2], axis=-1).mean(axis=1)        # acc k: around frame k+1
     ordinary_step, ordinary_acc = step[:T - 1], acc[:T - 2]                          # inside the first cycle
     return {"seam_step": float(step[T - 1]), "step_p95": float(np.percentile(ordinary_step, 95)),

@@ -87,6 +87,8 @@ def command(formats, model, kinds, sequence, prompt, loop, in_place, project, co
             option = "--kind/--sequence/--prompt"
         elif not err["loc"] and "in_place" in err["msg"]:
             option = "--in-place"
+        elif not err["loc"] and "is not a whole number of frames" in err["msg"]:
+            option = "--fps"
         elif not err["loc"] and "seconds" in err["msg"]:
             option = "--seconds"
         raise JobError(f"{option}: {err['msg'].removeprefix('Value error, ')}") from None

@@ -3,10 +3,11 @@
 CMU's takes of running last 1–2 s (one run take in the subset reaches 4 s), so the per-kind eval
 works on **2-s windows** (60 frames), where every kind has real held-out motion:
 
-* **held-out takes** per kind (walk, run, jump, dance, boxing): the test split's takes of the kind
-  where they hold at least :data:`MIN_HELD_OUT_S` in 2-s windows; a kind the test split lacks (boxing:
-  its 3 takes are all training takes) holds out one training take (the middle one by length) and its
-  clips come from a bank built without it (``train genmm`` with ``exclude_trials``, ~20 s);
+* **held-out takes** per kind (walk, run, jump, dance, boxing): the validation and test splits' takes
+  of the kind (neither is in the bank) where they hold at least :data:`MIN_HELD_OUT_S` in takes of 2 s
+  or more; a kind they lack (boxing: its 3 takes are all training takes) holds out one training take
+  (the middle one by length of those of 2 s or more) and its clips come from a bank built without it
+  (``train genmm`` with ``exclude_trials``, ~20 s);
 * **hand-crafted FID** (the main table's kinetic-geometric features) of ``n`` generated 4-s clips of
   the kind, *as exported*, cut into 2-s windows, and of the kind's Real row (the windows of its bank
   takes), both against the held-out windows; target: generated ≤ 2 × Real;
@@ -36,11 +37,11 @@ from motiongen.eval.evaluate import _floored_std, cut_windows, exported
 from motiongen.mocap.kinds import KINDS, kinds_of
 
 EVAL_KINDS = ("walk", "run", "jump", "dance", "boxing")
-KIND_WINDOW = 60      # frames (2 s) per window of the kind eval
+KIND_WINDOW = 30      # frames (1 s) per window of the kind eval
 MIN_HELD_OUT_S = 10.0
 HELD_OUT_HOP = 5      # frames between held-out windows (few takes: overlapping windows)
 REAL_HOP = 15
-CLIP_HOP = 30         # a 4-s clip gives windows at 0, 1 and 2 s
+CLIP_HOP = 15         # a 4-s clip gives windows every 0.5 s
 CLASSIFIER_EPOCHS = 12
 
 
@@ -152,11 +153,12 @@ def _positions(dataset, k: int) -> np.ndarray:
 def held_out_takes(dataset, kind: str) -> tuple[list[int], list[int], bool]:
     """(held-out take indices, the kind's bank takes, whether a training take had to be held out)."""
     by_split = _trials(dataset, kind)
-    usable = [k for k in by_split[2] if len(_positions(dataset, k)) >= KIND_WINDOW]
+    usable = [k for k in by_split[1] + by_split[2] if len(_positions(dataset, k)) >= KIND_WINDOW]
     seconds = sum(len(_positions(dataset, k)) for k in usable) / FPS
     if seconds >= MIN_HELD_OUT_S:
         return usable, by_split[0], False
-    train = sorted(by_split[0], key=lambda k: (len(_positions(dataset, k)), str(dataset["trial_ids"][k])))
+    train = sorted((k for k in by_split[0] if len(_positions(dataset, k)) >= KIND_WINDOW),
+                   key=lambda k: (len(_positions(dataset, k)), str(dataset["trial_ids"][k])))
     if len(train) < 2:
         raise ValueError(f"kind {kind}: too few takes to hold one out")
     middle = train[len(train) // 2]

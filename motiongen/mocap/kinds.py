@@ -134,7 +134,7 @@ PROMPT_WORDS: dict[str, str] = {
                           "dash", "dashes")},
     **{w: "jump" for w in ("jump", "jumps", "jumping", "jumped", "hop", "hops", "hopping", "leap", "leaps", "leaping")},
     **{w: "dance" for w in ("dance", "dances", "dancing", "danced", "twirl", "twirls", "pirouette", "pirouettes")},
-    **{w: "boxing" for w in ("box", "boxes", "boxing", "punch", "punches", "punching", "spar", "spars", "sparring", "boxer")},
+    **{w: "boxing" for w in ("box", "boxes", "boxing", "punch", "punches", "punching", "spar", "spars", "sparring")},
     **{w: "martial_arts" for w in ("kick", "kicks", "kicking", "karate", "kungfu", "taichi", "fights", "fighting")},
     **{w: "sports" for w in ("sport", "sports", "swordplay", "fences", "fencing", "basketball", "golf", "dribbles", "swings")},
     **{w: "acrobatics" for w in ("cartwheel", "cartwheels", "flip", "flips", "handstand", "handstands", "tumbles", "tumbling")},
@@ -151,6 +151,7 @@ PROMPT_PACE: dict[str, str] = {
 #: words that only join or decorate (ignored); "then", "and" and commas separate segments
 PROMPT_FILLERS = frozenset((
     "a", "an", "the", "person", "man", "woman", "someone", "somebody", "character", "he", "she", "they", "it", "actor",
+    "boxer", "dancer", "runner", "walker",
     "then", "and", "after", "that", "afterwards", "next", "finally", "first", "starts", "start", "to", "begins", "begin",
     "for", "about", "around", "forward", "forwards", "in", "place", "on", "spot", "of", "with", "while", "again", "some",
     "seconds", "second", "secs", "sec", "s", "bit", "little", "arts", "goes", "keeps", "on", "is", "does", "do", "few",

@@ -174,6 +174,13 @@ class AssetGroup(_Strict):
                 raise ValueError(f"the {given[0]} lasts {total:g} s, over the {MAX_SECONDS:g}-s limit")
         if self.in_place and not self.loop:
             raise ValueError("in_place applies to loops: set loop: true too")
+        if self.loop:
+            from motiongen.core import TRAIN_FPS
+
+            frames = round(self.clip_seconds() * TRAIN_FPS)
+            if abs(frames * self.fps / TRAIN_FPS - round(frames * self.fps / TRAIN_FPS)) > 1e-6:
+                raise ValueError(f"a loop of {frames} frames at {TRAIN_FPS:g} fps ({frames / TRAIN_FPS:g} s) is not a whole "
+                                 f"number of frames at {self.fps:g} fps; choose a length that is")
         return self
 
     @model_validator(mode="after")

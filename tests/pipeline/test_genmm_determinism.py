@@ -36,3 +36,36 @@ def test_genmm_jobs_are_byte_identical_across_threads_load_shards_workers_and_co
     # a clip does not depend on the batch it is made in: other chunk sizes and counts give the same bytes
     fewer = _run(tmp_path, "fewer", count=3, chunk=16)
     assert fewer == {k: v for k, v in whole.items() if k in fewer} and len(fewer) == 3
+
+
+def test_sequences_prompts_and_loops_are_byte_identical_across_shards_workers_and_ray(tmp_path):
+    import pytest
+
+    from motiongen.pipeline.run import run_job
+    from motiongen.schemas.job import Job
+
+    def job(out):
+        return Job.model_validate({"output": str(out), "chunk_size": 2, "assets": [
+            {"group": "seq", "sequence": "walk:1.5,run:1.5", "count": 3, "seed": 1, "formats": ["glb"], "name": "{group}_{index}"},
+            {"group": "loop", "kind": "walk", "loop": True, "seconds": 2, "count": 3, "seed": 2, "formats": ["usda"], "name": "{group}_{index}"},
+            {"group": "prompt", "prompt": "walks for 1 second then jumps for 1.5 seconds", "loop": True, "in_place": True, "count": 2,
+             "seed": 3, "formats": ["glb"], "name": "{group}_{index}"}]})
+
+    def assets(folder):
+        return {p.name: hashlib.sha256(p.read_bytes()).hexdigest() for p in sorted(folder.iterdir()) if p.suffix in (".glb", ".usda")}
+
+    run_job(job(tmp_path / "whole"), progress=False)
+    whole = assets(tmp_path / "whole")
+    assert len(whole) == 8
+    for i in range(3):
+        run_job(job(tmp_path / "shards"), shard=(i, 3), progress=False)
+    assert assets(tmp_path / "shards") == whole
+    run_job(job(tmp_path / "workers"), workers=2, progress=False)
+    assert assets(tmp_path / "workers") == whole
+    ray = pytest.importorskip("ray")
+    ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False, runtime_env={"env_vars": {"PYTHONPATH": str(REPO)}})
+    try:
+        run_job(job(tmp_path / "ray"), executor="ray", progress=False)
+    finally:
+        ray.shutdown()
+    assert assets(tmp_path / "ray") == whole

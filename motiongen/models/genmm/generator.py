@@ -191,6 +191,9 @@ class GenMMGenerator(Generator):
 
     def _sample(self, seeds, frames, dev, kinds: tuple[str, ...] = (), segments=None, loop: bool = False):
         syn = self.synthesizer
+        if loop and frames < syn.min_loop_frames():
+            raise ValidationError(f"a loop must be at least {syn.min_loop_frames()} frames ({syn.min_loop_frames() / self.fps:.2f} s) "
+                                  f"long, got {frames}")
         if segments is None:
             trials = self.kind_trials(kinds) if kinds else None
             schedule = Schedule((1.0,), (trials,))

@@ -391,9 +391,18 @@ class Synthesizer:
         trial = np.zeros(N, dtype=np.int64)
         start = np.zeros(N, dtype=np.int64)
         starts = [np.arange(lev.num_patches) if a is None else np.nonzero(a)[0] for a in allowed]
+        # a kind's segment draws its start per take, then per frame: a kind is often many short takes
+        # and a few long ones (CMU's runs: 1-1.5-s passes and a few slow 3-4-s jogs), and drawing per
+        # frame would start most clips in the long ones
+        by_trial = [None if a is None else np.split(st, np.nonzero(np.diff(lev.patch_trial(st)))[0] + 1)
+                    for a, st in zip(allowed, starts)]
 
         def restart(c, s):
-            b = np.array([starts[s][rngs[c].integers(len(starts[s]))]])
+            if by_trial[s] is None:
+                b = np.array([starts[s][rngs[c].integers(len(starts[s]))]])
+            else:
+                take = by_trial[s][rngs[c].integers(len(by_trial[s]))]
+                b = np.array([take[rngs[c].integers(len(take))]])
             trial[c] = lev.patch_trial(b)[0]
             start[c] = lev.patch_start_frame(b)[0]
 
