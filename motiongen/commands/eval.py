@@ -92,7 +92,7 @@ def kinds_cmd(data, n, seed, sequence, out):
     rows, info, classifier = evaluate_kinds(data, n=n, seed=seed, log=click.echo)
     seq = sequence_check(load("genmm"), classifier, sequence, n=max(10, n // 2), seed=seed)
     acc = ", ".join(f"{a:.0%}" for a in seq["segment_accuracy"])
-    text = (f"{kinds_markdown(rows)}\n\nConfusion (share of clips — generated — or 2-s windows — real — by the classifier's label):\n\n{confusion_markdown(rows)}\n\n"
+    text = (f"{kinds_markdown(rows)}\n\nConfusion (share of the generated 4-s clips, or of the real held-out takes in pieces of up to 4 s, by the classifier's label):\n\n{confusion_markdown(rows)}\n\n"
             f"Sequence `{seq['sequence']}`, {seq['n']} clips: segments labelled as requested {acc}; all in order "
             f"{seq['all_in_order']:.0%}; boundary frame change / the clip's 99th percentile: median {seq['boundary_ratio_median']:.2f}, "
             f"max {seq['boundary_ratio_max']:.2f}, over 1 at {seq['boundary_over_p99']:.0%} of boundaries.\n\n"

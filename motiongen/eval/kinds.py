@@ -1,21 +1,21 @@
 """``motiongen eval kinds``: does asking for a kind, a sequence or a loop give what was asked for?
 
 CMU's takes of running last 1–2 s (one run take in the subset reaches 4 s), so the per-kind eval
-works on **2-s windows** (60 frames), where every kind has real held-out motion:
+compares **1-s windows** (30 frames), where every kind has real held-out motion:
 
 * **held-out takes** per kind (walk, run, jump, dance, boxing): the validation and test splits' takes
-  of the kind (neither is in the bank) where they hold at least :data:`MIN_HELD_OUT_S` in takes of 2 s
+  of the kind (neither is in the bank) where they hold at least :data:`MIN_HELD_OUT_S` in takes of 1 s
   or more; a kind they lack (boxing: its 3 takes are all training takes) holds out one training take
-  (the middle one by length of those of 2 s or more) and its clips come from a bank built without it
+  (the middle one by length) and its clips come from a bank built without it
   (``train genmm`` with ``exclude_trials``, ~20 s);
 * **hand-crafted FID** (the main table's kinetic-geometric features) of ``n`` generated 4-s clips of
-  the kind, *as exported*, cut into 2-s windows, and of the kind's Real row (the windows of its bank
+  the kind, *as exported*, cut into 1-s windows, and of the kind's Real row (the windows of its bank
   takes), both against the held-out windows; target: generated ≤ 2 × Real;
-* **kind classifier**: a small temporal-conv classifier over 2-s windows of the 58-D frame (the same
+* **kind classifier**: a small temporal-conv classifier over the 58-D frame (the same
   design as the FID extractor), trained on the training split's takes labelled with their kind —
-  held-out takes left out — for :data:`CLASSIFIER_EPOCHS` epochs (~30 s, seeded). A clip's label is
-  the kind of the highest mean probability over its 2-s windows; the confusion table also has the
-  real held-out windows' labels, which show what the classifier itself gets right.
+  held-out takes left out — on windows of 1, 2 and 4 s, for :data:`CLASSIFIER_EPOCHS` epochs (~1 min,
+  seeded); it labels a whole 4-s clip, and the real held-out takes in pieces of up to 4 s, whose labels
+  (in the confusion table too) show what the classifier itself gets right.
 
 Sequences: clips of ``"walk:4,run:4,jump:4"``, each 4-s segment labelled on its own; the frame-to-
 frame pose change (mean joint displacement) within ±2 frames of each boundary against the clip's own
@@ -37,16 +37,21 @@ from motiongen.eval.evaluate import _floored_std, cut_windows, exported
 from motiongen.mocap.kinds import KINDS, kinds_of
 
 EVAL_KINDS = ("walk", "run", "jump", "dance", "boxing")
-KIND_WINDOW = 30      # frames (1 s) per window of the kind eval
+KIND_WINDOW = 30      # frames (1 s) per window of the kind eval's real held-out and bank windows
+TRAIN_LENGTHS = (30, 60, 120)   # window lengths (frames) the kind classifier is trained on
 MIN_HELD_OUT_S = 10.0
 HELD_OUT_HOP = 5      # frames between held-out windows (few takes: overlapping windows)
 REAL_HOP = 15
-CLIP_HOP = 15         # a 4-s clip gives windows every 0.5 s
+CLIP_HOP = 15         # a 4-s clip gives 1-s windows every 0.5 s (for the hand-crafted FID)
 CLASSIFIER_EPOCHS = 12
 
 
 class KindClassifier:
-    """Kinds (of :data:`KINDS`) of 2-s windows of feature positions, trained on labelled takes."""
+    """Kinds (of :data:`KINDS`) of motion windows of 1 to 4 s, trained on labelled takes.
+
+    A temporal-conv net over the 58-D frame with average pooling over time, so one network takes any
+    length: it is trained on windows of :data:`TRAIN_LENGTHS` frames cut from every take long enough
+    (runs are short takes, so they are seen mostly at 1 s), and labels a 4-s clip whole."""
 
     def __init__(self, dataset, exclude: set[int], *, seed: int = 0, epochs: int = CLASSIFIER_EPOCHS):
         import torch
@@ -54,48 +59,56 @@ class KindClassifier:
         from motiongen.represent.features import encode
 
         self.kinds = list(KINDS)
-        X, y = [], []
+        groups: dict[int, tuple[list, list]] = {L: ([], []) for L in TRAIN_LENGTHS}
         offs = dataset["trial_frame_offsets"]
         for k, (tags, split) in enumerate(zip(dataset["trial_tags"], dataset["trial_splits"])):
             ks = [kk for kk in self.kinds if kk in kinds_of(str(tags))]
             if int(split) != 0 or k in exclude or not ks:
                 continue
             F = dataset["features"][offs[k]:offs[k + 1]].astype(np.float32)
-            for s in range(0, len(F) - KIND_WINDOW + 1, HELD_OUT_HOP):
-                X.append(F[s:s + KIND_WINDOW])
-                y.append(self.kinds.index(ks[0]))
-        X, y = np.stack(X), np.array(y)
-        flat = X.reshape(-1, X.shape[-1])
+            for L in TRAIN_LENGTHS:
+                for s in range(0, len(F) - L + 1, max(HELD_OUT_HOP, L // 6)):
+                    groups[L][0].append(F[s:s + L])
+                    groups[L][1].append(self.kinds.index(ks[0]))
+        flat = np.concatenate([np.concatenate(x) for x, _ in groups.values() if x])
         self.mean, self.std = flat.mean(axis=0), flat.std(axis=0) + 1e-6
         self._encode = encode
         self._torch = torch
         torch.manual_seed(seed)
         K, w = len(self.kinds), 64
         nn = torch.nn
-        self.net = nn.Sequential(nn.Conv1d(X.shape[-1], w, 7, padding=3), nn.ReLU(), nn.Conv1d(w, w, 7, stride=2, padding=3), nn.ReLU(),
+        self.net = nn.Sequential(nn.Conv1d(flat.shape[-1], w, 7, padding=3), nn.ReLU(), nn.Conv1d(w, w, 7, stride=2, padding=3), nn.ReLU(),
                                  nn.Conv1d(w, 2 * w, 7, stride=2, padding=3), nn.ReLU(), nn.AdaptiveAvgPool1d(1), nn.Flatten(),
                                  nn.Dropout(0.3), nn.Linear(2 * w, K))
-        counts = np.bincount(y, minlength=K).astype(np.float64)
-        weight = np.where(counts > 0, len(y) / (K * np.maximum(counts, 1.0)), 0.0)   # balanced: few runs, many everyday
+        y_all = np.concatenate([np.array(y) for _, y in groups.values() if y])
+        counts = np.bincount(y_all, minlength=K).astype(np.float64)
+        weight = np.where(counts > 0, len(y_all) / (K * np.maximum(counts, 1.0)), 0.0)   # balanced: few runs, many everyday
         lossf = nn.CrossEntropyLoss(weight=torch.tensor(weight, dtype=torch.float32))
         opt = torch.optim.Adam(self.net.parameters(), 1e-3, weight_decay=1e-4)
-        xt = torch.from_numpy(((X - self.mean) / self.std).astype(np.float32)).transpose(1, 2)
-        yt = torch.from_numpy(y)
+        batches = []   # (length, x, y): one window length per batch
+        for L, (x, y) in groups.items():
+            if x:
+                batches.append((torch.from_numpy(((np.stack(x) - self.mean) / self.std).astype(np.float32)).transpose(1, 2),
+                                torch.from_numpy(np.array(y))))
         gen = torch.Generator().manual_seed(seed)
         for _ in range(epochs):
             self.net.train()
-            perm = torch.randperm(len(xt), generator=gen)
-            for s in range(0, len(xt), 128):
-                i = perm[s:s + 128]
+            order = []
+            for b, (xt, _) in enumerate(batches):
+                perm = torch.randperm(len(xt), generator=gen)
+                order += [(b, perm[s:s + 128]) for s in range(0, len(xt), 128)]
+            for j in torch.randperm(len(order), generator=gen).tolist():
+                b, i = order[j]
+                xt, yt = batches[b]
                 loss = lossf(self.net(xt[i]), yt[i])
                 opt.zero_grad()
                 loss.backward()
                 opt.step()
         self.net.eval()
-        self.train_windows = len(y)
+        self.train_windows = int(len(y_all))
 
     def probabilities(self, positions: np.ndarray) -> np.ndarray:
-        """Feature positions (N, 60, 19, 3) -> (N, K) kind probabilities."""
+        """Feature positions (N, T, 19, 3), T of 30 to 120 frames -> (N, K) kind probabilities."""
         F = np.stack([self._encode(p, FPS) for p in positions]).astype(np.float32)
         x = self._torch.from_numpy(((F - self.mean) / self.std).astype(np.float32)).transpose(1, 2)
         with self._torch.no_grad():
@@ -104,12 +117,17 @@ class KindClassifier:
     def label_windows(self, positions: np.ndarray) -> list[str]:
         return [self.kinds[i] for i in np.argmax(self.probabilities(positions), axis=1)]
 
-    def label_clips(self, clips: np.ndarray) -> list[str]:
-        """Clips (N, T, 19, 3) -> one kind per clip: highest mean probability over its 2-s windows (hop 1 s)."""
-        T = clips.shape[1]
-        starts = list(range(0, T - KIND_WINDOW + 1, CLIP_HOP))
-        prob = np.mean([self.probabilities(clips[:, s:s + KIND_WINDOW]) for s in starts], axis=0)
-        return [self.kinds[i] for i in np.argmax(prob, axis=1)]
+    label_clips = label_windows
+
+    def label_takes(self, takes: list[np.ndarray]) -> list[str]:
+        """Real takes (T_k, 19, 3) -> a label per piece of up to 4 s (takes cut into 4-s pieces; a shorter
+        take, or remainder of at least 1 s, is one piece), as the generated 4-s clips are labelled."""
+        out = []
+        for t in takes:
+            pieces = [t[s:s + 120] for s in range(0, len(t), 120) if len(t[s:s + 120]) >= KIND_WINDOW]
+            for piece in pieces:
+                out += self.label_windows(piece[None])
+        return out
 
 
 @dataclass
@@ -208,7 +226,8 @@ def evaluate_kinds(data: str | Path, *, n: int = 100, seed: int = 0, kinds=EVAL_
             clip_windows = np.concatenate([clips[:, s:s + KIND_WINDOW] for s in range(0, clips.shape[1] - KIND_WINDOW + 1, CLIP_HOP)])
             test_h = hand_of(test)
             row = KindRow(kind, [str(ds["trial_ids"][k]) for k in held], len(test), M.fid(hand_of(clip_windows), test_h),
-                          M.fid(hand_of(real), test_h), classifier.label_clips(clips), classifier.label_windows(test),
+                          M.fid(hand_of(real), test_h), classifier.label_clips(clips),
+                          classifier.label_takes([_positions(ds, k) for k in held]),
                           "without " + ", ".join(str(ds["trial_ids"][k]) for k in held) if special else "shipped")
             rows.append(row)
             log(f"{kind}: {row.held_out_windows} held-out windows, hand FID {row.fid_hand:.2f} vs real {row.fid_hand_real:.2f} "
