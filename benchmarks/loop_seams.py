@@ -8,7 +8,9 @@ measures, per clip:
 * pose jump: mean displacement of the joints relative to the Hips from one frame to the next (m);
 * velocity jump: mean joint |second difference| of the world positions (m / frame²), root included;
 
-at the seam (last frame -> first frame of the next cycle) against the clip's ordinary frames. For the
+at the seam (last frame -> first frame of the next cycle) against the clip's ordinary frames: every
+frame of the clip (its 95th percentile) and one ordinary frame, the middle one (the same figure as the
+seam, so the same share of clips exceeds the clip's 95th percentile if the seam is ordinary). For the
 root-travel loops the player puts the root back at its start each cycle; the root travel per cycle
 (from the manifest) is added back, as an engine with root motion does. The in-place loops are
 measured as played, in world space.
@@ -56,8 +58,10 @@ def seam_figures(P: np.ndarray, T: int) -> dict:
     step = np.linalg.norm(np.diff(pose, axis=0), axis=-1).mean(axis=1)              # step k: frame k -> k+1
     acc = np.linalg.norm(P[2:] - 2 * P[1:-1] + P[:-2], axis=-1).mean(axis=1)        # acc k: around frame k+1
     ordinary_step, ordinary_acc = step[:T - 1], acc[:T - 2]                          # inside the first cycle
+    h = T // 2                                                                       # an ordinary frame: the middle
     return {"seam_step": float(step[T - 1]), "step_p95": float(np.percentile(ordinary_step, 95)),
-            "seam_acc": float(max(acc[T - 2], acc[T - 1])), "acc_p95": float(np.percentile(ordinary_acc, 95))}
+            "seam_acc": float(max(acc[T - 2], acc[T - 1])), "acc_p95": float(np.percentile(ordinary_acc, 95)),
+            "mid_step": float(step[h - 1]), "mid_acc": float(max(acc[h - 2], acc[h - 1]))}
 
 
 def measure(folder: Path, add_travel: bool) -> list[dict]:
@@ -79,10 +83,11 @@ def report(name: str, rows: list[dict]) -> None:
         return np.array([r[k] for r in rows])
 
     print(f"{name}: {len(rows)} clips")
-    print(f"  pose jump (m/frame):      seam p95 {np.percentile(col('seam_step'), 95):.4f}  | ordinary p95 (median over clips) "
-          f"{np.median(col('step_p95')):.4f}; seam within its clip's p95: {np.mean(col('seam_step') <= col('step_p95')):.0%}")
-    print(f"  velocity jump (m/frame²): seam p95 {np.percentile(col('seam_acc'), 95):.4f}  | ordinary p95 (median over clips) "
-          f"{np.median(col('acc_p95')):.4f}; seam within its clip's p95: {np.mean(col('seam_acc') <= col('acc_p95')):.0%}")
+    for label, seam, mid, p95 in (("pose jump (m/frame)     ", "seam_step", "mid_step", "step_p95"),
+                                  ("velocity jump (m/frame²)", "seam_acc", "mid_acc", "acc_p95")):
+        print(f"  {label}: 95th percentile over clips: seam {np.percentile(col(seam), 95):.4f} | the middle frame "
+              f"{np.percentile(col(mid), 95):.4f} | every frame, per clip (median) {np.median(col(p95)):.4f}; "
+              f"within the clip's own 95th percentile: seam {np.mean(col(seam) <= col(p95)):.0%}, middle frame {np.mean(col(mid) <= col(p95)):.0%}")
     print(f"  seam / clip p95, worst clip: pose {np.max(col('seam_step') / col('step_p95')):.2f}, velocity "
           f"{np.max(col('seam_acc') / col('acc_p95')):.2f}")
 

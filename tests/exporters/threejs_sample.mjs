@@ -1,7 +1,7 @@
 // Joint world positions of a glb as three.js plays it: GLTFLoader + AnimationMixer (LoopRepeat, the
 // default), mixer.setTime(t) for each requested time (times past the clip's end wrap, as a game loop
 // plays them). Usage: node threejs_sample.mjs FILE.glb T0 T1 ... -> JSON {names, duration, positions}
-// positions: [time][joint][xyz] in meters, the skin's joints in skin order.
+// positions: [time][joint][xyz] in meters, the skin's joints in skin order (no skin: the nodes in traversal order).
 import { readFileSync } from "node:fs";
 import * as THREE from "three";
 import { GLTFLoader } from "three/examples/jsm/loaders/GLTFLoader.js";
@@ -14,7 +14,8 @@ new GLTFLoader().parse(buffer, "", (gltf) => {
   let skinned = null;
   scene.traverse((o) => { if (o.isSkinnedMesh && !skinned) skinned = o; });
   let bones = skinned ? skinned.skeleton.bones : [];
-  if (!bones.length) scene.traverse((o) => { if (o.isBone) bones.push(o); });
+  // no skin (exported without a mesh): the joint nodes are plain Object3Ds, in traversal order
+  if (!bones.length) scene.traverse((o) => { if (o !== scene && !o.isMesh && !o.isCamera && !o.isLight) bones.push(o); });
   const clip = gltf.animations[0];
   const mixer = new THREE.AnimationMixer(scene);
   mixer.clipAction(clip).play();

@@ -38,6 +38,7 @@ import torch
 from motiongen.errors import ValidationError
 
 TIE_MARGIN = 8    # extra places fetched so that a group tied at the k-th score is taken whole
+CLOSE_CANDIDATES = 512   # transitions compared for a loop's closing piece
 CODE_LIMIT = 255  # |integer code| bound: with 32 dims, 2 q.b - |b|^2 stays below 2^23 (exact in float32)
 
 
@@ -369,12 +370,13 @@ class Synthesizer:
 
     # ---- step 2: the initial collage ---------------------------------------------------------------
     def collage(self, rngs: list[np.random.Generator], total: int, first: np.ndarray | None = None,
-                schedule: Schedule | None = None, allowed: list | None = None) -> tuple[np.ndarray, np.ndarray]:
+                schedule: Schedule | None = None, allowed: list | None = None, close: bool = False) -> tuple[np.ndarray, np.ndarray]:
         """(N, total, F) frames of the coarsest level: chained real segments (see module doc), and each
         clip's first (trial, start frame) (N, 2), which a retry keeps.
 
         With a :class:`Schedule`, a piece never crosses a segment boundary and the transition into the
-        next segment is matched among that segment's trials (``allowed``: its patch masks). Clips are
+        next segment is matched among that segment's trials (``allowed``: its patch masks). With ``close``
+        (a loop) the last piece is matched to the chain's start as well (:meth:`_close_loop`). Clips are
         advanced together (one batched search per transition round and segment); each clip's draws come
         from its own rng in a fixed order, and the search is exact, so a clip's collage does not depend
         on the others.
@@ -411,11 +413,12 @@ class Synthesizer:
             if first is not None:  # a retry keeps the clip's first segment (its activity) and redraws the rest
                 trial[c], start[c] = first[c]
         first_out = np.stack([trial, start], axis=1)
+        piece = np.full(N, seg, dtype=np.int64)   # length of each clip's next piece (a loop's closing piece: the rest)
         active = list(range(N))
         while active:
             for c in active:
                 room = int(bounds[schedule.segment_of(np.array([have[c]]), total)[0]] - have[c])
-                end = min(int(lev.offsets[trial[c] + 1]), int(start[c]) + min(seg, max(room, 1)))
+                end = min(int(lev.offsets[trial[c] + 1]), int(start[c]) + min(piece[c], max(room, 1)))
                 pieces[c].append(lev.frames[start[c]:end])
                 have[c] += end - start[c]
             active = [c for c in active if have[c] < total]
@@ -426,7 +429,14 @@ class Synthesizer:
                 group = [c for c, g in zip(active, segs) if g == s]
                 tails = np.stack([np.concatenate(pieces[c])[-p:] for c in group])
                 cands = code_search(lev, self.index, tails, self.rerank, exclude_trial=trial[group], allowed=allowed[s])
+                closing = [c for c in group if close and total - have[c] <= 2 * seg]
+                if closing:   # a loop's last piece: matched at both ends (see _close_loop)
+                    self._close_loop(lev, closing, pieces, have, trial, start, total, allowed[s])
+                    for c in closing:
+                        piece[c] = total - have[c] if trial[c] >= 0 else seg
                 for row, c in enumerate(group):
+                    if c in closing and trial[c] >= 0:
+                        continue
                     cand = cands[row][cands[row] >= 0]
                     # exact order among the code candidates; continue after the matched patch, where there is room
                     d = ((lev.gather(cand) - tails[row]) ** 2).sum(axis=(-2, -1))
@@ -442,17 +452,30 @@ class Synthesizer:
                     trial[c], start[c] = nk[pick], nxt[pick]
         return np.stack([np.concatenate(pc)[:total] for pc in pieces]), first_out
 
-    def loop_collage(self, rngs, total: int, first=None, schedule=None, allowed=None) -> tuple[np.ndarray, np.ndarray]:
-        """A loop's initial collage (N, total, F): a collage one segment longer is made, and each clip keeps
-        the window of ``total`` frames whose continuation past its end best matches its beginning
-        (the seam starts as the closest pair of poses a segment apart, as a motion graph finds loops)."""
+    def _close_loop(self, lev, clips, pieces, have, trial, start, total, allowed) -> None:
+        """The last piece of loop collages: among the :data:`CLOSE_CANDIDATES` best transitions from the
+        chain's tail, the one whose continuation, after the frames still missing, best matches the
+        chain's first patch (transition distance + closing distance), so the seam starts as a matched
+        transition too. Sets ``trial``/``start`` of each clip; -1 where no candidate is long enough (the
+        ordinary transition is drawn instead)."""
         p = self.patch
-        extra = max(p, int(round(self.segment_frames * self.factors[0])))
-        X, firsts = self.collage(rngs, total + extra + p, first, schedule, allowed)
-        shifts = np.arange(extra + 1)
-        d = np.stack([((X[:, a:a + p] - X[:, a + total:a + total + p]) ** 2).sum(axis=(1, 2)) for a in shifts], axis=1)
-        best = np.argmin(d, axis=1)               # first minimum: deterministic
-        return np.stack([X[n, a:a + total] for n, a in enumerate(best)]), firsts
+        tails = np.stack([np.concatenate(pieces[c])[-p:] for c in clips])
+        cands = code_search(lev, self.index, tails, CLOSE_CANDIDATES, exclude_trial=trial[clips], allowed=allowed)
+        for row, c in enumerate(clips):
+            rem = int(total - have[c])
+            cand = cands[row][cands[row] >= 0]
+            nk = lev.patch_trial(cand)
+            nxt = lev.patch_start_frame(cand) + p
+            ok = nxt + rem + p <= lev.offsets[nk + 1]
+            if not ok.any():
+                trial[c] = -1
+                continue
+            cand, nk, nxt = cand[ok], nk[ok], nxt[ok]
+            head = np.concatenate(pieces[c])[:p]
+            d_tail = ((lev.gather(cand) - tails[row]) ** 2).sum(axis=(-2, -1))
+            d_head = ((lev.frames[(nxt + rem)[:, None] + np.arange(p)] - head) ** 2).sum(axis=(-2, -1))
+            best = np.lexsort((cand, d_tail + d_head))[0]
+            trial[c], start[c] = nk[best], nxt[best]
 
     def guided_collage(self, X: np.ndarray, rngs=None) -> np.ndarray:
         """Manifold projection's start (N, L0, F): a chain of real segments that follows the coarse seed
@@ -625,10 +648,8 @@ class Synthesizer:
         """One attempt: (X (N, frames, F), runs (N,), patch trials (N, Q), first segments (N, 2) or None)."""
         lengths = self.lengths(frames, cyclic)
         firsts = None
-        if init is None and cyclic and len(schedule.ends) == 1:
-            X, firsts = self.loop_collage(rngs, lengths[0], first, schedule, allowed)
-        elif init is None:
-            X, firsts = self.collage(rngs, lengths[0], first, schedule, allowed)
+        if init is None:
+            X, firsts = self.collage(rngs, lengths[0], first, schedule, allowed, close=cyclic)
         else:
             X = self.guided_collage(resample_linear(np.asarray(init, dtype=np.float64), lengths[0]), rngs)
         resample = resample_periodic if cyclic else resample_linear
