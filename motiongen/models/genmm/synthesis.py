@@ -39,6 +39,8 @@ from motiongen.errors import ValidationError
 
 TIE_MARGIN = 8    # extra places fetched so that a group tied at the k-th score is taken whole
 CLOSE_CANDIDATES = 512   # transitions compared for a loop's closing piece
+TRANSITION_POOL = 512    # transitions fetched per collage step (the draw is among the best few of the fresh ones)
+RECENT_TAKES = 8         # a transition does not go back to the takes of the last this many pieces (when it can)
 CODE_LIMIT = 255  # |integer code| bound: with 32 dims, 2 q.b - |b|^2 stays below 2^23 (exact in float32)
 
 
@@ -414,9 +416,11 @@ class Synthesizer:
                 trial[c], start[c] = first[c]
         first_out = np.stack([trial, start], axis=1)
         piece = np.full(N, seg, dtype=np.int64)   # length of each clip's next piece (a loop's closing piece: the rest)
+        recent: list[list[int]] = [[] for _ in range(N)]   # the takes of each clip's pieces so far
         active = list(range(N))
         while active:
             for c in active:
+                recent[c].append(int(trial[c]))
                 room = int(bounds[schedule.segment_of(np.array([have[c]]), total)[0]] - have[c])
                 end = min(int(lev.offsets[trial[c] + 1]), int(start[c]) + min(piece[c], max(room, 1)))
                 pieces[c].append(lev.frames[start[c]:end])
@@ -428,7 +432,7 @@ class Synthesizer:
             for s in np.unique(segs):   # one batched search per segment (one in all without a schedule)
                 group = [c for c, g in zip(active, segs) if g == s]
                 tails = np.stack([np.concatenate(pieces[c])[-p:] for c in group])
-                cands = code_search(lev, self.index, tails, self.rerank, exclude_trial=trial[group], allowed=allowed[s])
+                cands = code_search(lev, self.index, tails, TRANSITION_POOL, exclude_trial=trial[group], allowed=allowed[s])
                 closing = [c for c in group if close and total - have[c] <= 2 * seg]
                 if closing:   # a loop's last piece: matched at both ends (see _close_loop)
                     self._close_loop(lev, closing, pieces, have, trial, start, total, allowed[s])
@@ -444,6 +448,10 @@ class Synthesizer:
                     nk = lev.patch_trial(cand)
                     nxt = lev.patch_start_frame(cand) + p
                     room = nxt < lev.offsets[nk + 1]
+                    # not back into a take of the last few pieces (two similar takes would alternate for minutes)
+                    fresh = room & ~np.isin(nk, recent[c][-RECENT_TAKES:])
+                    if fresh.any():
+                        room = fresh
                     if not room.any():  # nothing continues: restart anywhere in the segment
                         restart(c, s)
                         continue
