@@ -9,13 +9,14 @@ import json
 from importlib import resources
 from pathlib import Path
 
-SCHEMA_FILES = {"job": "job.schema.json", "manifest": "manifest.schema.json"}
+SCHEMA_FILES = {"job": "job.schema.json", "manifest": "manifest.schema.json", "rig-map": "rig_map.schema.json"}
 
 
 def generate(which: str) -> str:
     from motiongen.schemas.job import Job, Manifest
+    from motiongen.schemas.rig_map import RigMap
 
-    model = {"job": Job, "manifest": Manifest}[which]
+    model = {"job": Job, "manifest": Manifest, "rig-map": RigMap}[which]
     schema = model.model_json_schema()
     schema["$schema"] = "https://json-schema.org/draft/2020-12/schema"
     schema["$id"] = f"https://motiongen.dev/schemas/{SCHEMA_FILES[which]}"

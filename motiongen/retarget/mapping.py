@@ -1,0 +1,268 @@
+"""Which joint of a user's rig is which joint of ours: automatic by name, checked by geometry, or a map file.
+
+The canonical joints are those of the 23-joint export skeleton (DESIGN §4). A rig maps when every
+**required** one is placed — Hips; UpLeg, Leg, Foot and Arm, ForeArm, Hand on both sides; at least
+one spine joint; Head — and may also place ToeBase, Shoulder (clavicle), Neck and more spine joints.
+Anything else on the rig (fingers, twist and roll bones, face, props, a root above the hips) keeps its
+rest pose relative to its parent.
+
+**By name.** A joint name is normalised — namespace (``mixamorig:``), known prefixes (``CC_Base_``,
+``DEF-``, ``Bip01``/``Bip001``, ``b_``, ``j_``), case and separators removed — and its side is read
+from ``Left``/``Right``, ``L``/``R`` and ``_l``/``.L``-style markers; what remains is matched against
+body-part words (:data:`PARTS`, most specific first: "forearm" before "arm", "upleg" before "leg").
+That covers CMU/cgspeed BVH, Mixamo, the Unreal Mannequin (``pelvis``, ``spine_01``, ``thigh_l``,
+``calf_l``, ``foot_l``, ``ball_l``, ``clavicle_l``, ``upperarm_l``, ``lowerarm_l``), Character
+Creator (``CC_Base_L_Thigh``), Rigify (``DEF-thigh.L``, ``DEF-spine.003``), Biovision/ACCAD
+(``LeftUpArm``, ``LeftLowLeg``, ``LeftCollar``, ``ToSpine``) and similar. Where a part appears more than
+once in a limb (Rigify's ``DEF-thigh.L.001`` twist segment) the one nearest the body is taken. The
+spine is the rig's joint path from the hips to the head: its spine-like joints between hips and neck
+are the spine, in order, and the first spine-named joint past the neck (Rigify's ``spine.006``) may be
+the head.
+
+**By geometry.** Names are not enough (four-legged rigs often carry biped names), so a mapping is
+accepted only if the rest pose is humanoid: legs go down from the hips, the spine goes up, the head
+is above the hips, arms leave the upper spine sideways on opposite sides. A map file skips the name
+search but not these checks unless it says ``trust_geometry: true``.
+
+**Map file** (``--rig-map map.yaml``; schema: ``motiongen schema rig-map``)::
+
+    joints:          # canonical name -> the rig's joint name
+      Hips: pelvis_jnt
+      LeftUpLeg: l_thigh_jnt
+      ...
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+import numpy as np
+
+from motiongen.errors import ValidationError
+from motiongen.retarget.rig import Rig
+
+SIDES = ("Left", "Right")
+LIMB_PARTS = ("UpLeg", "Leg", "Foot", "ToeBase", "Shoulder", "Arm", "ForeArm", "Hand")
+REQUIRED = ("Hips", *(s + p for s in SIDES for p in ("UpLeg", "Leg", "Foot", "Arm", "ForeArm", "Hand")), "Head")
+OPTIONAL = (*(s + p for s in SIDES for p in ("ToeBase", "Shoulder")), "Neck")
+#: body-part words (normalised: lower case, no separators), most specific first
+PARTS: tuple[tuple[str, tuple[str, ...]], ...] = (
+    ("ForeArm", ("forearm", "lowerarm", "lowarm", "elbow", "radius")),
+    ("Arm", ("upperarm", "uparm", "humerus", "arm")),
+    ("UpLeg", ("upleg", "upperleg", "thigh", "femur")),
+    ("ToeBase", ("toebase", "toes", "toe", "ball")),
+    ("Leg", ("lowerleg", "lowleg", "calf", "shin", "knee", "tibia", "leg")),
+    ("Foot", ("foot", "ankle")),
+    ("Shoulder", ("clavicle", "collar", "shoulder")),
+    ("Hand", ("hand", "wrist")),
+)
+CENTRE_PARTS: tuple[tuple[str, tuple[str, ...]], ...] = (
+    ("Hips", ("hips", "pelvis", "hip")),
+    ("Head", ("head",)),
+    ("Neck", ("neck",)),
+    ("Spine", ("spine", "chest", "upperchest", "torso", "abdomen", "waist", "lowerback", "back", "tospine", "body")),
+)
+#: parts of a name that make a joint a helper, not a body joint (matched on the normalised name)
+HELPER_WORDS = ("twist", "roll", "thumb", "index", "middle", "ring", "pinky", "finger", "end", "nub", "tip", "ik", "pole",
+                "target", "ctrl", "mch", "org", "eye", "jaw", "toebase2", "bend", "helper", "share", "corrective", "prop")
+_PREFIXES = ("mixamorig", "ccbase", "def", "bip001", "bip01", "bip", "bn", "jnt", "b", "j")
+
+
+@dataclass(frozen=True)
+class JointMap:
+    """canonical joint name -> rig joint index (only the placed ones), how it was found, what was skipped."""
+
+    joints: dict[str, int]
+    source: str                  # "names" or the map file
+    unmapped: tuple[str, ...]    # rig joints that keep their rest pose
+
+    def names(self, rig: Rig) -> dict[str, str]:
+        return {c: rig.names[j] for c, j in self.joints.items()}
+
+    def summary(self, rig: Rig) -> str:
+        pairs = ", ".join(f"{c}={rig.names[j]}" for c, j in self.joints.items())
+        return f"rig {rig.path.name}: {len(self.joints)} joints mapped by {self.source} ({pairs}); {len(self.unmapped)} keep their rest pose"
+
+
+def normalise(name: str) -> tuple[str | None, str]:
+    """(side "Left"/"Right"/None, the remaining lower-case word) of a joint name."""
+    n = name.split(":")[-1].split("|")[-1]
+    # split camel case and separators into words
+    words = re.findall(r"[A-Z]+(?![a-z])|[A-Z]?[a-z]+|\d+", n)
+    words = [w.lower() for w in words]
+    while words and words[0] in _PREFIXES and len(words) > 1:
+        words = words[1:]
+    if len(words) > 1 and words[0] == "cc" and words[1] == "base":
+        words = words[2:]
+    side = None
+    for i, w in enumerate(list(words)):
+        if w in ("left", "l", "lf", "lft"):
+            side = "Left"
+        elif w in ("right", "r", "rt", "rgt"):
+            side = "Right"
+        else:
+            continue
+        words = words[:i] + words[i + 1:]
+        break
+    if side is None:  # glued markers: "lthigh", "leftupleg" split wrongly, "thighl"
+        joined = "".join(words)
+        for prefix, s in (("left", "Left"), ("right", "Right")):
+            if joined.startswith(prefix) and len(joined) > len(prefix):
+                side, words = s, [joined[len(prefix):]]
+                break
+    return side, "".join(w for w in words if not w.isdigit())
+
+
+def _part(word: str, side: str | None) -> str | None:
+    if any(h in word for h in HELPER_WORDS) and not word.startswith("neck"):
+        return None
+    table = PARTS if side else CENTRE_PARTS
+    for part, keys in table:
+        if any(k in word for k in keys):
+            return part
+    return None
+
+
+def _path_to_root(rig: Rig, j: int) -> list[int]:
+    out = [j]
+    while rig.parents[out[-1]] >= 0:
+        out.append(int(rig.parents[out[-1]]))
+    return out
+
+
+def map_by_name(rig: Rig) -> dict[str, int]:
+    """canonical name -> rig joint by the naming conventions (the module doc); may be incomplete."""
+    found: dict[str, list[int]] = {}
+    for j, name in enumerate(rig.names):
+        side, word = normalise(name)
+        part = _part(word, side)
+        if part is None:
+            continue
+        key = (side or "") + part if side else part
+        found.setdefault(key, []).append(j)
+    joints: dict[str, int] = {}
+    # the hips: prefer "hips"/"pelvis" over a root above them; the highest in the hierarchy that has legs below
+    if "Hips" in found:
+        joints["Hips"] = min(found["Hips"], key=lambda j: len(_path_to_root(rig, j)))
+    elif found.get("Spine"):
+        # Rigify: the first spine bone ("DEF-spine") starts at the hips, the thighs hang from it
+        legs = found.get("LeftUpLeg", []) + found.get("RightUpLeg", [])
+        above_legs = [j for j in found["Spine"] if any(j in _path_to_root(rig, leg)[1:] for leg in legs)]
+        if above_legs:
+            joints["Hips"] = max(above_legs, key=lambda j: len(_path_to_root(rig, j)))
+            found["Spine"] = [j for j in found["Spine"] if j != joints["Hips"]]
+    for side in SIDES:
+        for part in LIMB_PARTS:
+            cands = found.get(side + part, [])
+            if cands:  # nearest the body (shallowest); a twist segment of the same part lies below it
+                joints[side + part] = min(cands, key=lambda j: len(_path_to_root(rig, j)))
+    # Mixamo/Unreal name the upper leg "UpLeg"/"thigh" but CMU-like rigs name the shin "Leg": a lone "Leg"
+    # found above the foot is the shin; nothing to do. A "Shoulder" that is the upper arm (no separate Arm)
+    # would be caught by the geometry check.
+    heads = found.get("Head", [])
+    necks = found.get("Neck", [])
+    spines = found.get("Spine", [])
+    if heads:
+        joints["Head"] = min(heads, key=lambda j: len(_path_to_root(rig, j)))
+    if "Hips" in joints and "Head" in joints:
+        path = _path_to_root(rig, joints["Head"])[::-1]          # root ... head
+        if joints["Hips"] in path:
+            path = path[path.index(joints["Hips"]) + 1:-1]       # strictly between hips and head
+            neck_on_path = [j for j in path if j in necks]
+            if neck_on_path:
+                joints["Neck"] = neck_on_path[0]
+                upto = path[:path.index(neck_on_path[0])]
+            else:
+                upto = path
+            spine_on_path = [j for j in upto if j in spines]
+            for i, j in enumerate(spine_on_path):
+                joints[f"Spine{i}"] = j
+    elif "Hips" in joints and spines and not heads:
+        # Rigify: DEF-spine ... DEF-spine.006, the last one the head
+        chain = sorted(spines, key=lambda j: len(_path_to_root(rig, j)))
+        if len(chain) >= 3:
+            joints["Head"] = chain[-1]
+            for i, j in enumerate(chain[:-1]):
+                joints[f"Spine{i}"] = j
+    return joints
+
+
+def spine_joints(joints: dict[str, int]) -> list[int]:
+    return [joints[k] for k in sorted((k for k in joints if re.fullmatch(r"Spine\d+", k)), key=lambda k: int(k[5:]))]
+
+
+def missing(joints: dict[str, int]) -> list[str]:
+    out = [c for c in REQUIRED if c not in joints]
+    if not spine_joints(joints):
+        out.insert(1, "Spine (at least one joint between Hips and Head)")
+    return out
+
+
+def check_geometry(rig: Rig, joints: dict[str, int]) -> list[str]:
+    """What makes the rest pose not humanoid under this mapping (empty: humanoid)."""
+    P = rig.rest_positions()
+    up = np.array([0.0, 1.0, 0.0])
+    problems = []
+    hips, head = P[joints["Hips"]], P[joints["Head"]]
+    height = float(np.dot(head - hips, up))
+    if height <= 0:
+        problems.append("the head is not above the hips")
+        return problems
+    for side in SIDES:
+        foot = P[joints[side + "Foot"]]
+        if np.dot(foot - hips, up) > -0.5 * height:
+            problems.append(f"the {side.lower()} foot is not well below the hips")
+        arm = P[joints[side + "Arm"]]
+        if np.dot(arm - hips, up) < 0.5 * height:
+            problems.append(f"the {side.lower()} arm does not leave the upper body")
+    spine_dir = head - hips
+    if np.dot(spine_dir / np.linalg.norm(spine_dir), up) < 0.8:
+        problems.append("the spine is not upright")
+    across = P[joints["LeftArm"]] - P[joints["RightArm"]]
+    legs = P[joints["LeftUpLeg"]] - P[joints["RightUpLeg"]]
+    if np.dot(across, legs) <= 0:
+        problems.append("the left and right sides of arms and legs disagree")
+    # four legs: the 'arm' hands reach the floor as low as the feet
+    for side in SIDES:
+        if np.dot(P[joints[side + "Hand"]] - hips, up) < -0.8 * height:
+            problems.append(f"the {side.lower()} hand is down at the feet (a four-legged rest pose?)")
+    return problems
+
+
+def map_joints(rig: Rig, map_file=None) -> JointMap:
+    """The rig's :class:`JointMap` from its names, or from ``map_file`` (a path or a dict); raises
+    ValidationError listing the canonical joints it could not place, or why the rest pose is not
+    humanoid, and how to write a map file."""
+    trust = False
+    if map_file is not None:
+        joints, source, trust = _from_map_file(rig, map_file)
+    else:
+        joints, source = map_by_name(rig), "names"
+    lost = missing(joints)
+    if lost:
+        raise ValidationError(
+            f"rig {rig.path.name}: could not place {', '.join(lost)} among its {rig.num_joints} joints "
+            f"({', '.join(rig.names[:12])}{' ...' if rig.num_joints > 12 else ''}); write a map file "
+            "(--rig-map map.yaml with 'joints: {Hips: <rig joint>, LeftUpLeg: ..., Spine0: ..., Head: ...}', "
+            "schema: motiongen schema rig-map)")
+    if not trust:
+        problems = check_geometry(rig, joints)
+        if problems:
+            raise ValidationError(f"rig {rig.path.name}: the rest pose is not humanoid under this mapping ({'; '.join(problems)}); "
+                                  "motiongen retargets biped humans only (a map file with 'trust_geometry: true' overrides this)")
+    used = set(joints.values())
+    return JointMap(joints, source, tuple(n for j, n in enumerate(rig.names) if j not in used))
+
+
+def _from_map_file(rig: Rig, map_file) -> tuple[dict[str, int], str, bool]:
+    from motiongen.schemas.rig_map import load_rig_map
+
+    spec, label = load_rig_map(map_file)
+    index = {n: i for i, n in enumerate(rig.names)}
+    joints = {}
+    for canonical, rig_name in spec.joints.items():
+        if rig_name not in index:
+            raise ValidationError(f"{label}: joints.{canonical}: the rig has no joint {rig_name!r}")
+        joints["Spine0" if canonical == "Spine" else canonical] = index[rig_name]
+    return joints, str(label), spec.trust_geometry

@@ -1,0 +1,434 @@
+"""Motion on the export skeleton -> the same motion on a user's rig (joint rotations in the rig's frames).
+
+Per frame, vectorised over frames (source: a Motion on the 23-joint export skeleton, whose rest pose
+has every joint frame aligned with the world, facing +Z):
+
+1. **Facing.** The rig's rest body frame (up = hips to head, left = left minus right hips and arms,
+   forward = left × up) is turned onto the source's rest body frame, measured the same way: ``A``. Any rest pose works —
+   T, A or other — because everything below aligns *bones*, not rest poses.
+2. **Each mapped joint's world rotation** = the source joint's world rotation (its turn from its rest)
+   applied to the rig joint's facing-aligned rest rotation, then the shortest swing that puts the rig
+   bone (the joint to its mapped child) exactly along the source bone: the twist comes from the source,
+   the direction is the source's. The hips take the source pelvis's turn and put the rig's hip line
+   along the source's. The rig's spine — any number of joints from the hips to the head — follows the source's
+   spine curve (hips, Spine, Spine1, neck base, Neck1, head) by arc length, anchored at the neck when
+   both have one.
+3. **Unmapped joints** (fingers, twist bones, face, a root above the hips) keep their rest rotation
+   relative to their parent.
+4. **Root path** scaled by the ratio of leg lengths (hips to ankle, rest): the hips go where the scaled
+   source's do, lifted so that the source standing at rest (ankles at their real planted height,
+   0.079 m) puts the rig standing at rest; a separate root above the hips follows them on the floor.
+5. **Planted feet**: where the source's feet are in contact (given, or detected), each rig ankle is
+   pinned at its mean position over the contact by a two-bone IK of thigh and shin, the knee kept in
+   the bend plane of step 2 (no knee flips), ramped in and out inside the contact over ``blend_s``:
+   legs of other proportions than the source's (a hip width that does not scale with them) would
+   otherwise slide a little, and the pin changes their directions only that much.
+
+Scales of the rig's joints are kept (uniform scales assumed in rotations' composition).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from motiongen.core import rotations as R
+from motiongen.core.motion import Motion
+from motiongen.errors import ValidationError
+from motiongen.retarget.mapping import JointMap, spine_joints
+from motiongen.retarget.rig import Rig, decompose, trs_matrix
+
+#: (canonical joint, the canonical child it aims at) for the limbs
+LIMB_AIMS = tuple((s + a, s + b) for s in ("Left", "Right")
+                  for a, b in (("UpLeg", "Leg"), ("Leg", "Foot"), ("Foot", "ToeBase"), ("Shoulder", "Arm"),
+                               ("Arm", "ForeArm"), ("ForeArm", "Hand")))
+#: the source's spine curve, hips to head, on the export skeleton (Neck is the neck's base at the thorax)
+SOURCE_SPINE = ("Hips", "Spine", "Spine1", "Neck", "Neck1", "Head")
+#: which source joint's twist a rig spine point between two curve points takes
+SOURCE_SPINE_TWIST = ("LowerBack", "Spine", "Spine1", "Neck", "Neck1")
+
+
+@dataclass(eq=False)
+class RigAnimation:
+    """Frames of a rig: local rotations (T, J, 4) xyzw, local translations (T, J, 3) in the rig's units
+    (the rest ones except ``moving`` joints), the rig's rest scales, fps; ``moving``: joints whose
+    translation is animated (the root, and the hips when a root sits above them)."""
+
+    rig: Rig
+    rotations: np.ndarray
+    translations: np.ndarray
+    fps: float
+    moving: tuple[int, ...]
+    name: str = "retargeted"
+    meta: dict | None = None
+
+    @property
+    def num_frames(self) -> int:
+        return self.rotations.shape[0]
+
+    def world(self) -> np.ndarray:
+        """(T, J, 4, 4) world transforms (the rig's ``above`` included), meters."""
+        rig = self.rig
+        local = trs_matrix(self.translations, self.rotations, np.broadcast_to(rig.rest_s, self.translations.shape))
+        out = np.empty_like(local)
+        for j, p in enumerate(rig.parents):
+            out[:, j] = (rig.above @ local[:, j]) if p < 0 else out[:, p] @ local[:, j]
+        return out
+
+    def positions(self) -> np.ndarray:
+        return self.world()[..., :3, 3]
+
+
+def world_scales(rig: Rig) -> np.ndarray:
+    """(J,) uniform world scale of each joint's frame at rest (``above``'s and the joints' own scales)."""
+    s_above = float(np.cbrt(abs(np.linalg.det(rig.above[:3, :3]))))
+    out = np.empty(rig.num_joints)
+    for j, p in enumerate(rig.parents):
+        out[j] = (s_above if p < 0 else out[p]) * float(np.cbrt(abs(np.prod(rig.rest_s[j]))))
+    return out
+
+
+def fk_positions(rig: Rig, Qw: np.ndarray, translations: np.ndarray, scales: np.ndarray) -> np.ndarray:
+    """(T, J, 3) world positions from world rotations (T, J, 4) and local translations (T, J, 3)."""
+    T, J = Qw.shape[:2]
+    P = np.empty((T, J, 3))
+    A = rig.above
+    s_above = float(np.cbrt(abs(np.linalg.det(A[:3, :3]))))
+    for j, p in enumerate(rig.parents):
+        if p < 0:
+            P[:, j] = translations[:, j] @ A[:3, :3].T + A[:3, 3]
+        else:
+            P[:, j] = P[:, p] + R.apply(Qw[:, p], translations[:, j]) * scales[p]
+    del s_above
+    return P
+
+
+def _world_rotations(rig: Rig) -> np.ndarray:
+    """(J, 4) rest world rotations (scale removed)."""
+    return decompose(rig.rest_world())[1]
+
+
+def _leg_length(P: np.ndarray, up: int, leg: int, foot: int) -> float:
+    return float(np.linalg.norm(P[leg] - P[up]) + np.linalg.norm(P[foot] - P[leg]))
+
+
+def body_frame(P: np.ndarray, hips: int, head: int, lhip: int, rhip: int, larm: int, rarm: int) -> np.ndarray:
+    """(3, 3) columns left, up, forward of a rest pose: up = hips to head, left = left minus right hips and
+    arms (made orthogonal to up), forward = left x up."""
+    left = (P[lhip] - P[rhip]) + (P[larm] - P[rarm])
+    up = P[head] - P[hips]
+    up = up / np.linalg.norm(up)
+    left = left - np.dot(left, up) * up
+    left = left / np.linalg.norm(left)
+    return np.stack([left, up, np.cross(left, up)], axis=1)
+
+
+def facing_alignment(rig: Rig, joints: dict[str, int], source_rest: np.ndarray, source_index: dict[str, int]) -> np.ndarray:
+    """(4,) rotation taking the rig's rest body frame onto the source's (both by :func:`body_frame`)."""
+    names = ("Hips", "Head", "LeftUpLeg", "RightUpLeg", "LeftArm", "RightArm")
+    B_rig = body_frame(rig.rest_positions(), *(joints[n] for n in names))
+    B_src = body_frame(source_rest, *(source_index[n] for n in names))
+    return R.normalize(R.from_matrix(B_src @ B_rig.T))
+
+
+def _polyline_points(P: np.ndarray, fractions: np.ndarray, rest_cum: np.ndarray) -> np.ndarray:
+    """Points (T, K, 3) at arc-length ``fractions`` (K,) along polylines P (T, M, 3) with rest cumulative
+    fractions ``rest_cum`` (M,) (the bones are rigid: the fraction of each vertex is fixed)."""
+    seg = np.clip(np.searchsorted(rest_cum, fractions, side="right") - 1, 0, len(rest_cum) - 2)
+    w = (fractions - rest_cum[seg]) / np.maximum(rest_cum[seg + 1] - rest_cum[seg], 1e-12)
+    return P[:, seg] * (1 - w)[None, :, None] + P[:, seg + 1] * w[None, :, None]
+
+
+def retarget(motion: Motion, rig: Rig, mapping: JointMap, *, contacts: np.ndarray | None = None,
+             blend_s: float = 0.1) -> RigAnimation:
+    """The motion (on the 23-joint export skeleton) on ``rig`` (see the module doc). ``contacts`` (T, 4)
+    bool (LeftFoot, LeftToeBase, RightFoot, RightToeBase) where the source's feet are planted; detected
+    from the motion when None."""
+    from motiongen.core.kinematics import global_transforms
+    from motiongen.mocap.canonical import FOOT_JOINTS
+
+    src = motion.skeleton
+    si = {n: i for i, n in enumerate(src.names)}
+    missing = [n for n in ("Hips", "LeftUpLeg", "LeftLeg", "LeftFoot", "Spine", "Spine1", "Neck", "Neck1", "Head") if n not in si]
+    if missing:
+        raise ValidationError(f"retarget takes motion on the export skeleton; this one lacks {', '.join(missing)}")
+    G, X = global_transforms(motion)               # (T, 23, 4), (T, 23, 3): rest frames are the world's
+    T = motion.num_frames
+    J = rig.num_joints
+    jm = mapping.joints
+    rest_world = rig.rest_world()
+    P_rest = rest_world[:, :3, 3]
+    Q_rest = _world_rotations(rig)
+    from motiongen.core.kinematics import forward_skeleton
+    from motiongen.ik import IKConfig
+
+    _, src_rest = forward_skeleton(src, R.identity((src.num_joints,)), np.zeros(3))
+    A = facing_alignment(rig, jm, src_rest, si)
+    Q_aligned = R.multiply(A[None], Q_rest)          # the rig's rest, turned to face as the source's rest
+
+    # ---- scale: leg lengths -------------------------------------------------------------------
+    s_src = np.mean([_leg_length(src_rest, si[f"{s}UpLeg"], si[f"{s}Leg"], si[f"{s}Foot"]) for s in ("Left", "Right")])
+    s_rig = np.mean([_leg_length(P_rest, jm[f"{s}UpLeg"], jm[f"{s}Leg"], jm[f"{s}Foot"]) for s in ("Left", "Right")])
+    scale = s_rig / s_src
+    # height: the source standing at rest (ankles at their real planted height) puts the rig standing at rest
+    src_ankles = np.mean([src_rest[si[f"{s}Foot"], 1] for s in ("Left", "Right")])
+    src_stand = src_rest[si["Hips"], 1] - src_ankles + IKConfig().planted_height_m[0]
+    lift = float(P_rest[jm["Hips"], 1] - scale * src_stand)
+
+    Qw = np.zeros((T, J, 4))
+    done = np.zeros(J, dtype=bool)
+
+    swings: list[tuple[int, str, int, np.ndarray]] = []   # (rig joint, source joint, rig child, wanted direction (T, 3))
+
+    def bone_swing(j_rig: int, c_src: str, child_rig: int, want: np.ndarray) -> None:
+        swings.append((j_rig, c_src, child_rig, want))
+        done[j_rig] = True
+
+    def solve_swings() -> None:
+        """All queued bones at once: the source turn on the aligned rest, then the swing onto the wanted direction."""
+        if not swings:
+            return
+        js = np.array([x[0] for x in swings])
+        cs = np.array([si[x[1]] for x in swings])
+        kids = np.array([x[2] for x in swings])
+        want = np.stack([x[3] for x in swings], axis=1)                       # (T, K, 3)
+        q0 = R.multiply(G[:, cs], Q_aligned[None, js])
+        rest_dir = R.apply(A, P_rest[kids] - P_rest[js])                     # (K, 3)
+        now = R.apply(G[:, cs], np.broadcast_to(rest_dir, (T,) + rest_dir.shape))
+        # a zero-length bone (a joint on top of its child) takes the turn only
+        zero = (np.linalg.norm(rest_dir, axis=-1) < 1e-6)[None] | (np.linalg.norm(want, axis=-1) < 1e-9)
+        now = np.where(zero[..., None], want + (np.linalg.norm(want, axis=-1, keepdims=True) < 1e-9), now)
+        want = np.where(zero[..., None], now, want)
+        Qw[:, js] = R.multiply(R.between_vectors(now, want), q0)
+        swings.clear()
+
+    # hips: the source pelvis's turn, then the swing that puts the rig's hip line exactly along the source's
+    # (the source's spine starts at LowerBack, a joint of its own: its direction is the spine's business)
+    h = jm["Hips"]
+    q0 = R.multiply(G[:, si["Hips"]], Q_aligned[None, h])
+    a_rest = R.apply(A, P_rest[jm["LeftUpLeg"]] - P_rest[jm["RightUpLeg"]])
+    a_now = R.apply(G[:, si["Hips"]], np.broadcast_to(a_rest, (T, 3)))
+    a_want = X[:, si["LeftUpLeg"]] - X[:, si["RightUpLeg"]]
+    Qw[:, h] = R.multiply(R.between_vectors(a_now, a_want), q0)
+    done[h] = True
+    spines = spine_joints(jm)
+
+    # spine: the rig's hips..head path along the source's curve, by arc length (anchored at the necks)
+    head = jm["Head"]
+    path = [h, *spines, *([jm["Neck"]] if "Neck" in jm else []), head]
+    src_curve = X[:, [si[n] for n in SOURCE_SPINE]]
+    src_len = np.linalg.norm(np.diff(src_rest[[si[n] for n in SOURCE_SPINE]], axis=0), axis=-1)
+    src_cum = np.concatenate([[0.0], np.cumsum(src_len)]) / src_len.sum()
+    rig_len = np.linalg.norm(np.diff(P_rest[path], axis=0), axis=-1)
+    rig_cum = np.concatenate([[0.0], np.cumsum(rig_len)]) / max(rig_len.sum(), 1e-12)
+    if "Neck" in jm:   # piecewise: hips..neck base onto hips..Neck, neck base..head onto Neck..Head
+        k = path.index(jm["Neck"])
+        f_neck = src_cum[SOURCE_SPINE.index("Neck")]
+        r_neck = rig_cum[k]
+        rig_cum = np.where(np.arange(len(path)) <= k, rig_cum / max(r_neck, 1e-12) * f_neck,
+                           f_neck + (rig_cum - r_neck) / max(1 - r_neck, 1e-12) * (1 - f_neck))
+    pts = _polyline_points(src_curve, rig_cum, src_cum)            # (T, len(path), 3)
+    for i in range(1, len(path) - 1):
+        j = path[i]
+        seg = int(np.clip(np.searchsorted(src_cum, rig_cum[i], side="right") - 1, 0, len(SOURCE_SPINE_TWIST) - 1))
+        bone_swing(j, SOURCE_SPINE_TWIST[seg], path[i + 1], pts[:, i + 1] - pts[:, i])
+    # the head: the source head's turn
+    Qw[:, head] = R.multiply(G[:, si["Head"]], Q_aligned[None, head])
+    done[head] = True
+
+    # limbs
+    for c, child in LIMB_AIMS:
+        if c in jm and child in jm:
+            bone_swing(jm[c], c, jm[child], X[:, si[child]] - X[:, si[c]])
+    solve_swings()
+    for c in ("LeftToeBase", "RightToeBase", "LeftHand", "RightHand", "LeftFoot", "RightFoot"):
+        if c in jm and not done[jm[c]]:
+            Qw[:, jm[c]] = R.multiply(G[:, si[c]], Q_aligned[None, jm[c]])
+            done[jm[c]] = True
+
+    # local rotations; unmapped joints keep their rest rotation relative to their parent
+    above_q = decompose(rig.above)[1]
+    local = np.zeros((T, J, 4))
+    for j, p in enumerate(rig.parents):
+        parent_w = np.broadcast_to(above_q, (T, 4)) if p < 0 else Qw[:, p]
+        if done[j]:
+            local[:, j] = R.multiply(R.inverse(parent_w), Qw[:, j])
+        else:
+            local[:, j] = np.broadcast_to(rig.rest_q[j], (T, 4))
+            Qw[:, j] = R.multiply(parent_w, local[:, j])
+
+    # root path: the hips where the scaled source's are
+    trans = np.broadcast_to(rig.rest_t, (T, J, 3)).copy()
+    root = int(np.nonzero(rig.parents < 0)[0][0])
+    hips_target = scale * X[:, si["Hips"]] + np.array([0.0, lift, 0.0])
+    moving = [root]
+    scales = world_scales(rig)
+    if root == h:
+        trans[:, root] = _to_parent_frame(rig.above, hips_target)
+    else:
+        # a root above the hips follows them on the floor; the hips' translation (in their parent's frame) does the rest
+        root_w = fk_positions(rig, Qw, trans, scales)[:, root]
+        target_root = root_w.copy()
+        target_root[:, [0, 2]] = hips_target[:, [0, 2]]
+        trans[:, root] = _to_parent_frame(rig.above, target_root)
+        parent = int(rig.parents[h])
+        P_parent = fk_positions(rig, Qw, trans, scales)[:, parent]
+        trans[:, h] = R.apply(R.inverse(Qw[:, parent]), hips_target - P_parent) / scales[parent]
+        moving.append(h)
+    anim = RigAnimation(rig, local, trans, motion.fps, tuple(moving), motion.name, {})
+
+    # planted feet: two-bone IK of the rig's legs onto the scaled source ankles
+    if contacts is None:
+        contacts = _detect_contacts(X[:, [si[n] for n in FOOT_JOINTS]], motion.fps)
+    contacts = np.asarray(contacts, dtype=bool)
+    if contacts.shape != (T, 4):
+        raise ValidationError(f"contacts must have shape ({T}, 4), got {contacts.shape}")
+    from motiongen.ik.feet import given_contacts
+
+    # where the source itself stays put: contacts that wander more than 2 cm are split, short ones dropped
+    # (the export's own foot cleanup does the same), so a pin never drags the rig's foot after a sliding source
+    contacts = given_contacts(contacts, X[:, [si[n] for n in FOOT_JOINTS]], IKConfig())
+    _plant_feet(anim, Qw, scales, jm, contacts, max(1, int(round(blend_s * motion.fps))))
+    anim.meta = {"scale": float(scale), "lift_m": float(lift), "mapping": mapping.names(rig)}
+    return anim
+
+
+def _to_parent_frame(above: np.ndarray, p_world: np.ndarray) -> np.ndarray:
+    inv = np.linalg.inv(above)
+    return (inv[:3, :3] @ p_world.T).T + inv[:3, 3]
+
+
+def _detect_contacts(feet: np.ndarray, fps: float) -> np.ndarray:
+    from motiongen.ik import IKConfig
+    from motiongen.ik.feet import detect_contacts
+
+    cfg = IKConfig()
+    h_ankle, h_toe = cfg.contact_height_m
+    return detect_contacts(feet, fps, [h_ankle, h_toe, h_ankle, h_toe], cfg.contact_speed_mps, cfg.contact_hysteresis,
+                           cfg.contact_min_frames, cfg.contact_max_drift_m, int(round(cfg.contact_smooth_s * fps / 2)))
+
+
+def _blend_weights(contact: np.ndarray, blend: int) -> np.ndarray:
+    """(T,) 1 on contact frames, ramping to 0 over ``blend`` frames either side."""
+    T = len(contact)
+    idx = np.nonzero(contact)[0]
+    if idx.size == 0:
+        return np.zeros(T)
+    d = np.abs(np.arange(T)[:, None] - idx[None, :]).min(axis=1)
+    return np.clip(1.0 - d / (blend + 1.0), 0.0, 1.0)
+
+
+def _plant_feet(anim: RigAnimation, Qw: np.ndarray, scales: np.ndarray, jm, contacts: np.ndarray, blend: int) -> None:
+    """Pin each planted ankle at its mean position over the contact (two-bone IK of thigh and shin, the
+    knee in the transferred bend plane; the foot keeps its world turn), ramped in and out over ``blend``
+    frames inside the contact: the legs' directions change only as much as stopping the slide needs.
+    ``Qw`` (T, J, 4): the joints' world rotations, kept up to date here."""
+    from motiongen.ik.feet import pinned_targets
+
+    rig = anim.rig
+    P_rest = rig.rest_positions()
+    P_all = fk_positions(rig, Qw, anim.translations, scales)
+    above_q = decompose(rig.above)[1]
+    for k, side in enumerate(("Left", "Right")):
+        up, leg, foot = jm[side + "UpLeg"], jm[side + "Leg"], jm[side + "Foot"]
+        contact = contacts[:, 2 * k]           # the ankle's own contact (heel down); a toe-only contact rolls the ankle
+        targets, weights = pinned_targets(P_all[:, foot][:, None], contact[:, None], blend)
+        w = weights[:, 0]
+        sel = np.nonzero(w > 0)[0]
+        if sel.size == 0:
+            continue
+        hip, knee, ankle = P_all[sel, up], P_all[sel, leg], P_all[sel, foot]
+        target = targets[sel, 0]
+        l1 = float(np.linalg.norm(P_rest[leg] - P_rest[up]))
+        l2 = float(np.linalg.norm(P_rest[foot] - P_rest[leg]))
+        reach = target - hip
+        D = np.clip(np.linalg.norm(reach, axis=-1), abs(l1 - l2) + 1e-6, (l1 + l2) * (1 - 1e-6))
+        u = reach / np.maximum(np.linalg.norm(reach, axis=-1, keepdims=True), 1e-12)
+        kv = knee - hip
+        perp = kv - np.sum(kv * u, -1, keepdims=True) * u          # the bend plane of the transferred leg
+        perp = perp / np.maximum(np.linalg.norm(perp, axis=-1, keepdims=True), 1e-12)
+        cos_a = np.clip((l1 * l1 + D * D - l2 * l2) / (2 * l1 * D), -1.0, 1.0)
+        knee_t = hip + l1 * (cos_a[:, None] * u + np.sqrt(1 - cos_a ** 2)[:, None] * perp)
+        ankle_t = hip + D[:, None] * u
+        # world rotations: swing the thigh onto hip->knee_t, the shin onto knee_t->ankle_t; the foot keeps its world turn
+        Qw_up, Qw_leg, Qw_foot = Qw[sel, up], Qw[sel, leg], Qw[sel, foot]
+        new_up = R.multiply(R.between_vectors(knee - hip, knee_t - hip), Qw_up)
+        turn = R.multiply(new_up, R.inverse(Qw_up))
+        shin_now = R.apply(turn, ankle - knee)
+        new_leg = R.multiply(R.between_vectors(shin_now, ankle_t - knee_t), R.multiply(turn, Qw_leg))
+        parent = int(rig.parents[up])
+        parent_w = Qw[sel, parent] if parent >= 0 else np.broadcast_to(above_q, (len(sel), 4))
+        loc = {up: R.multiply(R.inverse(parent_w), new_up), leg: R.multiply(R.inverse(new_up), new_leg),
+               foot: R.multiply(R.inverse(new_leg), Qw_foot)}
+        ws = w[sel]
+        for j, q in loc.items():
+            anim.rotations[sel, j] = R.slerp(anim.rotations[sel, j], q, ws)
+        # world rotations of the leg after the blend (the other side's legs do not depend on them)
+        Qw[sel, up] = R.multiply(parent_w, anim.rotations[sel, up])
+        Qw[sel, leg] = R.multiply(Qw[sel, up], anim.rotations[sel, leg])
+        Qw[sel, foot] = R.multiply(Qw[sel, leg], anim.rotations[sel, foot])
+    anim.rotations = R.make_continuous(R.normalize(anim.rotations), axis=0)
+
+
+def bone_angles_deg(motion: Motion, anim: RigAnimation, mapping: JointMap) -> dict[str, np.ndarray]:
+    """Per mapped bone (a limb segment, and the whole spine hips->head), the angle (T,) in degrees
+    between the source's bone direction and the rig's: how faithfully the rig follows the motion."""
+    from motiongen.core.kinematics import positions
+
+    X = positions(motion)
+    si = {n: i for i, n in enumerate(motion.skeleton.names)}
+    P = anim.positions()
+    jm = mapping.joints
+    out = {}
+    pairs = [(a, b) for a, b in LIMB_AIMS if a in jm and b in jm] + [("Hips", "Head")]
+    for a, b in pairs:
+        src = X[:, si[b]] - X[:, si[a]]
+        rig = P[:, jm[b]] - P[:, jm[a]]
+        cos = np.sum(src * rig, -1) / np.maximum(np.linalg.norm(src, axis=-1) * np.linalg.norm(rig, axis=-1), 1e-12)
+        out[f"{a}->{b}"] = np.degrees(np.arccos(np.clip(cos, -1.0, 1.0)))
+    return out
+
+
+def fidelity(motion: Motion, anim: RigAnimation, mapping: JointMap, contacts: np.ndarray | None = None) -> dict:
+    """How well the rig follows the source (the acceptance figures): bone angles (median, max, degrees),
+    foot skating of source and rig (mean horizontal speed of the planted ankles, m/s, the rig's divided by
+    the scale), and where the source has a foot on the floor (in contact, at its planted height within
+    1 cm) the rig's lowest such foot joint's height above its rest height (m: max |.|, median)."""
+    from motiongen.core.kinematics import positions
+    from motiongen.mocap.canonical import FOOT_JOINTS
+
+    from motiongen.ik import IKConfig
+    from motiongen.ik.feet import given_contacts
+
+    X = positions(motion)
+    si = {n: i for i, n in enumerate(motion.skeleton.names)}
+    feet_src = X[:, [si[n] for n in FOOT_JOINTS]]
+    if contacts is None:
+        contacts = _detect_contacts(feet_src, motion.fps)
+    contacts = given_contacts(np.asarray(contacts, dtype=bool), feet_src, IKConfig())   # the frames the source is planted on
+    P = anim.positions()
+    P_rest = anim.rig.rest_positions()
+    jm = mapping.joints
+    ang = np.concatenate(list(bone_angles_deg(motion, anim, mapping).values()))
+    skate_src, skate_rig, floor = [], [], []
+    for k, side in enumerate(("Left", "Right")):
+        c = contacts[:-1, 2 * k] & contacts[1:, 2 * k]
+        a_src = X[:, si[side + "Foot"]][:, [0, 2]]
+        a_rig = P[:, jm[side + "Foot"]][:, [0, 2]]
+        skate_src.append(np.linalg.norm(np.diff(a_src, axis=0), axis=-1)[c] * motion.fps)
+        skate_rig.append(np.linalg.norm(np.diff(a_rig, axis=0), axis=-1)[c] * motion.fps / anim.meta["scale"])
+        # frames where the source has this foot joint on the floor (in contact, at its real planted height
+        # within 1 cm): the rig's lowest such joint, against its own rest height
+        planted = IKConfig().planted_height_m
+        on_floor = [contacts[:, 2 * k + i] & (np.abs(feet_src[:, 2 * k + i, 1] - planted[i]) <= 0.01) for i in range(2)]
+        rises = [np.where(on_floor[i], P[:, jm[side + n], 1] - P_rest[jm[side + n], 1], np.inf)
+                 for i, n in enumerate(("Foot", "ToeBase")) if side + n in jm]
+        rise = np.min(rises, axis=0)
+        floor.append(rise[np.isfinite(rise)])
+    floor = np.concatenate(floor)
+    return {"angle_median_deg": float(np.median(ang)), "angle_max_deg": float(ang.max()),
+            "skating_source_mps": float(np.mean(np.concatenate(skate_src))) if sum(map(len, skate_src)) else 0.0,
+            "skating_rig_mps": float(np.mean(np.concatenate(skate_rig))) if sum(map(len, skate_rig)) else 0.0,
+            "contact_floor_max_m": float(np.abs(floor).max()) if floor.size else 0.0,
+            "contact_floor_median_m": float(np.median(floor)) if floor.size else 0.0}

@@ -1,0 +1,170 @@
+"""Writing a :class:`~motiongen.retarget.solve.RigAnimation`: the rig's own file, animated.
+
+* glTF rig -> ``.glb``/``.gltf``: the rig's document as it is — every node, mesh, skin (inverse bind
+  matrices), material and texture — with its animations replaced by one: a rotation channel per joint
+  and a translation channel for the moving joints (the root, and the hips under a separate root), in
+  the rig's own units and frames. Textures in external files are embedded, so the asset stands alone.
+* USD rig -> ``.usd``/``.usda``/``.usdc``/``.usdz``: the rig's stage flattened into one layer, with a
+  ``SkelAnimation`` (translations, rotations, scales of every joint, in the rig's units) bound to its
+  Skeleton; meshes, skin weights (primvars) and materials stay as they are; time codes 0..T-1.
+* anything else (a BVH rig, or another format than the rig's): the rig's skeleton through motiongen's
+  own writers — its joint names, hierarchy and rest positions (in meters; BVH in the rig's own units
+  when the rig is a BVH), with joint frames aligned with the world at rest as those formats expect,
+  and no mesh (a BVH has none; a glTF/USD rig's mesh needs its own format).
+
+Every writer goes through :func:`motiongen.fileio.atomic_output` (temp file, then rename).
+"""
+
+from __future__ import annotations
+
+import copy
+from pathlib import Path
+
+import numpy as np
+
+from motiongen.core import rotations as R
+from motiongen.core.motion import Motion
+from motiongen.core.skeleton import Skeleton
+from motiongen.errors import ExportError
+from motiongen.retarget.rig import decompose
+from motiongen.retarget.solve import RigAnimation
+
+
+def rig_motion(anim: RigAnimation) -> Motion:
+    """The animation as a Motion on the rig's joints with world-aligned rest frames (meters): offsets are
+    the rest positions' differences, rotations the turn of each joint from its rest."""
+    rig = anim.rig
+    rest_w = rig.rest_world()
+    P_rest = rest_w[:, :3, 3]
+    Q_rest = decompose(rest_w)[1]
+    W = anim.world()
+    Qw = decompose(W)[1]
+    P = W[..., :3, 3]
+    D = R.multiply(Qw, R.inverse(Q_rest)[None])          # turn from rest, world frame
+    J = rig.num_joints
+    local = np.empty_like(D)
+    offsets = np.zeros((J, 3))
+    for j, p in enumerate(rig.parents):
+        if p < 0:
+            local[:, j] = D[:, j]
+        else:
+            local[:, j] = R.multiply(R.inverse(D[:, p]), D[:, j])
+            offsets[j] = P_rest[j] - P_rest[p]
+    moving_children = [j for j in anim.moving if rig.parents[j] >= 0]
+    tr = None
+    if moving_children:
+        tr = np.broadcast_to(offsets, P.shape).copy()
+        for j in moving_children:
+            p = int(rig.parents[j])
+            tr[:, j] = R.apply(R.inverse(D[:, p]), P[:, j] - P[:, p])
+    root = int(np.nonzero(rig.parents < 0)[0][0])
+    skeleton = Skeleton(rig.names, rig.parents, offsets)
+    return Motion(skeleton, anim.fps, R.make_continuous(R.normalize(local), axis=0), P[:, root], anim.name,
+                  dict(anim.meta or {}), tr)
+
+
+def write_rig_animation(anim: RigAnimation, path: str | Path, *, metadata: dict | None = None, overwrite: bool = True) -> Path:
+    """Write ``anim`` to ``path`` (format from the extension; see the module doc)."""
+    from motiongen.exporters._io import asset_metadata, check_destination
+
+    path = check_destination(path, overwrite)
+    ext = path.suffix.lower()
+    rig = anim.rig
+    motion = rig_motion(anim)
+    meta = asset_metadata(motion, {**(metadata or {}), "rig": str(rig.path.name), "rig_mapping": (anim.meta or {}).get("mapping", {})})
+    if rig.format == "gltf" and ext in (".glb", ".gltf"):
+        return _write_gltf(anim, path, meta)
+    if rig.format == "usd" and ext in (".usd", ".usda", ".usdc", ".usdz"):
+        return _write_usd(anim, path, meta)
+    from motiongen.exporters import export
+
+    options = {}
+    if ext == ".bvh" and rig.format == "bvh":
+        options["scale"] = float(rig.doc.meta.get("scale_m_per_unit", 1.0))
+    export(motion, path, mesh=None, overwrite=True, metadata={k: v for k, v in meta.items() if k not in motion.meta}, **options)
+    return path
+
+
+# ---- glTF ----------------------------------------------------------------------------------------
+
+def _write_gltf(anim: RigAnimation, path: Path, meta: dict) -> Path:
+    import pygltflib
+
+    from motiongen.exporters.gltf import FLOAT, BufferBuilder, gather_accessor, gltf_bytes
+    from motiongen.fileio import atomic_output
+
+    rig = anim.rig
+    gltf = copy.deepcopy(rig.doc)
+    gltf._path = rig.doc._path if hasattr(rig.doc, "_path") else rig.path.parent
+    try:
+        gltf.convert_images(pygltflib.ImageFormat.DATAURI)
+        gltf.convert_buffers(pygltflib.BufferFormat.BINARYBLOB)
+    except Exception as e:
+        raise ExportError(f"{rig.path}: cannot embed the rig's buffers and images ({type(e).__name__}: {e})") from None
+    blob = gltf.binary_blob() or b""
+    if not gltf.buffers:
+        gltf.buffers = [pygltflib.Buffer(byteLength=0)]
+    builder = BufferBuilder(gltf)
+    builder.chunks, builder.size = [blob], len(blob)
+    gltf.animations = []
+    times = (np.arange(anim.num_frames) / anim.fps).astype(np.float32)
+    inp = gather_accessor(builder, times, FLOAT, minmax=True)
+    samplers, channels = [], []
+
+    def channel(node: int, prop: str, values: np.ndarray) -> None:
+        out = gather_accessor(builder, values.astype(np.float32), FLOAT)
+        samplers.append(pygltflib.AnimationSampler(input=inp, output=out, interpolation="LINEAR"))
+        channels.append(pygltflib.AnimationChannel(sampler=len(samplers) - 1,
+                                                   target=pygltflib.AnimationChannelTarget(node=node, path=prop)))
+
+    q = R.make_continuous(R.normalize(anim.rotations), axis=0)
+    for j, node in enumerate(rig.joint_nodes):
+        if j in anim.moving:
+            channel(node, "translation", anim.translations[:, j])
+        channel(node, "rotation", q[:, j])
+    gltf.animations.append(pygltflib.Animation(name=anim.name, samplers=samplers, channels=channels))
+    gltf.set_binary_blob(builder.blob())
+    gltf.buffers[0].byteLength = len(builder.blob())
+    gltf.buffers[0].uri = None
+    extras = dict(gltf.asset.extras or {}) if isinstance(gltf.asset.extras, dict) else {}
+    extras["motiongen"] = meta
+    gltf.asset.extras = extras
+    with atomic_output(path) as tmp:
+        Path(tmp).write_bytes(gltf_bytes(gltf, binary=path.suffix.lower() == ".glb"))
+    return path
+
+
+# ---- USD -----------------------------------------------------------------------------------------
+
+def _write_usd(anim: RigAnimation, path: Path, meta: dict) -> Path:
+    from pxr import Gf, Usd, UsdSkel, Vt
+
+    from motiongen.exporters.usd import _vt_dict, quatf_array
+    from motiongen.exporters.usd import write as usd_write
+    from motiongen.fileio import atomic_output
+
+    rig = anim.rig
+    layer = rig.doc.Flatten()
+    stage = Usd.Stage.Open(layer)
+    skel = UsdSkel.Skeleton(stage.GetPrimAtPath(rig.extra["skeleton_path"]))
+    root = skel.GetPrim().GetParent()
+    anim_path = root.GetPath().AppendChild("MotiongenAnimation")
+    sa = UsdSkel.Animation.Define(stage, anim_path)
+    sa.CreateJointsAttr().Set(Vt.TokenArray(list(rig.joint_nodes)))
+    T = anim.num_frames
+    t_attr, r_attr, s_attr = sa.CreateTranslationsAttr(), sa.CreateRotationsAttr(), sa.CreateScalesAttr()
+    q = R.make_continuous(R.normalize(anim.rotations), axis=0)
+    for f in range(T):
+        t_attr.Set(Vt.Vec3fArray([Gf.Vec3f(*map(float, v)) for v in anim.translations[f]]), f)
+        r_attr.Set(quatf_array(q[f]), f)
+    s_attr.Set(Vt.Vec3hArray([Gf.Vec3h(*map(float, v)) for v in rig.rest_s]))
+    UsdSkel.BindingAPI.Apply(skel.GetPrim()).CreateAnimationSourceRel().SetTargets([anim_path])
+    stage.SetStartTimeCode(0)
+    stage.SetEndTimeCode(T - 1)
+    stage.SetTimeCodesPerSecond(anim.fps)
+    stage.SetFramesPerSecond(anim.fps)
+    root_prim = stage.GetDefaultPrim() or root
+    root_prim.SetCustomDataByKey("motiongen", _vt_dict(meta))
+    with atomic_output(path, suffix=path.suffix) as tmp:
+        usd_write(stage, tmp, path)
+    return path
