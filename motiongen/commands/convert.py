@@ -32,9 +32,14 @@ from motiongen.registry import CHOICES
               help="Meters per unit of a BVH OUT (default: centimeters, CMU units for CMU skeletons).")
 @click.option("--canonical", is_flag=True,
               help="Retarget a CMU motion onto the 23-joint export skeleton by IK (needs motiongen.ik).")
+@click.option("--rig", type=click.Path(exists=True, dir_okay=False, path_type=Path), default=None,
+              help="Put the motion on this character: a skinned glTF/glb, a UsdSkel USD file or a BVH; OUT gets exactly "
+                   "its skeleton (and, in its own format, its mesh and materials). CMU input only (implies --canonical).")
+@click.option("--rig-map", type=click.Path(exists=True, dir_okay=False, path_type=Path), default=None,
+              help="Map file for a rig whose joint names are not recognised (schema: motiongen schema rig-map).")
 @click.option("--no-mesh", is_flag=True, help="Write the skeleton without the skinned body mesh.")
 @click.option("--overwrite", is_flag=True, help="Replace OUT if it exists.")
-def command(source, dest, fps, source_fps, start, end, scale, asf, fmt, bvh_scale, canonical, no_mesh, overwrite):
+def command(source, dest, fps, source_fps, start, end, scale, asf, fmt, bvh_scale, canonical, rig, rig_map, no_mesh, overwrite):
     """Convert the mocap file IN (.bvh, or .amc with its .asf) to OUT (.usda/.usdc/.usd/.usdz,
     .gltf/.glb or .bvh).
 
@@ -48,6 +53,7 @@ def command(source, dest, fps, source_fps, start, end, scale, asf, fmt, bvh_scal
       motiongen convert 02_03.bvh 02_03.usda
       motiongen convert 02_03.amc walk.glb --fps 30 --start 120 --end 600
       motiongen convert take.bvh take.usdz --scale 0.01 --no-mesh
+      motiongen convert 02_03.bvh hero_run.glb --rig hero.glb        # real mocap on the studio's character
     """
     from motiongen.exporters import export, format_for_path, get_format
 
@@ -66,8 +72,25 @@ def command(source, dest, fps, source_fps, start, end, scale, asf, fmt, bvh_scal
         motion = motion.slice(start, stop)
     if fps is not None and abs(fps - motion.fps) > 1e-9:
         motion = _resample(motion, fps)
-    if canonical:
+    if rig_map is not None and rig is None:
+        raise click.BadParameter("--rig-map needs --rig", param_hint="--rig-map")
+    target_rig = mapping = None
+    if rig is not None:
+        from motiongen.retarget import load_rig, map_joints
+
+        target_rig = load_rig(rig)
+        mapping = map_joints(target_rig, rig_map)   # an unmappable rig fails before the motion is converted
+        click.echo(mapping.summary(target_rig))
+    if canonical or rig is not None:
         motion = _canonical(motion)
+    if target_rig is not None:
+        from motiongen.retarget import retarget, write_rig_animation
+
+        anim = retarget(motion, target_rig, mapping)
+        path = write_rig_animation(anim, dest, metadata={"source_file": str(source), "source_frames": f"{start}:{stop}"},
+                                   overwrite=overwrite)
+        click.echo(f"wrote {path}: {anim.num_frames} frames at {anim.fps:g} fps on {target_rig.num_joints} joints of {rig.name}")
+        return
 
     options = {}
     if spec.name == "bvh":

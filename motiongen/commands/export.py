@@ -26,6 +26,11 @@ from motiongen.registry import CHOICES
                    "dataset's kinds (not a language model); 4 s per segment unless it says 'for N seconds'.")
 @click.option("--loop", is_flag=True, help="genmm: seamless cyclic clips (the last frame leads into the first).")
 @click.option("--in-place", is_flag=True, help="With --loop: remove the root's travel (a treadmill cycle).")
+@click.option("--rig", type=click.Path(exists=True, dir_okay=False), default=None,
+              help="Put the motion on this character: a skinned glTF/glb, a UsdSkel USD file or a BVH. The assets get exactly "
+                   "its skeleton (names, hierarchy, rest pose), and in its own format its mesh, skin and materials.")
+@click.option("--rig-map", type=click.Path(exists=True, dir_okay=False), default=None,
+              help="Map file for a rig whose joint names are not recognised (schema: motiongen schema rig-map).")
 @click.option("--count", default=8, show_default=True, type=click.IntRange(1, 1_000_000), help="Number of clips.")
 @click.option("--seconds", default=None, type=click.FloatRange(0, 600, min_open=True),
               help="Length of each clip  [default: 4; a --sequence or --prompt sets it].")
@@ -47,7 +52,7 @@ from motiongen.registry import CHOICES
 @click.option("--ray-address", default=None, help="Address of an existing Ray cluster (with --executor ray).")
 @click.option("--preview", type=click.Path(dir_okay=False, path_type=Path), default=None, help="Also write a PNG filmstrip grid of the clips.")
 @click.option("--quiet", is_flag=True, help="No progress bar.")
-def command(formats, model, kinds, sequence, prompt, loop, in_place, project, count, seconds, seed, out, name, fps, mesh, clean_feet, refine, on_change, overwrite, workers, shard,
+def command(formats, model, kinds, sequence, prompt, loop, in_place, rig, rig_map, project, count, seconds, seed, out, name, fps, mesh, clean_feet, refine, on_change, overwrite, workers, shard,
             executor, ray_address, preview, quiet):
     """Generate COUNT clips and write them as USD, glTF or BVH assets, with a manifest.
 
@@ -63,6 +68,7 @@ def command(formats, model, kinds, sequence, prompt, loop, in_place, project, co
       motiongen export --format glb --kind walk --loop --seconds 3 --count 10   # seamless walk cycles
       motiongen export --format usd --sequence "walk:4,run:6,jump:2"
       motiongen export --format glb --prompt "a person walks slowly, then runs and jumps"
+      motiongen export --format glb --kind walk --rig hero.glb --count 20   # on the studio's character
       motiongen export --format glb --format usdz --count 64 --seconds 6 --seed 100 --out clips/
       motiongen export --format bvh --model wgan-gp --no-project   # the network's raw output
       motiongen export --format glb --count 2000 --shard 3/8     # one of 8 farm tasks
@@ -76,7 +82,12 @@ def command(formats, model, kinds, sequence, prompt, loop, in_place, project, co
 
     try:
         length = {} if seconds is None else {"seconds": seconds}
+        if rig is not None:
+            rig = str(Path(rig).resolve())
+        if rig_map is not None:
+            rig_map = str(Path(rig_map).resolve())
         group = AssetGroup(model=model, kind=list(kinds) or None, sequence=sequence, prompt=prompt, loop=loop, in_place=in_place,
+                           rig=rig, rig_map=rig_map,
                            project=project, count=count, seed=seed, formats=[f.lower() for f in formats],
                            name=name, fps=fps, mesh=mesh, ik=IKOptions(refine=refine, clean_feet=clean_feet), **length)
         job = Job(output=str(out), assets=[group])
@@ -89,6 +100,8 @@ def command(formats, model, kinds, sequence, prompt, loop, in_place, project, co
             option = "--in-place"
         elif not err["loc"] and "is not a whole number of frames" in err["msg"]:
             option = "--fps"
+        elif not err["loc"] and "rig_map" in err["msg"]:
+            option = "--rig-map"
         elif not err["loc"] and "seconds" in err["msg"]:
             option = "--seconds"
         raise JobError(f"{option}: {err['msg'].removeprefix('Value error, ')}") from None

@@ -44,11 +44,12 @@ def command(job_file, out, workers, shard, executor, ray_address, on_change, che
           - hook: examples.hooks:ground_feet
     """
     from motiongen.pipeline.hooks import load_hooks
-    from motiongen.pipeline.run import load_job, parse_shard, plan, run_job, select_shard
+    from motiongen.pipeline.run import load_job, parse_shard, plan, resolve_rig_paths, run_job, select_shard
 
     job = load_job(job_file)
     base = job_file.parent
     if check:
+        job = resolve_rig_paths(job, base)
         load_hooks(job.hooks)
         out_dir = out if out is not None else base / job.output
         chunks = select_shard(plan(job, out_dir), parse_shard(shard))

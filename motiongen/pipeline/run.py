@@ -129,6 +129,8 @@ def recipe_sha256(job: Job, group: AssetGroup, seed: int, fmt: str, facts: dict[
         "seed": int(seed), "seconds": group.clip_seconds(), "fps": group.fps, "format": fmt, "mesh": group.mesh, "kind": group.kind,
         "segments": None if group.segments() is None else [x.to_dict() for x in group.segments()],
         "loop": group.loop, "in_place": group.in_place,
+        "rig_sha256": mf.sha256_file(Path(group.rig)) if group.rig else None,
+        "rig_map_sha256": mf.sha256_file(Path(group.rig_map)) if group.rig_map else None,
         "ik": group.ik.model_dump(mode="json"), "hooks": job.hooks.model_dump(mode="json"),
     }
     return hashlib.sha256(json.dumps(recipe, sort_keys=True).encode()).hexdigest()
@@ -145,6 +147,16 @@ def plan(job: Job, out_dir: Path) -> list[Chunk]:
                 what = {"kind": "a kind of motion", "sequence": "a sequence of kinds", "prompt": "a prompt",
                         "loop": "a seamless loop"}[name]
                 raise JobError(f"assets[{gi}].{name}: {facts[group.model][0]} cannot be asked for {what}; use model genmm")
+        if group.rig:
+            if group.loop:
+                raise JobError(f"assets[{gi}].rig: loops on a rig are not supported yet (the glTF closing key and the "
+                               "ring IK stop at the export skeleton); export the loop, then retarget it")
+            try:
+                rig_for(group.rig, group.rig_map)   # a missing or unmappable rig fails before any work
+            except JobError:
+                raise
+            except Exception as e:
+                raise JobError(f"assets[{gi}].rig: {e}") from None
         if group.segments():
             gen = generator_for(group.model)
             try:
@@ -216,6 +228,17 @@ def generator_for(model: str):
     key = DEFAULT_MODEL if model == "default" else model
     if key not in _MODEL_CACHE:
         _MODEL_CACHE[key] = load_model(key)
+    return _MODEL_CACHE[key]
+
+
+def rig_for(rig: str, rig_map: str | None = None):
+    """The (cached, one per process) rig of a file and its joint map: (Rig, JointMap)."""
+    from motiongen.retarget import load_rig, map_joints
+
+    key = f"__rig__{rig}\0{rig_map}"
+    if key not in _MODEL_CACHE:
+        r = load_rig(rig)
+        _MODEL_CACHE[key] = (r, map_joints(r, rig_map))
     return _MODEL_CACHE[key]
 
 
@@ -355,20 +378,36 @@ def process_chunk(job: Job, chunk: Chunk, out_dir: str, skip: frozenset[str], ho
         if abs(motion.fps - group.fps) > 1e-9:
             loop = motion.meta.get("loop")
             motion = resample_loop(motion, group.fps, loop_travel(loop)) if isinstance(loop, dict) else resample(motion, group.fps)
-        mesh = body_mesh(motion.skeleton) if group.mesh else None  # cached per skeleton
+        anim = None
+        if group.rig:
+            from motiongen.retarget import retarget
+
+            rig, mapping = rig_for(group.rig, group.rig_map)
+            contacts = None if batch.contacts is None or motion.num_frames != batch.num_frames else batch.contacts[k]
+            anim = retarget(motion, rig, mapping, contacts=contacts)
+        mesh = body_mesh(motion.skeleton) if (group.mesh and anim is None) else None  # cached per skeleton
         for asset in todo:
             path = out / asset.path
             metadata = {"generator": batch.generator, "seed": int(chunk.seeds[k]), "checkpoint_sha256": ckpt_sha,
                         "model": label, "clip_index": int(clip_index)}
-            # The exporter registry resolves usda/usdc to the USD writer by extension.
-            written = guarded(lambda: export_motion(motion, path, format=asset.format, mesh=mesh, overwrite=True, metadata=metadata,
-                                                    on_document=document_callback(hooks, asset.path)), asset.path)
+            if anim is not None:
+                from motiongen.retarget import write_rig_animation
+
+                if motion.meta.get("segments"):
+                    metadata["segments"] = motion.meta["segments"]
+                written = guarded(lambda: write_rig_animation(anim, path, metadata=metadata), asset.path)
+            else:
+                # The exporter registry resolves usda/usdc to the USD writer by extension.
+                written = guarded(lambda: export_motion(motion, path, format=asset.format, mesh=mesh, overwrite=True, metadata=metadata,
+                                                        on_document=document_callback(hooks, asset.path)), asset.path)
             if written is None:
                 continue
             rec = AssetRecord(path=asset.path, format=asset.format, group=group.group, index=int(clip_index),
                               seed=int(chunk.seeds[k]), model=label, checkpoint_sha256=ckpt_sha, frames=motion.num_frames,
                               fps=motion.fps, ik=residuals, sha256=mf.sha256_file(path), bytes=path.stat().st_size,
-                              recipe_sha256=asset.recipe or None, extra=_provenance(batch, k))
+                              recipe_sha256=asset.recipe or None,
+                              extra={**_provenance(batch, k), **({"rig": Path(group.rig).name, "rig_mapping": anim.meta["mapping"]}
+                                                                  if anim is not None else {})})
             rec_dict = guarded(lambda: run_stage(hooks, "after_export", rec.model_dump(mode="json"), asset=asset.path), asset.path)
             if rec_dict is not None:
                 extra = {k2: v for k2, v in rec_dict.items() if k2 not in AssetRecord.model_fields}
@@ -477,6 +516,7 @@ def run_job(job: Job, *, base_dir: str | Path = ".", out: str | Path | None = No
         raise JobError(f"on_change must be 'redo' or 'refuse', got {on_change!r}")
     t0 = time.perf_counter()
     out_dir = Path(out) if out is not None else Path(base_dir) / job.output
+    job = resolve_rig_paths(job, base_dir)
     hooks = load_hooks(job.hooks)  # import + signature check before any work
     chunks = select_shard(plan(job, out_dir), shard)  # every path checked before the folder exists
     created = not out_dir.exists()
@@ -506,6 +546,16 @@ def _remove_if_empty(out_dir: Path) -> None:
             out_dir.rmdir()
     except OSError:
         pass
+
+
+def resolve_rig_paths(job: Job, base_dir: str | Path) -> Job:
+    """The job with each group's rig and rig map as absolute paths (relative ones are relative to the job
+    file's folder), so workers anywhere read the same files."""
+    groups = []
+    for g in job.assets:
+        update = {k: str((Path(base_dir) / v).resolve()) for k in ("rig", "rig_map") if (v := getattr(g, k))}
+        groups.append(g.model_copy(update=update) if update else g)
+    return job.model_copy(update={"assets": groups})
 
 
 def _run_job_in(job: Job, out_dir: Path, chunks: list[Chunk], hooks, t0: float, *, shard, workers, executor, ray_address,

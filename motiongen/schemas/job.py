@@ -84,6 +84,11 @@ class AssetGroup(_Strict):
     loop: bool = Field(default=False, description="genmm: seamless cyclic clips (the last frame leads into the first; the "
                        "root's travel per cycle is in the asset and the manifest)")
     in_place: bool = Field(default=False, description="with loop: remove the root's horizontal travel (a treadmill cycle)")
+    rig: str | None = Field(default=None, max_length=MAX_TEXT, description="a character to put the motion on: a skinned "
+                            "glTF/glb, a UsdSkel USD file or a BVH (relative to the job file); the assets get exactly its "
+                            "skeleton, and in its own format its mesh and materials")
+    rig_map: str | None = Field(default=None, max_length=MAX_TEXT, description="map file for a rig whose joint names are not "
+                                "recognised (schema: motiongen schema rig-map)")
     project: bool = Field(default=True, description="seed models (wgan-gp, vrnn): re-make each clip from real motion patches (manifold projection onto the genmm bank); genmm clips are made that way already")
     count: int = Field(default=8, ge=1, le=MAX_COUNT, description="number of clips")
     seconds: float = Field(default=4.0, gt=0, le=MAX_SECONDS, description="clip length in seconds")
@@ -174,6 +179,8 @@ class AssetGroup(_Strict):
                 raise ValueError(f"the {given[0]} lasts {total:g} s, over the {MAX_SECONDS:g}-s limit")
         if self.in_place and not self.loop:
             raise ValueError("in_place applies to loops: set loop: true too")
+        if self.rig_map is not None and self.rig is None:
+            raise ValueError("rig_map needs a rig")
         if self.loop:
             from motiongen.core import TRAIN_FPS
 
