@@ -1,0 +1,203 @@
+"""Retargeting onto a user's rig: every convention's rig round-trips exactly, carries its mesh, follows the motion."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from click.testing import CliRunner
+
+sys.path.insert(0, str(Path(__file__).parent))
+import rigs  # noqa: E402
+
+from motiongen.cli import cli  # noqa: E402
+from motiongen.errors import ValidationError  # noqa: E402
+from motiongen.retarget import load_rig, map_joints, retarget, write_rig_animation  # noqa: E402
+from motiongen.retarget.solve import fidelity  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[2]
+SAMPLER = ROOT / "tests" / "exporters" / "threejs_sample.mjs"
+
+CONVENTIONS = {
+    # name: (spec, writer, rig extension, expected canonical -> rig name for a few joints)
+    "mixamo": (rigs.MIXAMO, rigs.write_gltf, ".glb", {"Hips": "mixamorig:Hips", "LeftForeArm": "mixamorig:LeftForeArm",
+                                                       "RightToeBase": "mixamorig:RightToeBase", "Neck": "mixamorig:Neck"}),
+    "unreal": (rigs.UNREAL, rigs.write_gltf, ".glb", {"Hips": "pelvis", "LeftUpLeg": "thigh_l", "RightLeg": "calf_r",
+                                                       "LeftToeBase": "ball_l", "LeftForeArm": "lowerarm_l", "Neck": "neck_01"}),
+    "cc": (rigs.CC, rigs.write_usd, ".usda", {"Hips": "CC_Base_Hip", "LeftUpLeg": "CC_Base_L_Thigh", "Neck": "CC_Base_NeckTwist01",
+                                              "RightForeArm": "CC_Base_R_Forearm"}),
+    "rigify": (rigs.RIGIFY, rigs.write_bvh, ".bvh", {"Hips": "DEF-spine", "LeftUpLeg": "DEF-thigh.L", "Head": "DEF-spine.006",
+                                                     "RightArm": "DEF-upper_arm.R"}),
+    "biovision": (rigs.BIOVISION, rigs.write_bvh, ".bvh", {"LeftArm": "LeftUpArm", "LeftForeArm": "LeftLowArm",
+                                                           "LeftLeg": "LeftLowLeg", "LeftShoulder": "LeftCollar"}),
+}
+
+
+@pytest.fixture(scope="module")
+def clips():
+    """Three generated clips (walk, jump, dance) on the export skeleton, with the generator's contacts."""
+    from motiongen.ik import IKConfig
+    from motiongen.pipeline.run import generator_for, solve_clip
+
+    gen = generator_for("genmm")
+    out = []
+    for kind in ("walk", "jump", "dance"):
+        b = gen.sample(1, 3.0, 11, kinds=[kind])
+        motion, _ = solve_clip(b, 0, 0, kind, IKConfig(clean_feet=True))
+        out.append((motion, b.contacts[0]))
+    return out
+
+
+@pytest.fixture(scope="module")
+def rig_files(tmp_path_factory):
+    d = tmp_path_factory.mktemp("rigs")
+    return {name: writer(spec, d / f"{name}{ext}") for name, (spec, writer, ext, _) in CONVENTIONS.items()}
+
+
+@pytest.mark.parametrize("name", list(CONVENTIONS))
+def test_each_convention_maps_by_name(name, rig_files):
+    rig = load_rig(rig_files[name])
+    mapping = map_joints(rig)
+    names = mapping.names(rig)
+    for canonical, expected in CONVENTIONS[name][3].items():
+        assert names[canonical] == expected
+    # helpers (fingers, twist bones, a root above the hips, ik helpers) stay unmapped
+    assert not any(w in n.lower() for n in names.values() for w in ("twist_01", "index", "ik_", "end"))
+
+
+@pytest.mark.parametrize("name", list(CONVENTIONS))
+def test_retargeted_asset_has_the_rigs_skeleton_and_follows_the_motion(name, rig_files, clips, tmp_path):
+    rig = load_rig(rig_files[name])
+    mapping = map_joints(rig)
+    ext = CONVENTIONS[name][2]
+    for i, (motion, contacts) in enumerate(clips):
+        anim = retarget(motion, rig, mapping, contacts=contacts)
+        fig = fidelity(motion, anim, mapping, contacts)
+        assert fig["angle_median_deg"] <= 2.0 and fig["angle_max_deg"] <= 10.0, fig
+        assert fig["skating_rig_mps"] <= 1.1 * fig["skating_source_mps"] + 1e-3, fig
+        assert fig["contact_floor_median_m"] <= 0.01, fig
+        out = write_rig_animation(anim, tmp_path / f"{name}_{i}{ext}")
+        back = load_rig(out)
+        # exactly the rig's skeleton: names, parents, rest transforms, the transform above the root
+        assert back.names == rig.names
+        np.testing.assert_array_equal(back.parents, rig.parents)
+        np.testing.assert_allclose(back.rest_positions(), rig.rest_positions(), atol=1e-6)
+        if rig.format != "bvh":
+            np.testing.assert_allclose(np.abs(np.sum(back.rest_q * rig.rest_q, axis=-1)), 1.0, atol=1e-6)
+        _check_readback(out, anim, rig)
+
+
+def _check_readback(path: Path, anim, rig):
+    """The file's own API (and, for glTF, three.js) gives the joint positions the tool computed."""
+    from motiongen.exporters.readback import read_asset
+
+    P = anim.positions()
+    rb = read_asset(path)
+    order = [rb.names.index(n) for n in rig.names]
+    np.testing.assert_allclose(rb.positions[:, order], P, atol=1e-4)
+    if path.suffix == ".glb":
+        out = subprocess.run(["node", str(SAMPLER), str(path), *[f"{k / anim.fps:.9f}" for k in range(0, anim.num_frames, 7)]],
+                             cwd=ROOT, check=True, capture_output=True, text=True).stdout
+        three = json.loads(out)
+        # three.js sanitises node names (PropertyBinding.sanitizeNodeName: spaces to _, no []./: characters)
+        import re
+
+        idx = [three["names"].index(re.sub(r"[\[\]\.:/]", "", re.sub(r"\s", "_", n))) for n in rig.names]
+        np.testing.assert_allclose(np.asarray(three["positions"])[:, idx], P[::7], atol=1e-4)
+
+
+def test_the_rigs_mesh_skin_and_materials_come_along(rig_files, clips, tmp_path):
+    import pygltflib
+    from pxr import Usd, UsdGeom, UsdSkel
+
+    from motiongen.pipeline.validate import validate_gltf, validate_usd
+
+    motion, contacts = clips[0]
+    for name in ("mixamo", "unreal"):
+        rig = load_rig(rig_files[name])
+        out = write_rig_animation(retarget(motion, rig, map_joints(rig), contacts=contacts), tmp_path / f"{name}.glb")
+        src, dst = pygltflib.GLTF2().load(str(rig_files[name])), pygltflib.GLTF2().load(str(out))
+        assert [n.name for n in dst.nodes] == [n.name for n in src.nodes]
+        assert dst.skins[0].joints == src.skins[0].joints and dst.skins[0].inverseBindMatrices == src.skins[0].inverseBindMatrices
+        assert len(dst.meshes) == 1 and dst.materials[0].name == "Skin"
+        acc = dst.accessors[dst.meshes[0].primitives[0].attributes.POSITION]
+        assert acc.count == src.accessors[src.meshes[0].primitives[0].attributes.POSITION].count
+        from motiongen.exporters.readback import gltf_accessor
+
+        w = gltf_accessor(dst, dst.meshes[0].primitives[0].attributes.WEIGHTS_0, out)
+        np.testing.assert_allclose(w.sum(axis=1), 1.0, atol=1e-6)
+        report = validate_gltf([out])[str(out)]
+        assert report["errors"] == 0 and report["warnings"] == 0, report
+    rig = load_rig(rig_files["cc"])
+    out = write_rig_animation(retarget(motion, rig, map_joints(rig), contacts=contacts), tmp_path / "cc.usda")
+    assert validate_usd(out) == []
+    stage = Usd.Stage.Open(str(out))
+    mesh = UsdGeom.Mesh(stage.GetPrimAtPath("/Character/Body"))
+    assert len(mesh.GetPointsAttr().Get()) == len(UsdGeom.Mesh(Usd.Stage.Open(str(rig_files["cc"])).GetPrimAtPath("/Character/Body")).GetPointsAttr().Get())
+    weights = np.array(UsdSkel.BindingAPI(mesh.GetPrim()).GetJointWeightsPrimvar().Get()).reshape(-1, 4)
+    np.testing.assert_allclose(weights.sum(axis=1), 1.0, atol=1e-6)
+
+
+def test_unmappable_and_non_humanoid_rigs_are_refused_and_a_map_file_fixes_a_renamed_rig(tmp_path, clips):
+    import yaml
+
+    # renamed joints: nothing matches
+    spec = rigs.RigSpec(names={n: f"jnt_{i:02d}" for i, n in enumerate(rigs.CANON.names)})
+    path = rigs.write_bvh(spec, tmp_path / "renamed.bvh")
+    rig = load_rig(path)
+    with pytest.raises(ValidationError, match=r"could not place Hips, Spine .*LeftUpLeg.*write a map file"):
+        map_joints(rig)
+    joints = {("Spine0" if c == "Spine" else c): f"jnt_{i:02d}" for i, c in enumerate(rigs.CANON.names)
+              if c not in ("LowerBack", "Spine1", "Neck1")}
+    (tmp_path / "map.yaml").write_text(yaml.safe_dump({"joints": joints}))
+    mapping = map_joints(rig, tmp_path / "map.yaml")
+    assert mapping.names(rig)["LeftUpLeg"] == "jnt_01" and mapping.source.endswith("map.yaml")
+    anim = retarget(clips[0][0], rig, mapping, contacts=clips[0][1])
+    assert fidelity(clips[0][0], anim, mapping, clips[0][1])["angle_median_deg"] <= 2.0
+    # a map file naming a joint the rig lacks, or an unknown canonical joint
+    (tmp_path / "bad.yaml").write_text(yaml.safe_dump({"joints": {**joints, "Hips": "nope"}}))
+    with pytest.raises(ValidationError, match=r"bad.yaml: joints.Hips: the rig has no joint 'nope'"):
+        map_joints(rig, tmp_path / "bad.yaml")
+    (tmp_path / "bad2.yaml").write_text(yaml.safe_dump({"joints": {"Tail": "jnt_00"}}))
+    with pytest.raises(ValidationError, match=r"unknown canonical joint 'Tail'"):
+        map_joints(rig, tmp_path / "bad2.yaml")
+    # biped names on a four-legged rest pose (lying down: the spine horizontal)
+    names, parents, P, Qw = rigs.build(rigs.RigSpec(names={}))
+    from motiongen.core import rotations as R
+
+    lying = R.apply(R.from_axis_angle(np.array([1.0, 0.0, 0.0]), np.pi / 2), P - P[0]) + np.array([0.0, 0.6, 0.0])
+    from motiongen.core.motion import Motion
+    from motiongen.core.skeleton import Skeleton
+    from motiongen.exporters import export
+
+    offsets = np.array([lying[j] - (lying[p] if p >= 0 else 0) for j, p in enumerate(parents)])
+    export(Motion(Skeleton(tuple(names), parents, offsets), 30.0, R.identity((2, len(names))), np.tile(lying[0], (2, 1)), "beast"),
+           tmp_path / "beast.bvh")
+    with pytest.raises(ValidationError, match="not humanoid"):
+        map_joints(load_rig(tmp_path / "beast.bvh"))
+
+
+def test_cli_export_convert_and_jobs_with_a_rig(rig_files, tmp_path):
+    res = CliRunner().invoke(cli, ["export", "--format", "glb", "--count", "2", "--seconds", "2", "--rig", str(rig_files["unreal"]),
+                                   "--out", str(tmp_path / "a"), "--quiet"])
+    assert res.exit_code == 0, res.output
+    rec = json.loads((tmp_path / "a" / "manifest.json").read_text())["assets"][0]
+    assert rec["extra"]["rig"] == "unreal.glb" and rec["extra"]["rig_mapping"]["LeftUpLeg"] == "thigh_l"
+    assert load_rig(tmp_path / "a" / rec["path"]).names == load_rig(rig_files["unreal"]).names
+    # a job with a relative rig path; the rig is part of the recipe
+    job = tmp_path / "job.yaml"
+    (tmp_path / "rigs").mkdir()
+    (tmp_path / "rigs" / "hero.bvh").write_bytes(rig_files["biovision"].read_bytes())
+    job.write_text("output: out\nassets:\n  - {count: 1, seconds: 2, formats: [bvh], rig: rigs/hero.bvh}\n")
+    res = CliRunner().invoke(cli, ["run", str(job), "--quiet"])
+    assert res.exit_code == 0, res.output
+    bvh = next((tmp_path / "out").glob("*.bvh")).read_text()
+    assert "JOINT LeftUpArm" in bvh and "JOINT LeftLowLeg" in bvh
+    src = Path(__file__).resolve().parents[1] / "data" / "cmu" / "bvh" / "02" / "02_03.bvh"
+    res = CliRunner().invoke(cli, ["convert", str(src), str(tmp_path / "run.glb"), "--rig", str(rig_files["mixamo"])])
+    assert res.exit_code == 0, res.output
+    assert "mapped by names" in res.output and load_rig(tmp_path / "run.glb").names == load_rig(rig_files["mixamo"]).names
