@@ -16,7 +16,7 @@ from motiongen.core.motion import Motion
 
 def generate(model: str = "default", *, count: int = 8, seconds: float = 4.0, seed: int = 0, clean_feet: bool = True,
              refine: bool = False, project: bool = True, kind=None, sequence=None, prompt: str | None = None,
-             loop: bool = False, in_place: bool = False, chunk_size: int = 16) -> list[Motion]:
+             loop: bool = False, in_place: bool = False, rig=None, rig_map=None, chunk_size: int = 16) -> list:
     """Sample ``count`` clips and solve IK -> Motions on the 23-joint export skeleton (30 fps).
 
     ``model``: "genmm" (the default), "wgan-gp", "vrnn" or a checkpoint path; ``project`` re-makes a
@@ -26,6 +26,9 @@ def generate(model: str = "default", *, count: int = 8, seconds: float = 4.0, se
     ``prompt``: a text turned into a sequence by keyword matching ("a person walks, then runs");
     ``loop``: seamless cyclic clips (``meta["loop"]`` holds the root travel per cycle), ``in_place``
     without the travel. Every Motion from a sequence has ``meta["segments"]`` (named time ranges).
+    ``rig``: a character file (skinned glTF/glb, UsdSkel USD, BVH) or a loaded ``Rig``: the clips come back
+    as :class:`~motiongen.retarget.RigAnimation` on it (``rig_map``: a map file for names it cannot read);
+    ``motiongen.export`` writes them into the rig's own file.
 
     Clip i uses seed ``seed + i`` and equals the clip ``motiongen export`` writes for the same model,
     seed and chunk size. IK residuals are in each Motion's ``meta["ik"]``.
@@ -48,6 +51,14 @@ def generate(model: str = "default", *, count: int = 8, seconds: float = 4.0, se
         raise ValidationError("in_place applies to loops: pass loop=True too")
     if segments is not None:
         seconds = float(sum(s.seconds for s in segments))
+    target = None
+    if rig is not None:
+        from motiongen.retarget import Rig, load_rig, map_joints
+
+        if loop:
+            raise ValidationError("loops on a rig are not supported yet; export the loop, then retarget it")
+        r = rig if isinstance(rig, Rig) else load_rig(rig)
+        target = (r, map_joints(r, rig_map))
     gen = generator_for(model)
     label = model_label(model)
     cfg = IKConfig(refine=refine, clean_feet=clean_feet)
@@ -59,7 +70,15 @@ def generate(model: str = "default", *, count: int = 8, seconds: float = 4.0, se
             motion, residuals = solve_clip(batch, k, start + k, label, cfg, in_place=in_place)
             meta = dict(motion.meta)
             meta["ik"] = residuals.model_dump()
-            motions.append(motion.replace(meta=meta))
+            motion = motion.replace(meta=meta)
+            if target is not None:
+                from motiongen.retarget import retarget
+
+                anim = retarget(motion, *target, contacts=None if batch.contacts is None else batch.contacts[k])
+                anim.meta = {**anim.meta, **meta}
+                motions.append(anim)
+            else:
+                motions.append(motion)
     return motions
 
 
@@ -72,7 +91,11 @@ def export(motions: Motion | list[Motion], path: str | Path, format: str | None 
     from motiongen.exporters import export as export_motion
     from motiongen.schemas.job import FORMAT_EXTENSIONS
 
+    from motiongen.retarget import RigAnimation, write_rig_animation
+
     path = Path(path)
+    if isinstance(motions, RigAnimation):   # the rig's own file (or its skeleton in another format)
+        return [write_rig_animation(motions, path, metadata=metadata, overwrite=overwrite)]
     if isinstance(motions, Motion):
         export_motion(motions, path, format=format, mesh=mesh, overwrite=overwrite, metadata=metadata or {})
         return [path]

@@ -201,3 +201,15 @@ def test_cli_export_convert_and_jobs_with_a_rig(rig_files, tmp_path):
     res = CliRunner().invoke(cli, ["convert", str(src), str(tmp_path / "run.glb"), "--rig", str(rig_files["mixamo"])])
     assert res.exit_code == 0, res.output
     assert "mapped by names" in res.output and load_rig(tmp_path / "run.glb").names == load_rig(rig_files["mixamo"]).names
+
+
+def test_api_generate_onto_a_rig_and_export(rig_files, tmp_path):
+    import motiongen
+    from motiongen.retarget import RigAnimation
+
+    anims = motiongen.generate(count=1, seconds=2, kind="walk", rig=rig_files["cc"], seed=4)
+    assert isinstance(anims[0], RigAnimation) and anims[0].meta["mapping"]["Hips"] == "CC_Base_Hip"
+    out = motiongen.export(anims[0], tmp_path / "hero.usda")[0]
+    assert load_rig(out).names == load_rig(rig_files["cc"]).names
+    with pytest.raises(ValidationError, match="loops on a rig"):
+        motiongen.generate(count=1, seconds=2, loop=True, rig=rig_files["cc"])

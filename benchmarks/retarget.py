@@ -1,0 +1,95 @@
+"""Retargeting speed: frames per second onto the test rigs, and end-to-end export with --rig.
+
+1. ``--clips`` generated 4-s clips (genmm, IK with the foot cleanup) are retargeted onto each test rig
+   of ``tests/retarget/rigs.py`` (Mixamo glTF, Unreal glTF, CC USD, Rigify and Biovision BVH): frames
+   per second in one process, and with one process per core (``--workers``), the clips dealt round-robin.
+2. ``motiongen export --format glb --rig <Mixamo test rig> --count N --seconds 4`` against the same
+   export without ``--rig``, one worker: clips per second (the process start included), in the same run.
+
+    python benchmarks/retarget.py --clips 64 --count 200
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import subprocess
+import sys
+import tempfile
+import time
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "tests" / "retarget"))
+
+
+def make_rigs(folder: Path) -> dict[str, Path]:
+    import rigs
+
+    table = {"mixamo": (rigs.MIXAMO, rigs.write_gltf, ".glb"), "unreal": (rigs.UNREAL, rigs.write_gltf, ".glb"),
+             "cc": (rigs.CC, rigs.write_usd, ".usda"), "rigify": (rigs.RIGIFY, rigs.write_bvh, ".bvh"),
+             "biovision": (rigs.BIOVISION, rigs.write_bvh, ".bvh")}
+    return {name: writer(spec, folder / f"{name}{ext}") for name, (spec, writer, ext) in table.items()}
+
+
+def make_clips(n: int, seed: int = 0):
+    from motiongen.ik import IKConfig
+    from motiongen.pipeline.run import generator_for, solve_clip
+
+    gen = generator_for("genmm")
+    batch = gen.sample(n, 4.0, seed)
+    return [(solve_clip(batch, k, k, "bench", IKConfig(clean_feet=True))[0], batch.contacts[k]) for k in range(n)]
+
+
+def _retarget_all(args) -> tuple[int, float]:
+    rig_path, clips = args
+    import torch
+
+    torch.set_num_threads(1)
+    from motiongen.retarget import load_rig, map_joints, retarget
+
+    rig = load_rig(rig_path)
+    mapping = map_joints(rig)
+    retarget(clips[0][0], rig, mapping, contacts=clips[0][1])          # warm-up
+    t0 = time.perf_counter()
+    frames = 0
+    for motion, contacts in clips:
+        frames += retarget(motion, rig, mapping, contacts=contacts).num_frames
+    return frames, time.perf_counter() - t0
+
+
+def export_rate(args: list[str], count: int) -> float:
+    with tempfile.TemporaryDirectory() as d:
+        t0 = time.perf_counter()
+        subprocess.run([sys.executable, "-m", "motiongen.cli", "export", "--format", "glb", "--count", str(count), "--seconds", "4",
+                        "--out", d, "--quiet", *args], cwd=ROOT, check=True, capture_output=True)
+        return count / (time.perf_counter() - t0)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--clips", type=int, default=64)
+    ap.add_argument("--count", type=int, default=200, help="clips for the end-to-end export")
+    ap.add_argument("--workers", type=int, default=os.cpu_count() or 1)
+    args = ap.parse_args()
+    print(f"machine: {os.cpu_count()} CPUs; {args.clips} clips of 4 s (120 frames)")
+    with tempfile.TemporaryDirectory() as d:
+        rigs = make_rigs(Path(d))
+        clips = make_clips(args.clips)
+        print(f"{'rig':10s} {'frames/s, 1 process':>20s} {'frames/s, ' + str(args.workers) + ' processes':>22s}")
+        with ProcessPoolExecutor(args.workers) as pool:
+            for name, path in rigs.items():
+                frames, wall = _retarget_all((path, clips))
+                parts = [clips[i::args.workers] for i in range(args.workers)]
+                results = list(pool.map(_retarget_all, [(path, p) for p in parts]))
+                # the processes run side by side: all their frames over the slowest one's time (warm, as in a batch)
+                print(f"{name:10s} {frames / wall:20.0f} {sum(f for f, _ in results) / max(w for _, w in results):22.0f}")
+        plain = export_rate([], args.count)
+        rigged = export_rate(["--rig", str(rigs["mixamo"])], args.count)
+        print(f"end to end, {args.count} glb clips of 4 s, one worker: {plain:.1f} clips/s without a rig, {rigged:.1f} with "
+              f"--rig (Mixamo-style glTF with its mesh), ratio {rigged / plain:.2f}")
+
+
+if __name__ == "__main__":
+    main()
