@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
 from motiongen.core import rotations as R
@@ -29,11 +31,23 @@ def forward(parents, local_rotations, local_translations) -> tuple[np.ndarray, n
     g_pos = np.empty(shape + (3,))
     g_rot[..., 0, :] = local_rotations[..., 0, :]
     g_pos[..., 0, :] = local_translations[..., 0, :]
-    for j in range(1, J):
-        p = parents[j]
-        g_rot[..., j, :] = R.multiply(g_rot[..., p, :], local_rotations[..., j, :])
-        g_pos[..., j, :] = g_pos[..., p, :] + R.apply(g_rot[..., p, :], local_translations[..., j, :])
+    # joints of one depth at once (their parents are done): the same elementwise arithmetic as joint by
+    # joint, in a few calls instead of one per joint
+    for level in _depth_levels(tuple(int(p) for p in parents))[1:]:
+        p = parents[level]
+        g_rot[..., level, :] = R.multiply(g_rot[..., p, :], local_rotations[..., level, :])
+        g_pos[..., level, :] = g_pos[..., p, :] + R.apply(g_rot[..., p, :], local_translations[..., level, :])
     return g_rot, g_pos
+
+
+@functools.lru_cache(maxsize=64)
+def _depth_levels(parents: tuple[int, ...]) -> list[np.ndarray]:
+    """Joint indices by depth (the root's level first)."""
+    depth = []
+    for j, p in enumerate(parents):
+        depth.append(0 if p < 0 else depth[p] + 1)
+    depth = np.array(depth)
+    return [np.nonzero(depth == d)[0] for d in range(int(depth.max()) + 1)]
 
 
 def forward_skeleton(skeleton: Skeleton, local_rotations, root_positions) -> tuple[np.ndarray, np.ndarray]:

@@ -76,12 +76,15 @@ class Rig:
         return trs_matrix(self.rest_t, self.rest_q, self.rest_s)
 
     def rest_world(self) -> np.ndarray:
-        """(J, 4, 4) rest world transforms (``above`` included)."""
-        local = self.rest_local()
-        out = np.empty_like(local)
-        for j, p in enumerate(self.parents):
-            out[j] = (self.above if p < 0 else out[p]) @ local[j]
-        return out
+        """(J, 4, 4) rest world transforms (``above`` included; computed once: a rig's rest does not change)."""
+        if "_rest_world" not in self.extra:
+            local = self.rest_local()
+            out = np.empty_like(local)
+            for j, p in enumerate(self.parents):
+                out[j] = (self.above if p < 0 else out[p]) @ local[j]
+            out.setflags(write=False)
+            self.extra["_rest_world"] = out
+        return self.extra["_rest_world"]
 
     def rest_positions(self) -> np.ndarray:
         return self.rest_world()[:, :3, 3]

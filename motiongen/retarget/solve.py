@@ -89,18 +89,28 @@ def world_scales(rig: Rig) -> np.ndarray:
     return out
 
 
+def depth_levels(rig: Rig) -> list[np.ndarray]:
+    """Joint indices grouped by depth in the hierarchy (roots first): each group's parents are in earlier ones."""
+    if "_levels" in rig.extra:
+        return rig.extra["_levels"]
+    depth = np.zeros(rig.num_joints, dtype=np.int64)
+    for j, p in enumerate(rig.parents):
+        depth[j] = 0 if p < 0 else depth[p] + 1
+    rig.extra["_levels"] = [np.nonzero(depth == d)[0] for d in range(int(depth.max()) + 1)]
+    return rig.extra["_levels"]
+
+
 def fk_positions(rig: Rig, Qw: np.ndarray, translations: np.ndarray, scales: np.ndarray) -> np.ndarray:
     """(T, J, 3) world positions from world rotations (T, J, 4) and local translations (T, J, 3)."""
     T, J = Qw.shape[:2]
     P = np.empty((T, J, 3))
     A = rig.above
-    s_above = float(np.cbrt(abs(np.linalg.det(A[:3, :3]))))
-    for j, p in enumerate(rig.parents):
-        if p < 0:
-            P[:, j] = translations[:, j] @ A[:3, :3].T + A[:3, 3]
-        else:
-            P[:, j] = P[:, p] + R.apply(Qw[:, p], translations[:, j]) * scales[p]
-    del s_above
+    for level in depth_levels(rig):
+        par = rig.parents[level]
+        if (par < 0).all():
+            P[:, level] = translations[:, level] @ A[:3, :3].T + A[:3, 3]
+            continue
+        P[:, level] = P[:, par] + R.apply(Qw[:, par], translations[:, level]) * scales[par][None, :, None]
     return P
 
 
@@ -140,6 +150,37 @@ def _polyline_points(P: np.ndarray, fractions: np.ndarray, rest_cum: np.ndarray)
     return P[:, seg] * (1 - w)[None, :, None] + P[:, seg + 1] * w[None, :, None]
 
 
+def _constants(rig: Rig, mapping: JointMap, src) -> tuple:
+    """What depends on the rig, the mapping and the source skeleton only (cached on the rig): rest
+    positions and world rotations, the source's rest positions, the facing alignment and the aligned
+    rest rotations, the scale and the lift (see the module doc)."""
+    from motiongen.core.kinematics import forward_skeleton
+    from motiongen.ik import IKConfig
+
+    key = (id(mapping), src.names, src.offsets.tobytes())
+    cache = rig.extra.setdefault("_retarget_constants", {})
+    if key in cache:
+        return cache[key]
+    jm = mapping.joints
+    si = {n: i for i, n in enumerate(src.names)}
+    P_rest = rig.rest_positions()
+    Q_rest = _world_rotations(rig)
+    _, src_rest = forward_skeleton(src, R.identity((src.num_joints,)), np.zeros(3))
+    A = facing_alignment(rig, jm, src_rest, si)
+    Q_aligned = R.multiply(A[None], Q_rest)          # the rig's rest, turned to face as the source's rest
+    # scale: leg lengths
+    s_src = np.mean([_leg_length(src_rest, si[f"{s}UpLeg"], si[f"{s}Leg"], si[f"{s}Foot"]) for s in ("Left", "Right")])
+    s_rig = np.mean([_leg_length(P_rest, jm[f"{s}UpLeg"], jm[f"{s}Leg"], jm[f"{s}Foot"]) for s in ("Left", "Right")])
+    scale = s_rig / s_src
+    # height: the source standing at rest (ankles at their real planted height) puts the rig standing at rest
+    src_ankles = np.mean([src_rest[si[f"{s}Foot"], 1] for s in ("Left", "Right")])
+    src_stand = src_rest[si["Hips"], 1] - src_ankles + IKConfig().planted_height_m[0]
+    lift = float(P_rest[jm["Hips"], 1] - scale * src_stand)
+    cache[key] = out = (P_rest, Q_rest, src_rest, A, Q_aligned, scale, lift)
+    cache["_mapping_keepalive_" + str(id(mapping))] = mapping   # the id stays unique while cached
+    return out
+
+
 def retarget(motion: Motion, rig: Rig, mapping: JointMap, *, contacts: np.ndarray | None = None,
              blend_s: float = 0.1) -> RigAnimation:
     """The motion (on the 23-joint export skeleton) on ``rig`` (see the module doc). ``contacts`` (T, 4)
@@ -157,24 +198,7 @@ def retarget(motion: Motion, rig: Rig, mapping: JointMap, *, contacts: np.ndarra
     T = motion.num_frames
     J = rig.num_joints
     jm = mapping.joints
-    rest_world = rig.rest_world()
-    P_rest = rest_world[:, :3, 3]
-    Q_rest = _world_rotations(rig)
-    from motiongen.core.kinematics import forward_skeleton
-    from motiongen.ik import IKConfig
-
-    _, src_rest = forward_skeleton(src, R.identity((src.num_joints,)), np.zeros(3))
-    A = facing_alignment(rig, jm, src_rest, si)
-    Q_aligned = R.multiply(A[None], Q_rest)          # the rig's rest, turned to face as the source's rest
-
-    # ---- scale: leg lengths -------------------------------------------------------------------
-    s_src = np.mean([_leg_length(src_rest, si[f"{s}UpLeg"], si[f"{s}Leg"], si[f"{s}Foot"]) for s in ("Left", "Right")])
-    s_rig = np.mean([_leg_length(P_rest, jm[f"{s}UpLeg"], jm[f"{s}Leg"], jm[f"{s}Foot"]) for s in ("Left", "Right")])
-    scale = s_rig / s_src
-    # height: the source standing at rest (ankles at their real planted height) puts the rig standing at rest
-    src_ankles = np.mean([src_rest[si[f"{s}Foot"], 1] for s in ("Left", "Right")])
-    src_stand = src_rest[si["Hips"], 1] - src_ankles + IKConfig().planted_height_m[0]
-    lift = float(P_rest[jm["Hips"], 1] - scale * src_stand)
+    P_rest, Q_rest, src_rest, A, Q_aligned, scale, lift = _constants(rig, mapping, src)
 
     Qw = np.zeros((T, J, 4))
     done = np.zeros(J, dtype=bool)
@@ -250,13 +274,17 @@ def retarget(motion: Motion, rig: Rig, mapping: JointMap, *, contacts: np.ndarra
     # local rotations; unmapped joints keep their rest rotation relative to their parent
     above_q = decompose(rig.above)[1]
     local = np.zeros((T, J, 4))
-    for j, p in enumerate(rig.parents):
-        parent_w = np.broadcast_to(above_q, (T, 4)) if p < 0 else Qw[:, p]
-        if done[j]:
-            local[:, j] = R.multiply(R.inverse(parent_w), Qw[:, j])
-        else:
-            local[:, j] = np.broadcast_to(rig.rest_q[j], (T, 4))
-            Qw[:, j] = R.multiply(parent_w, local[:, j])
+    for level in depth_levels(rig):                       # joints of one depth together: parents are done
+        par = rig.parents[level]
+        parent_w = np.where((par < 0)[None, :, None], above_q, Qw[:, np.maximum(par, 0)])
+        mapped = done[level]
+        if mapped.any():
+            js = level[mapped]
+            local[:, js] = R.multiply(R.inverse(parent_w[:, mapped]), Qw[:, js])
+        if (~mapped).any():
+            js = level[~mapped]
+            local[:, js] = np.broadcast_to(rig.rest_q[js], (T, len(js), 4))
+            Qw[:, js] = R.multiply(parent_w[:, ~mapped], local[:, js])
 
     # root path: the hips where the scaled source's are
     trans = np.broadcast_to(rig.rest_t, (T, J, 3)).copy()
@@ -284,6 +312,7 @@ def retarget(motion: Motion, rig: Rig, mapping: JointMap, *, contacts: np.ndarra
     contacts = np.asarray(contacts, dtype=bool)
     if contacts.shape != (T, 4):
         raise ValidationError(f"contacts must have shape ({T}, 4), got {contacts.shape}")
+    from motiongen.ik import IKConfig
     from motiongen.ik.feet import given_contacts
 
     # where the source itself stays put: contacts that wander more than 2 cm are split, short ones dropped
@@ -323,51 +352,46 @@ def _plant_feet(anim: RigAnimation, Qw: np.ndarray, scales: np.ndarray, jm, cont
     """Pin each planted ankle at its mean position over the contact (two-bone IK of thigh and shin, the
     knee in the transferred bend plane; the foot keeps its world turn), ramped in and out over ``blend``
     frames inside the contact: the legs' directions change only as much as stopping the slide needs.
-    ``Qw`` (T, J, 4): the joints' world rotations, kept up to date here."""
+    Both legs at once, every frame (weight 0 leaves a frame as it is). ``Qw`` (T, J, 4): world rotations."""
     from motiongen.ik.feet import pinned_targets
 
     rig = anim.rig
     P_rest = rig.rest_positions()
+    ups = np.array([jm["LeftUpLeg"], jm["RightUpLeg"]])
+    legs = np.array([jm["LeftLeg"], jm["RightLeg"]])
+    feet = np.array([jm["LeftFoot"], jm["RightFoot"]])
+    ankle_contact = contacts[:, [0, 2]]    # the ankles' own contacts (heel down); a toe-only contact rolls the ankle
+    if not ankle_contact.any():
+        return
     P_all = fk_positions(rig, Qw, anim.translations, scales)
-    above_q = decompose(rig.above)[1]
-    for k, side in enumerate(("Left", "Right")):
-        up, leg, foot = jm[side + "UpLeg"], jm[side + "Leg"], jm[side + "Foot"]
-        contact = contacts[:, 2 * k]           # the ankle's own contact (heel down); a toe-only contact rolls the ankle
-        targets, weights = pinned_targets(P_all[:, foot][:, None], contact[:, None], blend)
-        w = weights[:, 0]
-        sel = np.nonzero(w > 0)[0]
-        if sel.size == 0:
-            continue
-        hip, knee, ankle = P_all[sel, up], P_all[sel, leg], P_all[sel, foot]
-        target = targets[sel, 0]
-        l1 = float(np.linalg.norm(P_rest[leg] - P_rest[up]))
-        l2 = float(np.linalg.norm(P_rest[foot] - P_rest[leg]))
-        reach = target - hip
-        D = np.clip(np.linalg.norm(reach, axis=-1), abs(l1 - l2) + 1e-6, (l1 + l2) * (1 - 1e-6))
-        u = reach / np.maximum(np.linalg.norm(reach, axis=-1, keepdims=True), 1e-12)
-        kv = knee - hip
-        perp = kv - np.sum(kv * u, -1, keepdims=True) * u          # the bend plane of the transferred leg
-        perp = perp / np.maximum(np.linalg.norm(perp, axis=-1, keepdims=True), 1e-12)
-        cos_a = np.clip((l1 * l1 + D * D - l2 * l2) / (2 * l1 * D), -1.0, 1.0)
-        knee_t = hip + l1 * (cos_a[:, None] * u + np.sqrt(1 - cos_a ** 2)[:, None] * perp)
-        ankle_t = hip + D[:, None] * u
-        # world rotations: swing the thigh onto hip->knee_t, the shin onto knee_t->ankle_t; the foot keeps its world turn
-        Qw_up, Qw_leg, Qw_foot = Qw[sel, up], Qw[sel, leg], Qw[sel, foot]
-        new_up = R.multiply(R.between_vectors(knee - hip, knee_t - hip), Qw_up)
-        turn = R.multiply(new_up, R.inverse(Qw_up))
-        shin_now = R.apply(turn, ankle - knee)
-        new_leg = R.multiply(R.between_vectors(shin_now, ankle_t - knee_t), R.multiply(turn, Qw_leg))
-        parent = int(rig.parents[up])
-        parent_w = Qw[sel, parent] if parent >= 0 else np.broadcast_to(above_q, (len(sel), 4))
-        loc = {up: R.multiply(R.inverse(parent_w), new_up), leg: R.multiply(R.inverse(new_up), new_leg),
-               foot: R.multiply(R.inverse(new_leg), Qw_foot)}
-        ws = w[sel]
-        for j, q in loc.items():
-            anim.rotations[sel, j] = R.slerp(anim.rotations[sel, j], q, ws)
-        # world rotations of the leg after the blend (the other side's legs do not depend on them)
-        Qw[sel, up] = R.multiply(parent_w, anim.rotations[sel, up])
-        Qw[sel, leg] = R.multiply(Qw[sel, up], anim.rotations[sel, leg])
-        Qw[sel, foot] = R.multiply(Qw[sel, leg], anim.rotations[sel, foot])
+    hip, knee, ankle = P_all[:, ups], P_all[:, legs], P_all[:, feet]            # (T, 2, 3)
+    target, w = pinned_targets(ankle, ankle_contact, blend)                    # (T, 2, 3), (T, 2)
+    l1 = np.linalg.norm(P_rest[legs] - P_rest[ups], axis=-1)                   # (2,)
+    l2 = np.linalg.norm(P_rest[feet] - P_rest[legs], axis=-1)
+    reach = target - hip
+    dist = np.linalg.norm(reach, axis=-1)
+    D = np.clip(dist, np.abs(l1 - l2) + 1e-6, (l1 + l2) * (1 - 1e-6))
+    u = reach / np.maximum(dist, 1e-12)[..., None]
+    kv = knee - hip
+    perp = kv - np.sum(kv * u, -1, keepdims=True) * u                             # the bend plane of the transferred leg
+    perp = perp / np.maximum(np.linalg.norm(perp, axis=-1, keepdims=True), 1e-12)
+    cos_a = np.clip((l1 * l1 + D * D - l2 * l2) / (2 * l1 * D), -1.0, 1.0)
+    knee_t = hip + l1[None, :, None] * (cos_a[..., None] * u + np.sqrt(1 - cos_a ** 2)[..., None] * perp)
+    ankle_t = hip + D[..., None] * u
+    # world rotations: swing the thigh onto hip->knee_t, the shin onto knee_t->ankle_t; the foot keeps its world turn
+    Qw_up, Qw_leg, Qw_foot = Qw[:, ups], Qw[:, legs], Qw[:, feet]
+    new_up = R.multiply(R.between_vectors(knee - hip, knee_t - hip), Qw_up)
+    turn = R.multiply(new_up, R.inverse(Qw_up))
+    new_leg = R.multiply(R.between_vectors(R.apply(turn, ankle - knee), ankle_t - knee_t), R.multiply(turn, Qw_leg))
+    par = rig.parents[ups]
+    above_q = R.normalize(decompose(rig.above)[1])
+    parent_w = np.where((par < 0)[None, :, None], above_q, Qw[:, np.maximum(par, 0)])
+    for js, q in ((ups, R.multiply(R.inverse(parent_w), new_up)), (legs, R.multiply(R.inverse(new_up), new_leg)),
+                  (feet, R.multiply(R.inverse(new_leg), Qw_foot))):
+        anim.rotations[:, js] = R.slerp(anim.rotations[:, js], q, w)
+    Qw[:, ups] = R.multiply(parent_w, anim.rotations[:, ups])
+    Qw[:, legs] = R.multiply(Qw[:, ups], anim.rotations[:, legs])
+    Qw[:, feet] = R.multiply(Qw[:, legs], anim.rotations[:, feet])
     anim.rotations = R.make_continuous(R.normalize(anim.rotations), axis=0)
 
 
