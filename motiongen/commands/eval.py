@@ -102,5 +102,5 @@ def kinds_cmd(data, n, seed, sequence, out):
     if out is not None:
         from motiongen.eval.report import write_table
 
-        write_table(out, text)
+        write_table(out, text, "motiongen eval kinds table")
         click.echo(f"wrote {out}")

@@ -4,18 +4,18 @@ from __future__ import annotations
 
 from pathlib import Path
 
-BEGIN = "<!-- motiongen eval table: begin -->"
-END = "<!-- motiongen eval table: end -->"
 
-
-def write_table(path: Path, table: str):
+def write_table(path: Path, table: str, marker: str = "motiongen eval table"):
+    """Put ``table`` between the ``<!-- {marker}: begin/end -->`` markers of ``path`` (kept text around
+    them), appended if the file has none, or as a new file."""
     path = Path(path)
-    block = f"{BEGIN}\n{table.strip()}\n{END}"
+    begin, end = f"<!-- {marker}: begin -->", f"<!-- {marker}: end -->"
+    block = f"{begin}\n{table.strip()}\n{end}"
     if path.is_file():
         text = path.read_text()
-        if BEGIN in text and END in text:
-            head, rest = text.split(BEGIN, 1)
-            _, tail = rest.split(END, 1)
+        if begin in text and end in text:
+            head, rest = text.split(begin, 1)
+            _, tail = rest.split(end, 1)
             path.write_text(head + block + tail)
             return
         path.write_text(text.rstrip() + "\n\n" + block + "\n")
