@@ -48,7 +48,12 @@ def _load_skeleton(spec: str | None, data):
 @click.option("--clean-feet/--no-clean-feet", default=False, show_default=True, help="Pin feet during contacts.")
 @click.option("--device", default="auto", show_default=True, help="Refinement device: auto, cpu or cuda.")
 @click.option("--fps", type=float, default=None, help="Frame rate, if IN has no 'fps'.")
-def command(inp, out, skeleton_spec, refine, clean_feet, device, fps):
+@click.option("--rig", type=click.Path(exists=True, dir_okay=False, path_type=Path), default=None,
+              help="Also retarget onto this character (skinned glTF/glb, UsdSkel USD, BVH): OUT gets rig_rotations, "
+                   "rig_translations (the rig's local frames and units), rig_names and rig_parents.")
+@click.option("--rig-map", type=click.Path(exists=True, dir_okay=False, path_type=Path), default=None,
+              help="Map file for a rig whose joint names are not recognised.")
+def command(inp, out, skeleton_spec, refine, clean_feet, device, fps, rig, rig_map):
     """Solve rotations on the 23-joint export skeleton from 19 feature-joint positions.
 
     \b
@@ -59,8 +64,9 @@ def command(inp, out, skeleton_spec, refine, clean_feet, device, fps):
     (and `foot_skating_before/after` with --clean-feet). Residuals are printed.
 
     \b
-    Example:
+    Examples:
       motiongen ik clip_positions.npz clip_rotations.npz --clean-feet
+      motiongen ik samples.npz solved.npz --clean-feet --rig hero.glb   # also on the studio's character
     """
     import numpy as np
 
@@ -128,6 +134,18 @@ def command(inp, out, skeleton_spec, refine, clean_feet, device, fps):
         "offsets": skeleton.offsets,
         "skeleton": np.array(json.dumps(skeleton.to_dict())),
     }
+    if rig is not None:
+        from motiongen.retarget import load_rig, map_joints, retarget
+
+        target = load_rig(rig)
+        mapping = map_joints(target, rig_map)
+        click.echo(mapping.summary(target))
+        anims = [retarget(r.motion, target, mapping, contacts=None if contacts is None else contacts[n])
+                 for n, r in enumerate(results)]
+        pick = (lambda a: a[0]) if single else np.stack
+        arrays.update({"rig_rotations": pick([a.rotations for a in anims]), "rig_translations": pick([a.translations for a in anims]),
+                       "rig_names": np.array(target.names), "rig_parents": target.parents,
+                       "rig_mapping": np.array(json.dumps(mapping.names(target)))})
     if clean_feet:
         arrays["foot_skating_before"] = stack(lambda r: np.float64(r.stats["foot_skating_before"]))
         arrays["foot_skating_after"] = stack(lambda r: np.float64(r.stats["foot_skating_after"]))

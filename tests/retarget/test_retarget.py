@@ -213,3 +213,14 @@ def test_api_generate_onto_a_rig_and_export(rig_files, tmp_path):
     assert load_rig(out).names == load_rig(rig_files["cc"]).names
     with pytest.raises(ValidationError, match="loops on a rig"):
         motiongen.generate(count=1, seconds=2, loop=True, rig=rig_files["cc"])
+
+
+def test_sample_then_ik_onto_a_rig(rig_files, tmp_path):
+    res = CliRunner().invoke(cli, ["sample", "genmm", "--n", "2", "--seconds", "2", "--out", str(tmp_path / "s.npz")])
+    assert res.exit_code == 0, res.output
+    res = CliRunner().invoke(cli, ["ik", str(tmp_path / "s.npz"), str(tmp_path / "ik.npz"), "--clean-feet", "--rig", str(rig_files["unreal"])])
+    assert res.exit_code == 0, res.output
+    d = np.load(tmp_path / "ik.npz")
+    rig = load_rig(rig_files["unreal"])
+    assert d["rig_rotations"].shape == (2, 60, rig.num_joints, 4) and tuple(d["rig_names"]) == rig.names
+    assert json.loads(str(d["rig_mapping"]))["LeftUpLeg"] == "thigh_l"
