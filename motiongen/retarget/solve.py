@@ -108,7 +108,7 @@ def fk_positions(rig: Rig, Qw: np.ndarray, translations: np.ndarray, scales: np.
     for level in depth_levels(rig):
         par = rig.parents[level]
         if (par < 0).all():
-            P[:, level] = translations[:, level] @ A[:3, :3].T + A[:3, 3]
+            P[:, level] = _affine(A, translations[:, level])
             continue
         P[:, level] = P[:, par] + R.apply(Qw[:, par], translations[:, level]) * scales[par][None, :, None]
     return P
@@ -186,16 +186,34 @@ def retarget(motion: Motion, rig: Rig, mapping: JointMap, *, contacts: np.ndarra
     """The motion (on the 23-joint export skeleton) on ``rig`` (see the module doc). ``contacts`` (T, 4)
     bool (LeftFoot, LeftToeBase, RightFoot, RightToeBase) where the source's feet are planted; detected
     from the motion when None."""
-    from motiongen.core.kinematics import global_transforms
+    return retarget_many([(motion, contacts)], rig, mapping, blend_s=blend_s)[0]
+
+
+def retarget_many(items, rig: Rig, mapping: JointMap, *, blend_s: float = 0.1) -> list[RigAnimation]:
+    """:func:`retarget` of several clips ``[(motion, contacts or None), ...]`` (one fps) in one pass: the
+    per-frame work runs on all their frames together, contacts, pins and quaternion signs per clip, so
+    each result equals the clip's own :func:`retarget` bit for bit (no BLAS product whose rounding could
+    depend on the batch)."""
+    from motiongen.core.kinematics import forward
     from motiongen.mocap.canonical import FOOT_JOINTS
 
+    items = list(items)
+    if not items:
+        return []
+    motion = items[0][0]
     src = motion.skeleton
     si = {n: i for i, n in enumerate(src.names)}
     missing = [n for n in ("Hips", "LeftUpLeg", "LeftLeg", "LeftFoot", "Spine", "Spine1", "Neck", "Neck1", "Head") if n not in si]
     if missing:
         raise ValidationError(f"retarget takes motion on the export skeleton; this one lacks {', '.join(missing)}")
-    G, X = global_transforms(motion)               # (T, 23, 4), (T, 23, 3): rest frames are the world's
-    T = motion.num_frames
+    if any(m.skeleton is not src and (m.skeleton.names != src.names or not np.array_equal(m.skeleton.offsets, src.offsets))
+           or abs(m.fps - motion.fps) > 1e-9 for m, _ in items):
+        raise ValidationError("retarget_many takes clips on one skeleton at one fps")
+    lengths = [m.num_frames for m, _ in items]
+    bounds = np.concatenate([[0], np.cumsum(lengths)])
+    G, X = forward(src.parents, np.concatenate([m.rotations for m, _ in items]),
+                   np.concatenate([m.local_translations() for m, _ in items]))   # rest frames are the world's
+    T = int(bounds[-1])
     J = rig.num_joints
     jm = mapping.joints
     P_rest, Q_rest, src_rest, A, Q_aligned, scale, lift = _constants(rig, mapping, src)
@@ -307,25 +325,32 @@ def retarget(motion: Motion, rig: Rig, mapping: JointMap, *, contacts: np.ndarra
     anim = RigAnimation(rig, local, trans, motion.fps, tuple(moving), motion.name, {})
 
     # planted feet: two-bone IK of the rig's legs onto the scaled source ankles
-    if contacts is None:
-        contacts = _detect_contacts(X[:, [si[n] for n in FOOT_JOINTS]], motion.fps)
-    contacts = np.asarray(contacts, dtype=bool)
-    if contacts.shape != (T, 4):
-        raise ValidationError(f"contacts must have shape ({T}, 4), got {contacts.shape}")
     from motiongen.ik import IKConfig
     from motiongen.ik.feet import given_contacts
 
-    # where the source itself stays put: contacts that wander more than 2 cm are split, short ones dropped
-    # (the export's own foot cleanup does the same), so a pin never drags the rig's foot after a sliding source
-    contacts = given_contacts(contacts, X[:, [si[n] for n in FOOT_JOINTS]], IKConfig())
-    _plant_feet(anim, Qw, scales, jm, contacts, max(1, int(round(blend_s * motion.fps))))
-    anim.meta = {"scale": float(scale), "lift_m": float(lift), "mapping": mapping.names(rig)}
-    return anim
+    feet_src = X[:, [si[n] for n in FOOT_JOINTS]]
+    per_clip = []
+    for (m, c), a, b in zip(items, bounds[:-1], bounds[1:]):
+        c = _detect_contacts(feet_src[a:b], m.fps) if c is None else np.asarray(c, dtype=bool)
+        if c.shape != (b - a, 4):
+            raise ValidationError(f"contacts must have shape ({b - a}, 4), got {c.shape}")
+        # where the source itself stays put: contacts that wander more than 2 cm are split, short ones dropped
+        # (the export's own foot cleanup does the same), so a pin never drags the rig's foot after a sliding source
+        per_clip.append(given_contacts(c, feet_src[a:b], IKConfig()))
+    _plant_feet(anim, Qw, scales, jm, np.concatenate(per_clip), max(1, int(round(blend_s * motion.fps))), bounds)
+    meta = {"scale": float(scale), "lift_m": float(lift), "mapping": mapping.names(rig)}
+    return [RigAnimation(rig, anim.rotations[a:b], anim.translations[a:b], m.fps, tuple(moving), m.name, dict(meta))
+            for (m, _), a, b in zip(items, bounds[:-1], bounds[1:])]
+
+
+def _affine(M: np.ndarray, p: np.ndarray) -> np.ndarray:
+    """M (4, 4) applied to points p (..., 3), written out elementwise: unlike a BLAS product, the result
+    of a frame does not depend on how many frames are transformed together."""
+    return p[..., 0:1] * M[:3, 0] + p[..., 1:2] * M[:3, 1] + p[..., 2:3] * M[:3, 2] + M[:3, 3]
 
 
 def _to_parent_frame(above: np.ndarray, p_world: np.ndarray) -> np.ndarray:
-    inv = np.linalg.inv(above)
-    return (inv[:3, :3] @ p_world.T).T + inv[:3, 3]
+    return _affine(np.linalg.inv(above), p_world)
 
 
 def _detect_contacts(feet: np.ndarray, fps: float) -> np.ndarray:
@@ -348,11 +373,13 @@ def _blend_weights(contact: np.ndarray, blend: int) -> np.ndarray:
     return np.clip(1.0 - d / (blend + 1.0), 0.0, 1.0)
 
 
-def _plant_feet(anim: RigAnimation, Qw: np.ndarray, scales: np.ndarray, jm, contacts: np.ndarray, blend: int) -> None:
+def _plant_feet(anim: RigAnimation, Qw: np.ndarray, scales: np.ndarray, jm, contacts: np.ndarray, blend: int,
+                bounds: np.ndarray) -> None:
     """Pin each planted ankle at its mean position over the contact (two-bone IK of thigh and shin, the
     knee in the transferred bend plane; the foot keeps its world turn), ramped in and out over ``blend``
     frames inside the contact: the legs' directions change only as much as stopping the slide needs.
-    Both legs at once, every frame (weight 0 leaves a frame as it is). ``Qw`` (T, J, 4): world rotations."""
+    Both legs at once, every frame (weight 0 leaves a frame as it is). ``Qw`` (T, J, 4): world rotations;
+    ``bounds``: the clips' first frames and the end (contacts and signs never run across clips)."""
     from motiongen.ik.feet import pinned_targets
 
     rig = anim.rig
@@ -362,10 +389,16 @@ def _plant_feet(anim: RigAnimation, Qw: np.ndarray, scales: np.ndarray, jm, cont
     feet = np.array([jm["LeftFoot"], jm["RightFoot"]])
     ankle_contact = contacts[:, [0, 2]]    # the ankles' own contacts (heel down); a toe-only contact rolls the ankle
     if not ankle_contact.any():
+        rot = R.normalize(anim.rotations)
+        for a, b in zip(bounds[:-1], bounds[1:]):
+            rot[a:b] = R.make_continuous(rot[a:b], axis=0)
+        anim.rotations = rot
         return
     P_all = fk_positions(rig, Qw, anim.translations, scales)
     hip, knee, ankle = P_all[:, ups], P_all[:, legs], P_all[:, feet]            # (T, 2, 3)
-    target, w = pinned_targets(ankle, ankle_contact, blend)                    # (T, 2, 3), (T, 2)
+    target, w = np.empty_like(ankle), np.empty(ankle_contact.shape)          # (T, 2, 3), (T, 2)
+    for a, b in zip(bounds[:-1], bounds[1:]):
+        target[a:b], w[a:b] = pinned_targets(ankle[a:b], ankle_contact[a:b], blend)
     l1 = np.linalg.norm(P_rest[legs] - P_rest[ups], axis=-1)                   # (2,)
     l2 = np.linalg.norm(P_rest[feet] - P_rest[legs], axis=-1)
     reach = target - hip
@@ -392,7 +425,10 @@ def _plant_feet(anim: RigAnimation, Qw: np.ndarray, scales: np.ndarray, jm, cont
     Qw[:, ups] = R.multiply(parent_w, anim.rotations[:, ups])
     Qw[:, legs] = R.multiply(Qw[:, ups], anim.rotations[:, legs])
     Qw[:, feet] = R.multiply(Qw[:, legs], anim.rotations[:, feet])
-    anim.rotations = R.make_continuous(R.normalize(anim.rotations), axis=0)
+    rot = R.normalize(anim.rotations)
+    for a, b in zip(bounds[:-1], bounds[1:]):
+        rot[a:b] = R.make_continuous(rot[a:b], axis=0)
+    anim.rotations = rot
 
 
 def bone_angles_deg(motion: Motion, anim: RigAnimation, mapping: JointMap) -> dict[str, np.ndarray]:

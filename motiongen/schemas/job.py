@@ -161,22 +161,37 @@ class AssetGroup(_Strict):
         return None
 
     def clip_seconds(self) -> float:
-        """The clip length: the segments' total for a sequence or prompt, else ``seconds``."""
-        segments = self.segments()
-        return float(sum(s.seconds for s in segments)) if segments else float(self.seconds)
+        """The clip length (a sequence's or prompt's total is written into ``seconds`` on validation)."""
+        return float(self.seconds)
+
+    @model_validator(mode="before")
+    @classmethod
+    def _length_of_a_sequence(cls, data):
+        """A sequence or prompt sets ``seconds`` (its total); a different explicit ``seconds`` is an error.
+        Written into the data, so a dumped group validates again as it is."""
+        if not isinstance(data, dict):
+            return data
+        given = [n for n in ("kind", "sequence", "prompt") if data.get(n) is not None]
+        if len(given) > 1:
+            raise ValueError(f"give one of kind, sequence and prompt, not {' and '.join(given)}")
+        if given and given[0] in ("sequence", "prompt") and isinstance(data[given[0]], str):
+            from motiongen.mocap.kinds import parse_prompt, parse_sequence
+
+            try:
+                segments = (parse_sequence if given[0] == "sequence" else parse_prompt)(data[given[0]])
+            except ValueError:
+                return data   # the field validator reports it, naming the field
+            total = float(sum(x.seconds for x in segments))
+            if total > MAX_SECONDS:
+                raise ValueError(f"the {given[0]} lasts {total:g} s, over the {MAX_SECONDS:g}-s limit")
+            seconds = data.get("seconds")
+            if seconds is not None and isinstance(seconds, (int, float)) and abs(float(seconds) - total) > 1e-6:
+                raise ValueError(f"seconds ({seconds:g}) differs from the {given[0]}'s total ({total:g} s); leave seconds out")
+            data = {**data, "seconds": total}
+        return data
 
     @model_validator(mode="after")
     def _request(self):
-        given = [n for n in ("kind", "sequence", "prompt") if getattr(self, n) is not None]
-        if len(given) > 1:
-            raise ValueError(f"give one of kind, sequence and prompt, not {' and '.join(given)}")
-        segments = self.segments()
-        if segments:
-            total = sum(s.seconds for s in segments)
-            if "seconds" in self.model_fields_set and abs(total - self.seconds) > 1e-6:
-                raise ValueError(f"seconds ({self.seconds:g}) differs from the {given[0]}'s total ({total:g} s); leave seconds out")
-            if total > MAX_SECONDS:
-                raise ValueError(f"the {given[0]} lasts {total:g} s, over the {MAX_SECONDS:g}-s limit")
         if self.in_place and not self.loop:
             raise ValueError("in_place applies to loops: set loop: true too")
         if self.rig_map is not None and self.rig is None:

@@ -224,3 +224,14 @@ def test_sample_then_ik_onto_a_rig(rig_files, tmp_path):
     rig = load_rig(rig_files["unreal"])
     assert d["rig_rotations"].shape == (2, 60, rig.num_joints, 4) and tuple(d["rig_names"]) == rig.names
     assert json.loads(str(d["rig_mapping"]))["LeftUpLeg"] == "thigh_l"
+
+
+def test_many_clips_at_once_equal_one_at_a_time(rig_files, clips):
+    from motiongen.retarget.solve import retarget_many
+
+    rig = load_rig(rig_files["unreal"])
+    mapping = map_joints(rig)
+    together = retarget_many(clips, rig, mapping)
+    for (motion, contacts), a in zip(clips, together):
+        b = retarget(motion, rig, mapping, contacts=contacts)
+        assert np.array_equal(a.rotations, b.rotations) and np.array_equal(a.translations, b.translations)

@@ -297,6 +297,15 @@ def fold(patches: np.ndarray, length: int) -> np.ndarray:
     return out / count
 
 
+def _tail(pieces: list[np.ndarray], p: int) -> np.ndarray:
+    """The last ``p`` frames of a chain of pieces; a chain still shorter than a patch (a short first segment
+    of a sequence) is padded at its start with its first frame."""
+    chain = np.concatenate(pieces)
+    if len(chain) < p:
+        chain = np.concatenate([np.repeat(chain[:1], p - len(chain), axis=0), chain])
+    return chain[-p:]
+
+
 @dataclass
 class Schedule:
     """What each stretch of a clip may be made from: segment ``s`` covers the clip fractions
@@ -431,7 +440,7 @@ class Synthesizer:
             segs = schedule.segment_of(have[active], total)
             for s in np.unique(segs):   # one batched search per segment (one in all without a schedule)
                 group = [c for c, g in zip(active, segs) if g == s]
-                tails = np.stack([np.concatenate(pieces[c])[-p:] for c in group])
+                tails = np.stack([_tail(pieces[c], p) for c in group])
                 cands = code_search(lev, self.index, tails, TRANSITION_POOL, exclude_trial=trial[group], allowed=allowed[s])
                 closing = [c for c in group if close and total - have[c] <= 2 * seg]
                 if closing:   # a loop's last piece: matched at both ends (see _close_loop)
@@ -467,7 +476,7 @@ class Synthesizer:
         transition too. Sets ``trial``/``start`` of each clip; -1 where no candidate is long enough (the
         ordinary transition is drawn instead)."""
         p = self.patch
-        tails = np.stack([np.concatenate(pieces[c])[-p:] for c in clips])
+        tails = np.stack([_tail(pieces[c], p) for c in clips])
         cands = code_search(lev, self.index, tails, CLOSE_CANDIDATES, exclude_trial=trial[clips], allowed=allowed)
         for row, c in enumerate(clips):
             rem = int(total - have[c])
@@ -479,7 +488,8 @@ class Synthesizer:
                 trial[c] = -1
                 continue
             cand, nk, nxt = cand[ok], nk[ok], nxt[ok]
-            head = np.concatenate(pieces[c])[:p]
+            chain = np.concatenate(pieces[c])
+            head = np.concatenate([chain, np.repeat(chain[-1:], max(0, p - len(chain)), axis=0)])[:p]
             d_tail = ((lev.gather(cand) - tails[row]) ** 2).sum(axis=(-2, -1))
             d_head = ((lev.frames[(nxt + rem)[:, None] + np.arange(p)] - head) ** 2).sum(axis=(-2, -1))
             best = np.lexsort((cand, d_tail + d_head))[0]
