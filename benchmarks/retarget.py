@@ -2,7 +2,8 @@
 
 1. ``--clips`` generated 4-s clips (genmm, IK with the foot cleanup) are retargeted onto each test rig
    of ``tests/retarget/rigs.py`` (Mixamo glTF, Unreal glTF, CC USD, Rigify and Biovision BVH): frames
-   per second in one process, and with one process per core (``--workers``), the clips dealt round-robin.
+   per second clip by clip, 16 clips per call (``retarget_many``, a job's chunk; bit-identical results),
+   and that with one process per core (``--workers``), the clips dealt round-robin.
 2. ``motiongen export --format glb --rig <Mixamo test rig> --count N --seconds 4`` against the same
    export without ``--rig``, one worker: clips per second (the process start included), in the same run.
 
@@ -43,19 +44,21 @@ def make_clips(n: int, seed: int = 0):
 
 
 def _retarget_all(args) -> tuple[int, float]:
-    rig_path, clips = args
+    """(frames, seconds) retargeting ``clips`` one by one (batch 1) or ``batch`` at a time (retarget_many)."""
+    rig_path, clips, batch = args
     import torch
 
     torch.set_num_threads(1)
-    from motiongen.retarget import load_rig, map_joints, retarget
+    from motiongen.retarget import load_rig, map_joints
+    from motiongen.retarget.solve import retarget_many
 
     rig = load_rig(rig_path)
     mapping = map_joints(rig)
-    retarget(clips[0][0], rig, mapping, contacts=clips[0][1])          # warm-up
+    retarget_many(clips[:batch], rig, mapping)          # warm-up (the rig's constants are cached)
     t0 = time.perf_counter()
     frames = 0
-    for motion, contacts in clips:
-        frames += retarget(motion, rig, mapping, contacts=contacts).num_frames
+    for s in range(0, len(clips), batch):
+        frames += sum(a.num_frames for a in retarget_many(clips[s:s + batch], rig, mapping))
     return frames, time.perf_counter() - t0
 
 
@@ -77,14 +80,15 @@ def main():
     with tempfile.TemporaryDirectory() as d:
         rigs = make_rigs(Path(d))
         clips = make_clips(args.clips)
-        print(f"{'rig':10s} {'frames/s, 1 process':>20s} {'frames/s, ' + str(args.workers) + ' processes':>22s}")
+        print(f"{'rig':10s} {'frames/s: clip by clip':>23s} {'16 clips at once':>17s} {str(args.workers) + ' processes, 16 at once':>24s}")
         with ProcessPoolExecutor(args.workers) as pool:
             for name, path in rigs.items():
-                frames, wall = _retarget_all((path, clips))
+                f1, w1 = _retarget_all((path, clips, 1))
+                f16, w16 = _retarget_all((path, clips, 16))
                 parts = [clips[i::args.workers] for i in range(args.workers)]
-                results = list(pool.map(_retarget_all, [(path, p) for p in parts]))
+                results = list(pool.map(_retarget_all, [(path, p, 16) for p in parts]))
                 # the processes run side by side: all their frames over the slowest one's time (warm, as in a batch)
-                print(f"{name:10s} {frames / wall:20.0f} {sum(f for f, _ in results) / max(w for _, w in results):22.0f}")
+                print(f"{name:10s} {f1 / w1:23.0f} {f16 / w16:17.0f} {sum(f for f, _ in results) / max(w for _, w in results):24.0f}")
         plain = export_rate([], args.count)
         rigged = export_rate(["--rig", str(rigs["mixamo"])], args.count)
         print(f"end to end, {args.count} glb clips of 4 s, one worker: {plain:.1f} clips/s without a rig, {rigged:.1f} with "

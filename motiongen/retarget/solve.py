@@ -19,7 +19,8 @@ has every joint frame aligned with the world, facing +Z):
    source's do, lifted so that the source standing at rest (ankles at their real planted height,
    0.079 m) puts the rig standing at rest; a separate root above the hips follows them on the floor.
 5. **Planted feet**: where the source's feet are in contact (given, or detected), each rig ankle is
-   pinned at its mean position over the contact by a two-bone IK of thigh and shin, the knee kept in
+   pinned at its mean floor position (x, z; the height stays the transferred one) over the contact by a
+   two-bone IK of thigh and shin, the knee kept in
    the bend plane of step 2 (no knee flips), ramped in and out inside the contact over ``blend_s``:
    legs of other proportions than the source's (a hip width that does not scale with them) would
    otherwise slide a little, and the pin changes their directions only that much.
@@ -375,7 +376,7 @@ def _blend_weights(contact: np.ndarray, blend: int) -> np.ndarray:
 
 def _plant_feet(anim: RigAnimation, Qw: np.ndarray, scales: np.ndarray, jm, contacts: np.ndarray, blend: int,
                 bounds: np.ndarray) -> None:
-    """Pin each planted ankle at its mean position over the contact (two-bone IK of thigh and shin, the
+    """Pin each planted ankle at its mean floor position (x, z) over the contact (two-bone IK of thigh and shin, the
     knee in the transferred bend plane; the foot keeps its world turn), ramped in and out over ``blend``
     frames inside the contact: the legs' directions change only as much as stopping the slide needs.
     Both legs at once, every frame (weight 0 leaves a frame as it is). ``Qw`` (T, J, 4): world rotations;
@@ -399,6 +400,7 @@ def _plant_feet(anim: RigAnimation, Qw: np.ndarray, scales: np.ndarray, jm, cont
     target, w = np.empty_like(ankle), np.empty(ankle_contact.shape)          # (T, 2, 3), (T, 2)
     for a, b in zip(bounds[:-1], bounds[1:]):
         target[a:b], w[a:b] = pinned_targets(ankle[a:b], ankle_contact[a:b], blend)
+    target[..., 1] = ankle[..., 1]   # pinned over the floor only: the height stays the source's (a heel that rises, rises)
     l1 = np.linalg.norm(P_rest[legs] - P_rest[ups], axis=-1)                   # (2,)
     l2 = np.linalg.norm(P_rest[feet] - P_rest[legs], axis=-1)
     reach = target - hip
@@ -487,7 +489,12 @@ def fidelity(motion: Motion, anim: RigAnimation, mapping: JointMap, contacts: np
         rise = np.min(rises, axis=0)
         floor.append(rise[np.isfinite(rise)])
     floor = np.concatenate(floor)
+    planted = IKConfig().planted_height_m
+    own = np.concatenate([feet_src[contacts[:, i] & (np.abs(feet_src[:, i, 1] - planted[i % 2]) <= 0.01), i, 1] - planted[i % 2]
+                          for i in range(4)])
     return {"angle_median_deg": float(np.median(ang)), "angle_max_deg": float(ang.max()),
+            "contact_floor_p95_m": float(np.percentile(np.abs(floor), 95)) if floor.size else 0.0,
+            "source_floor_p95_m": float(np.percentile(np.abs(own), 95)) if own.size else 0.0,
             "skating_source_mps": float(np.mean(np.concatenate(skate_src))) if sum(map(len, skate_src)) else 0.0,
             "skating_rig_mps": float(np.mean(np.concatenate(skate_rig))) if sum(map(len, skate_rig)) else 0.0,
             "contact_floor_max_m": float(np.abs(floor).max()) if floor.size else 0.0,
