@@ -4,7 +4,8 @@
    of ``tests/retarget/rigs.py`` (Mixamo glTF, Unreal glTF, CC USD, Rigify and Biovision BVH): frames
    per second clip by clip, 16 clips per call (``retarget_many``, a job's chunk; bit-identical results),
    and that with one process per core (``--workers``), the clips dealt round-robin.
-2. ``motiongen export --format glb --rig <Mixamo test rig> --count N --seconds 4`` against the same
+2. The acceptance figures per rig over 12 clips (walk, run, jump, dance), worst clip per column.
+3. ``motiongen export --format glb --rig <Mixamo test rig> --count N --seconds 4`` against the same
    export without ``--rig``, one worker: clips per second (the process start included), in the same run.
 
     python benchmarks/retarget.py --clips 64 --count 200
@@ -62,6 +63,31 @@ def _retarget_all(args) -> tuple[int, float]:
     return frames, time.perf_counter() - t0
 
 
+def fidelity_table(rigs: dict[str, Path]) -> None:
+    """The acceptance figures per rig over 12 clips (walk, run, jump, dance; 3 each, seed 7), as the tests
+    measure them (``motiongen.retarget.solve.fidelity``), worst clip per column."""
+    from motiongen.ik import IKConfig
+    from motiongen.pipeline.run import generator_for, solve_clip
+    from motiongen.retarget import load_rig, map_joints, retarget
+    from motiongen.retarget.solve import fidelity
+
+    gen = generator_for("genmm")
+    clips = []
+    for kind in ("walk", "run", "jump", "dance"):
+        b = gen.sample(3, 4.0, 7, kinds=[kind])
+        clips += [(solve_clip(b, k, k, kind, IKConfig(clean_feet=True))[0], b.contacts[k]) for k in range(3)]
+    print(f"{'rig':10s} {'angle median/max deg':>21s} {'skating rig/source':>19s} {'on-floor median/p95/max cm':>27s} {'source p95 cm':>14s}")
+    for name, path in rigs.items():
+        rig = load_rig(path)
+        mapping = map_joints(rig)
+        rows = [fidelity(m, retarget(m, rig, mapping, contacts=c), mapping, c) for m, c in clips]
+        ratio = max(r["skating_rig_mps"] / max(r["skating_source_mps"], 1e-9) for r in rows)
+        print(f"{name:10s} {max(r['angle_median_deg'] for r in rows):10.2f} / {max(r['angle_max_deg'] for r in rows):5.1f}"
+              f" {ratio:19.2f} {max(abs(r['contact_floor_median_m']) for r in rows) * 100:13.1f} / "
+              f"{max(r['contact_floor_p95_m'] for r in rows) * 100:.1f} / {max(r['contact_floor_max_m'] for r in rows) * 100:.1f}"
+              f" {max(r['source_floor_p95_m'] for r in rows) * 100:14.1f}")
+
+
 def export_rate(args: list[str], count: int) -> float:
     with tempfile.TemporaryDirectory() as d:
         t0 = time.perf_counter()
@@ -89,6 +115,7 @@ def main():
                 results = list(pool.map(_retarget_all, [(path, p, 16) for p in parts]))
                 # the processes run side by side: all their frames over the slowest one's time (warm, as in a batch)
                 print(f"{name:10s} {f1 / w1:23.0f} {f16 / w16:17.0f} {sum(f for f, _ in results) / max(w for _, w in results):24.0f}")
+        fidelity_table(rigs)
         plain = export_rate([], args.count)
         rigged = export_rate(["--rig", str(rigs["mixamo"])], args.count)
         print(f"end to end, {args.count} glb clips of 4 s, one worker: {plain:.1f} clips/s without a rig, {rigged:.1f} with "

@@ -23,7 +23,9 @@ has every joint frame aligned with the world, facing +Z):
    two-bone IK of thigh and shin, the knee kept in
    the bend plane of step 2 (no knee flips), ramped in and out inside the contact over ``blend_s``:
    legs of other proportions than the source's (a hip width that does not scale with them) would
-   otherwise slide a little, and the pin changes their directions only that much.
+   otherwise slide a little, and the pin changes their directions only that much. Where the source's
+   toe is on the floor, the rig's foot is tipped about the ankle so its toe is on the floor too (a rest
+   foot tilts its toe differently from a planted one).
 
 Scales of the rig's joints are kept (uniform scales assumed in rotations' composition).
 """
@@ -338,7 +340,14 @@ def retarget_many(items, rig: Rig, mapping: JointMap, *, blend_s: float = 0.1) -
         # where the source itself stays put: contacts that wander more than 2 cm are split, short ones dropped
         # (the export's own foot cleanup does the same), so a pin never drags the rig's foot after a sliding source
         per_clip.append(given_contacts(c, feet_src[a:b], IKConfig()))
-    _plant_feet(anim, Qw, scales, jm, np.concatenate(per_clip), max(1, int(round(blend_s * motion.fps))), bounds)
+    contacts_all = np.concatenate(per_clip)
+    # the toe heights where the source has a toe on the floor (in contact, within 1 cm of its planted height)
+    toe_planted = IKConfig().planted_height_m[1]
+    src_toe_y = feet_src[:, [1, 3], 1]
+    on_floor = contacts_all[:, [1, 3]] & (np.abs(src_toe_y - toe_planted) <= 0.01)
+    toe_rest = np.array([P_rest[jm[f"{s}ToeBase"], 1] if f"{s}ToeBase" in jm else np.nan for s in ("Left", "Right")])
+    toe_heights = np.where(on_floor, toe_rest[None] + scale * (src_toe_y - toe_planted), np.nan)
+    _plant_feet(anim, Qw, scales, jm, contacts_all, max(1, int(round(blend_s * motion.fps))), bounds, toe_heights)
     meta = {"scale": float(scale), "lift_m": float(lift), "mapping": mapping.names(rig)}
     return [RigAnimation(rig, anim.rotations[a:b], anim.translations[a:b], m.fps, tuple(moving), m.name, dict(meta))
             for (m, _), a, b in zip(items, bounds[:-1], bounds[1:])]
@@ -375,7 +384,7 @@ def _blend_weights(contact: np.ndarray, blend: int) -> np.ndarray:
 
 
 def _plant_feet(anim: RigAnimation, Qw: np.ndarray, scales: np.ndarray, jm, contacts: np.ndarray, blend: int,
-                bounds: np.ndarray) -> None:
+                bounds: np.ndarray, toe_heights: np.ndarray | None = None) -> None:
     """Pin each planted ankle at its mean floor position (x, z) over the contact (two-bone IK of thigh and shin, the
     knee in the transferred bend plane; the foot keeps its world turn), ramped in and out over ``blend``
     frames inside the contact: the legs' directions change only as much as stopping the slide needs.
@@ -427,10 +436,43 @@ def _plant_feet(anim: RigAnimation, Qw: np.ndarray, scales: np.ndarray, jm, cont
     Qw[:, ups] = R.multiply(parent_w, anim.rotations[:, ups])
     Qw[:, legs] = R.multiply(Qw[:, ups], anim.rotations[:, legs])
     Qw[:, feet] = R.multiply(Qw[:, legs], anim.rotations[:, feet])
+    if toe_heights is not None and "LeftToeBase" in jm and "RightToeBase" in jm:
+        _pitch_feet(anim, Qw, scales, jm, feet, legs, toe_heights, blend, bounds)
     rot = R.normalize(anim.rotations)
     for a, b in zip(bounds[:-1], bounds[1:]):
         rot[a:b] = R.make_continuous(rot[a:b], axis=0)
     anim.rotations = rot
+
+
+def _pitch_feet(anim, Qw, scales, jm, feet, legs, toe_heights, blend: int, bounds) -> None:
+    """Where the source's toe is on the floor, tip the rig's foot about its ankle so the toe is at its
+    height (``toe_heights`` (T, 2) m, NaN elsewhere), ramped in and out over ``blend`` frames: a rest foot
+    tilts its toe differently from a planted one, and the toe would ride above or below the floor."""
+    from motiongen.ik.feet import pinned_targets
+
+    rig = anim.rig
+    toes = np.array([jm["LeftToeBase"], jm["RightToeBase"]])
+    on = np.isfinite(toe_heights)
+    if not on.any():
+        return
+    P = fk_positions(rig, Qw, anim.translations, scales)
+    ankle, toe = P[:, feet], P[:, toes]
+    w = np.zeros(on.shape)
+    for a, b in zip(bounds[:-1], bounds[1:]):
+        w[a:b] = pinned_targets(toe[a:b], on[a:b], blend)[1]
+    v = toe - ankle
+    L = np.linalg.norm(v, axis=-1)
+    dy = np.clip(np.where(on, toe_heights, toe[..., 1]) - ankle[..., 1], -0.99 * L, 0.99 * L)
+    flat = v * np.array([1.0, 0.0, 1.0])
+    n = np.linalg.norm(flat, axis=-1, keepdims=True)
+    want = flat / np.maximum(n, 1e-12) * np.sqrt(np.maximum(L * L - dy * dy, 0.0))[..., None]
+    want[..., 1] = dy
+    ok = (n[..., 0] > 1e-6) & on
+    want = np.where(ok[..., None], want, v)
+    new_foot = R.multiply(R.between_vectors(v, want), Qw[:, feet])
+    q = R.multiply(R.inverse(Qw[:, legs]), new_foot)
+    anim.rotations[:, feet] = R.slerp(anim.rotations[:, feet], q, np.where(ok, w, 0.0))
+    Qw[:, feet] = R.multiply(Qw[:, legs], anim.rotations[:, feet])
 
 
 def bone_angles_deg(motion: Motion, anim: RigAnimation, mapping: JointMap) -> dict[str, np.ndarray]:
