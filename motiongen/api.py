@@ -55,8 +55,6 @@ def generate(model: str = "default", *, count: int = 8, seconds: float = 4.0, se
     if rig is not None:
         from motiongen.retarget import Rig, load_rig, map_joints
 
-        if loop:
-            raise ValidationError("loops on a rig are not supported yet; export the loop, then retarget it")
         r = rig if isinstance(rig, Rig) else load_rig(rig)
         target = (r, map_joints(r, rig_map))
     gen = generator_for(model)
@@ -74,7 +72,12 @@ def generate(model: str = "default", *, count: int = 8, seconds: float = 4.0, se
             if target is not None:
                 from motiongen.retarget import retarget
 
-                anim = retarget(motion, *target, contacts=None if batch.contacts is None else batch.contacts[k])
+                from motiongen.pipeline.run import loop_travel
+                from motiongen.retarget.solve import retarget_loop
+
+                c = None if batch.contacts is None else batch.contacts[k]
+                anim = (retarget_loop(motion, *target, loop_travel(meta["loop"]), contacts=c) if isinstance(meta.get("loop"), dict)
+                        else retarget(motion, *target, contacts=c))
                 anim.meta = {**anim.meta, **meta}
                 motions.append(anim)
             else:

@@ -148,9 +148,6 @@ def plan(job: Job, out_dir: Path) -> list[Chunk]:
                         "loop": "a seamless loop"}[name]
                 raise JobError(f"assets[{gi}].{name}: {facts[group.model][0]} cannot be asked for {what}; use model genmm")
         if group.rig:
-            if group.loop:
-                raise JobError(f"assets[{gi}].rig: loops on a rig are not supported yet (the glTF closing key and the "
-                               "ring IK stop at the export skeleton); export the loop, then retarget it")
             try:
                 rig_for(group.rig, group.rig_map)   # a missing or unmappable rig fails before any work
             except JobError:
@@ -382,9 +379,15 @@ def process_chunk(job: Job, chunk: Chunk, out_dir: str, skip: frozenset[str], ho
         if group.rig:
             from motiongen.retarget import retarget
 
+            from motiongen.retarget.solve import retarget_loop
+
             rig, mapping = rig_for(group.rig, group.rig_map)
             contacts = None if batch.contacts is None or motion.num_frames != batch.num_frames else batch.contacts[k]
-            anim = retarget(motion, rig, mapping, contacts=contacts)
+            loop = motion.meta.get("loop")
+            if isinstance(loop, dict):   # a seamless loop: retargeted as a ring, the closing key in glTF
+                anim = retarget_loop(motion, rig, mapping, loop_travel(loop), contacts=contacts)
+            else:
+                anim = retarget(motion, rig, mapping, contacts=contacts)
         mesh = body_mesh(motion.skeleton) if (group.mesh and anim is None) else None  # cached per skeleton
         for asset in todo:
             path = out / asset.path
@@ -395,6 +398,9 @@ def process_chunk(job: Job, chunk: Chunk, out_dir: str, skip: frozenset[str], ho
 
                 if motion.meta.get("segments"):
                     metadata["segments"] = motion.meta["segments"]
+                if isinstance(motion.meta.get("loop"), dict):
+                    x, y, z = anim.meta["loop_travel_m"]
+                    metadata["loop"] = {**motion.meta["loop"], "root_travel_m": {"x": x, "y": y, "z": z}}
                 written = guarded(lambda: write_rig_animation(anim, path, metadata=metadata), asset.path)
             else:
                 # The exporter registry resolves usda/usdc to the USD writer by extension.

@@ -541,3 +541,29 @@ def fidelity(motion: Motion, anim: RigAnimation, mapping: JointMap, contacts: np
             "skating_rig_mps": float(np.mean(np.concatenate(skate_rig))) if sum(map(len, skate_rig)) else 0.0,
             "contact_floor_max_m": float(np.abs(floor).max()) if floor.size else 0.0,
             "contact_floor_median_m": float(np.median(floor)) if floor.size else 0.0}
+
+
+def retarget_loop(motion: Motion, rig: Rig, mapping: JointMap, travel, *, contacts: np.ndarray | None = None,
+                  margin: int = 15, blend_s: float = 0.1) -> RigAnimation:
+    """:func:`retarget` of a seamless loop (T frames; frame T would be frame 0 with the root moved by
+    ``travel`` (3,) m): retargeted as a ring — the cycle extended by ``margin`` frames on each side, so a
+    contact that crosses the seam is pinned as one — and cut back to its T frames. The result's
+    ``meta["loop_travel_local"]`` is the travel in the frame of the root's parent (the rig's units), which
+    the glTF writer uses for the closing key."""
+    from motiongen.ik.loop import cycle_extend
+
+    T = motion.num_frames
+    m = min(int(margin), T)
+    travel = np.asarray(travel, dtype=np.float64).reshape(3)
+    rot = cycle_extend(np.asarray(motion.rotations), m)
+    root = cycle_extend(np.asarray(motion.root_positions), m, travel)
+    tr = None if motion.joint_translations is None else cycle_extend(np.asarray(motion.joint_translations), m)
+    ext = Motion(motion.skeleton, motion.fps, R.make_continuous(rot, axis=0), root, motion.name, motion.meta, tr)
+    c_ext = None if contacts is None else cycle_extend(np.asarray(contacts, dtype=bool), m)
+    anim = retarget(ext, rig, mapping, contacts=c_ext, blend_s=blend_s)
+    rig_travel = anim.meta["scale"] * travel
+    inv = np.linalg.inv(rig.above)
+    out = RigAnimation(rig, R.make_continuous(anim.rotations[m:m + T], axis=0), anim.translations[m:m + T].copy(), anim.fps,
+                       anim.moving, anim.name, {**anim.meta, "loop_travel_m": rig_travel.tolist(),
+                                                "loop_travel_local": (inv[:3, :3] @ rig_travel).tolist()})
+    return out

@@ -59,8 +59,11 @@ def rig_motion(anim: RigAnimation) -> Motion:
             tr[:, j] = R.apply(R.inverse(D[:, p]), P[:, j] - P[:, p])
     root = int(np.nonzero(rig.parents < 0)[0][0])
     skeleton = Skeleton(rig.names, rig.parents, offsets)
-    return Motion(skeleton, anim.fps, R.make_continuous(R.normalize(local), axis=0), P[:, root], anim.name,
-                  dict(anim.meta or {}), tr)
+    meta = dict(anim.meta or {})
+    if meta.get("loop_travel_m") is not None:   # a loop: motiongen's writers add the glTF closing key from this
+        x, y, z = meta["loop_travel_m"]
+        meta["loop"] = {"cyclic": True, "frames": anim.num_frames, "root_travel_m": {"x": x, "y": y, "z": z}}
+    return Motion(skeleton, anim.fps, R.make_continuous(R.normalize(local), axis=0), P[:, root], anim.name, meta, tr)
 
 
 def write_rig_animation(anim: RigAnimation, path: str | Path, *, metadata: dict | None = None, overwrite: bool = True) -> Path:
@@ -107,8 +110,6 @@ def _write_gltf(anim: RigAnimation, path: Path, meta: dict) -> Path:
     builder = BufferBuilder(gltf)
     builder.chunks, builder.size = [blob], len(blob)
     gltf.animations = []
-    times = (np.arange(anim.num_frames) / anim.fps).astype(np.float32)
-    inp = gather_accessor(builder, times, FLOAT, minmax=True)
     samplers, channels = [], []
 
     def channel(node: int, prop: str, values: np.ndarray) -> None:
@@ -118,9 +119,22 @@ def _write_gltf(anim: RigAnimation, path: Path, meta: dict) -> Path:
                                                    target=pygltflib.AnimationChannelTarget(node=node, path=prop)))
 
     q = R.make_continuous(R.normalize(anim.rotations), axis=0)
+    translations = anim.translations
+    loop = (anim.meta or {}).get("loop_travel_local")
+    if loop is not None:
+        # a loop's closing key at T/fps: the first pose, the root moved by the travel per cycle (see
+        # motiongen.ik.loop and the README's loop convention), so players looping over the keys' range never pop
+        root = int(np.nonzero(rig.parents < 0)[0][0])
+        closing = translations[:1].copy()
+        closing[0, root] += np.asarray(loop)
+        translations = np.concatenate([translations, closing])
+        first = q[:1] * np.where(np.sum(q[:1] * q[-1:], axis=-1, keepdims=True) < 0, -1.0, 1.0)
+        q = np.concatenate([q, first])
+    times = (np.arange(len(q)) / anim.fps).astype(np.float32)
+    inp = gather_accessor(builder, times, FLOAT, minmax=True)
     for j, node in enumerate(rig.joint_nodes):
         if j in anim.moving:
-            channel(node, "translation", anim.translations[:, j])
+            channel(node, "translation", translations[:, j])
         channel(node, "rotation", q[:, j])
     gltf.animations.append(pygltflib.Animation(name=anim.name, samplers=samplers, channels=channels))
     gltf.set_binary_blob(builder.blob())

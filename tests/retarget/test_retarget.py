@@ -211,8 +211,26 @@ def test_api_generate_onto_a_rig_and_export(rig_files, tmp_path):
     assert isinstance(anims[0], RigAnimation) and anims[0].meta["mapping"]["Hips"] == "CC_Base_Hip"
     out = motiongen.export(anims[0], tmp_path / "hero.usda")[0]
     assert load_rig(out).names == load_rig(rig_files["cc"]).names
-    with pytest.raises(ValidationError, match="loops on a rig"):
-        motiongen.generate(count=1, seconds=2, loop=True, rig=rig_files["cc"])
+
+
+def test_loops_on_a_rig_play_seamlessly(rig_files, tmp_path):
+    import motiongen
+    from motiongen.exporters.readback import read_gltf
+
+    anim = motiongen.generate(count=1, seconds=2, kind="walk", loop=True, rig=rig_files["mixamo"], seed=2)[0]
+    out = motiongen.export(anim, tmp_path / "loop.glb")[0]
+    T = anim.num_frames
+    travel = np.asarray(anim.meta["loop_travel_m"])
+    g = read_gltf(out)
+    assert len(g.times) == T + 1 and abs(g.times[-1] - T / 30.0) < 1e-6      # the closing key
+    order = [g.names.index(n) for n in anim.rig.names]
+    np.testing.assert_allclose(g.positions[T][order], g.positions[0][order] + travel, atol=1e-4)
+    P = anim.positions()
+    cont = np.concatenate([P, P[:1] + travel])
+    step = np.linalg.norm(np.diff(cont, axis=0), axis=-1).mean(axis=1)
+    assert step[T - 1] <= 1.25 * step[:T - 1].max()                          # the seam is an ordinary frame
+    report = __import__("motiongen.pipeline.validate", fromlist=["validate_gltf"]).validate_gltf([out])[str(out)]
+    assert report["errors"] == 0 and report["warnings"] == 0, report
 
 
 def test_sample_then_ik_onto_a_rig(rig_files, tmp_path):
