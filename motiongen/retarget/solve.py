@@ -21,7 +21,8 @@ has every joint frame aligned with the world, facing +Z):
 5. **Planted feet**: where the source's feet are in contact (given, or detected), each rig ankle is
    pinned at its mean floor position (x, z; the height stays the transferred one) over the contact by a
    two-bone IK of thigh and shin, the knee kept in
-   the bend plane of step 2 (no knee flips), ramped in and out inside the contact over ``blend_s``:
+   the bend plane of step 2 (no knee flips), ramped in and out inside the contact over ``blend_s``
+   (:data:`PIN_BLEND_S`, 2 frames):
    legs of other proportions than the source's (a hip width that does not scale with them) would
    otherwise slide a little, and the pin changes their directions only that much. Where the source's
    toe is on the floor, the rig's foot is tipped about the ankle so its toe is on the floor too (a rest
@@ -42,6 +43,9 @@ from motiongen.errors import ValidationError
 from motiongen.retarget.mapping import JointMap, spine_joints
 from motiongen.retarget.rig import Rig, decompose, trs_matrix
 
+#: seconds over which an ankle pin ramps in and out, inside the contact (2 frames at 30 fps: longer ramps let
+#: the rig's foot slide at the ends of contacts where its proportions differ from the source's)
+PIN_BLEND_S = 0.067
 #: (canonical joint, the canonical child it aims at) for the limbs
 LIMB_AIMS = tuple((s + a, s + b) for s in ("Left", "Right")
                   for a, b in (("UpLeg", "Leg"), ("Leg", "Foot"), ("Foot", "ToeBase"), ("Shoulder", "Arm"),
@@ -185,14 +189,14 @@ def _constants(rig: Rig, mapping: JointMap, src) -> tuple:
 
 
 def retarget(motion: Motion, rig: Rig, mapping: JointMap, *, contacts: np.ndarray | None = None,
-             blend_s: float = 0.1) -> RigAnimation:
+             blend_s: float = PIN_BLEND_S) -> RigAnimation:
     """The motion (on the 23-joint export skeleton) on ``rig`` (see the module doc). ``contacts`` (T, 4)
     bool (LeftFoot, LeftToeBase, RightFoot, RightToeBase) where the source's feet are planted; detected
     from the motion when None."""
     return retarget_many([(motion, contacts)], rig, mapping, blend_s=blend_s)[0]
 
 
-def retarget_many(items, rig: Rig, mapping: JointMap, *, blend_s: float = 0.1) -> list[RigAnimation]:
+def retarget_many(items, rig: Rig, mapping: JointMap, *, blend_s: float = PIN_BLEND_S) -> list[RigAnimation]:
     """:func:`retarget` of several clips ``[(motion, contacts or None), ...]`` (one fps) in one pass: the
     per-frame work runs on all their frames together, contacts, pins and quaternion signs per clip, so
     each result equals the clip's own :func:`retarget` bit for bit (no BLAS product whose rounding could
@@ -544,7 +548,7 @@ def fidelity(motion: Motion, anim: RigAnimation, mapping: JointMap, contacts: np
 
 
 def retarget_loop(motion: Motion, rig: Rig, mapping: JointMap, travel, *, contacts: np.ndarray | None = None,
-                  margin: int = 15, blend_s: float = 0.1) -> RigAnimation:
+                  margin: int = 15, blend_s: float = PIN_BLEND_S) -> RigAnimation:
     """:func:`retarget` of a seamless loop (T frames; frame T would be frame 0 with the root moved by
     ``travel`` (3,) m): retargeted as a ring — the cycle extended by ``margin`` frames on each side, so a
     contact that crosses the seam is pinned as one — and cut back to its T frames. The result's
