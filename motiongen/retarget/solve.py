@@ -441,14 +441,14 @@ def _plant_feet(anim: RigAnimation, Qw: np.ndarray, scales: np.ndarray, jm, cont
     Qw[:, legs] = R.multiply(Qw[:, ups], anim.rotations[:, legs])
     Qw[:, feet] = R.multiply(Qw[:, legs], anim.rotations[:, feet])
     if toe_heights is not None and "LeftToeBase" in jm and "RightToeBase" in jm:
-        _pitch_feet(anim, Qw, scales, jm, feet, legs, toe_heights, blend, bounds)
+        _pitch_feet(anim, Qw, scales, jm, ups, feet, legs, toe_heights, blend, bounds, hip)
     rot = R.normalize(anim.rotations)
     for a, b in zip(bounds[:-1], bounds[1:]):
         rot[a:b] = R.make_continuous(rot[a:b], axis=0)
     anim.rotations = rot
 
 
-def _pitch_feet(anim, Qw, scales, jm, feet, legs, toe_heights, blend: int, bounds) -> None:
+def _pitch_feet(anim, Qw, scales, jm, ups, feet, legs, toe_heights, blend: int, bounds, hip) -> None:
     """Where the source's toe is on the floor, tip the rig's foot about its ankle so the toe is at its
     height (``toe_heights`` (T, 2) m, NaN elsewhere), ramped in and out over ``blend`` frames: a rest foot
     tilts its toe differently from a planted one, and the toe would ride above or below the floor."""
@@ -459,8 +459,16 @@ def _pitch_feet(anim, Qw, scales, jm, feet, legs, toe_heights, blend: int, bound
     on = np.isfinite(toe_heights)
     if not on.any():
         return
-    P = fk_positions(rig, Qw, anim.translations, scales)
-    ankle, toe = P[:, feet], P[:, toes]
+    par = rig.parents
+    if np.all(par[toes] == feet) and np.all(par[feet] == legs) and np.all(par[legs] == ups):
+        # the leg chain from the (unchanged) hip joints: thigh, shin, foot offsets turned by their parents
+        tr = anim.translations
+        knee = hip + R.apply(Qw[:, ups], tr[:, legs]) * scales[ups][None, :, None]
+        ankle = knee + R.apply(Qw[:, legs], tr[:, feet]) * scales[legs][None, :, None]
+        toe = ankle + R.apply(Qw[:, feet], tr[:, toes]) * scales[feet][None, :, None]
+    else:
+        P = fk_positions(rig, Qw, anim.translations, scales)
+        ankle, toe = P[:, feet], P[:, toes]
     w = np.zeros(on.shape)
     for a, b in zip(bounds[:-1], bounds[1:]):
         w[a:b] = pinned_targets(toe[a:b], on[a:b], blend)[1]
