@@ -401,7 +401,8 @@ def process_chunk(job: Job, chunk: Chunk, out_dir: str, skip: frozenset[str], ho
                 if isinstance(motion.meta.get("loop"), dict):
                     x, y, z = anim.meta["loop_travel_m"]
                     metadata["loop"] = {**motion.meta["loop"], "root_travel_m": {"x": x, "y": y, "z": z}}
-                written = guarded(lambda: write_rig_animation(anim, path, metadata=metadata), asset.path)
+                written = guarded(lambda: write_rig_animation(anim, path, metadata=metadata,
+                                                              on_document=document_callback(hooks, asset.path)), asset.path)
             else:
                 # The exporter registry resolves usda/usdc to the USD writer by extension.
                 written = guarded(lambda: export_motion(motion, path, format=asset.format, mesh=mesh, overwrite=True, metadata=metadata,

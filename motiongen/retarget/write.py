@@ -66,8 +66,11 @@ def rig_motion(anim: RigAnimation) -> Motion:
     return Motion(skeleton, anim.fps, R.make_continuous(R.normalize(local), axis=0), P[:, root], anim.name, meta, tr)
 
 
-def write_rig_animation(anim: RigAnimation, path: str | Path, *, metadata: dict | None = None, overwrite: bool = True) -> Path:
-    """Write ``anim`` to ``path`` (format from the extension; see the module doc)."""
+def write_rig_animation(anim: RigAnimation, path: str | Path, *, metadata: dict | None = None, overwrite: bool = True,
+                        on_document=None) -> Path:
+    """Write ``anim`` to ``path`` (format from the extension; see the module doc). ``on_document``: a
+    callable given the native document before it is written (``pygltflib.GLTF2``, ``Usd.Stage`` or the BVH
+    document) that returns it, a replacement of the same type, or None (the jobs' ``on_document`` hooks)."""
     from motiongen.exporters._io import asset_metadata, check_destination
 
     path = check_destination(path, overwrite)
@@ -76,21 +79,22 @@ def write_rig_animation(anim: RigAnimation, path: str | Path, *, metadata: dict 
     motion = rig_motion(anim)
     meta = asset_metadata(motion, {**(metadata or {}), "rig": str(rig.path.name), "rig_mapping": (anim.meta or {}).get("mapping", {})})
     if rig.format == "gltf" and ext in (".glb", ".gltf"):
-        return _write_gltf(anim, path, meta)
+        return _write_gltf(anim, path, meta, on_document)
     if rig.format == "usd" and ext in (".usd", ".usda", ".usdc", ".usdz"):
-        return _write_usd(anim, path, meta)
+        return _write_usd(anim, path, meta, on_document)
     from motiongen.exporters import export
 
     options = {}
     if ext == ".bvh" and rig.format == "bvh":
         options["scale"] = float(rig.doc.meta.get("scale_m_per_unit", 1.0))
-    export(motion, path, mesh=None, overwrite=True, metadata={k: v for k, v in meta.items() if k not in motion.meta}, **options)
+    export(motion, path, mesh=None, overwrite=True, metadata={k: v for k, v in meta.items() if k not in motion.meta},
+           on_document=on_document, **options)
     return path
 
 
 # ---- glTF ----------------------------------------------------------------------------------------
 
-def _write_gltf(anim: RigAnimation, path: Path, meta: dict) -> Path:
+def _write_gltf(anim: RigAnimation, path: Path, meta: dict, on_document=None) -> Path:
     import pygltflib
 
     from motiongen.exporters.gltf import FLOAT, BufferBuilder, gather_accessor, gltf_bytes
@@ -143,6 +147,9 @@ def _write_gltf(anim: RigAnimation, path: Path, meta: dict) -> Path:
     extras = dict(gltf.asset.extras or {}) if isinstance(gltf.asset.extras, dict) else {}
     extras["motiongen"] = meta
     gltf.asset.extras = extras
+    from motiongen.exporters import apply_hook
+
+    gltf = apply_hook(gltf, on_document)
     with atomic_output(path) as tmp:
         Path(tmp).write_bytes(gltf_bytes(gltf, binary=path.suffix.lower() == ".glb"))
     return path
@@ -150,7 +157,7 @@ def _write_gltf(anim: RigAnimation, path: Path, meta: dict) -> Path:
 
 # ---- USD -----------------------------------------------------------------------------------------
 
-def _write_usd(anim: RigAnimation, path: Path, meta: dict) -> Path:
+def _write_usd(anim: RigAnimation, path: Path, meta: dict, on_document=None) -> Path:
     from pxr import Gf, Usd, UsdSkel, Vt
 
     from motiongen.exporters.usd import _vt_dict, quatf_array
@@ -158,8 +165,8 @@ def _write_usd(anim: RigAnimation, path: Path, meta: dict) -> Path:
     from motiongen.fileio import atomic_output
 
     rig = anim.rig
-    layer = rig.doc.Flatten()
-    stage = Usd.Stage.Open(layer)
+    stage = Usd.Stage.CreateInMemory()
+    stage.GetRootLayer().TransferContent(rig.doc.Flatten())   # the rig's composed stage as one editable layer
     skel = UsdSkel.Skeleton(stage.GetPrimAtPath(rig.extra["skeleton_path"]))
     root = skel.GetPrim().GetParent()
     anim_path = root.GetPath().AppendChild("MotiongenAnimation")
@@ -179,6 +186,9 @@ def _write_usd(anim: RigAnimation, path: Path, meta: dict) -> Path:
     stage.SetFramesPerSecond(anim.fps)
     root_prim = stage.GetDefaultPrim() or root
     root_prim.SetCustomDataByKey("motiongen", _vt_dict(meta))
+    from motiongen.exporters import apply_hook
+
+    stage = apply_hook(stage, on_document)
     with atomic_output(path, suffix=path.suffix) as tmp:
         usd_write(stage, tmp, path)
     return path

@@ -253,3 +253,27 @@ def test_many_clips_at_once_equal_one_at_a_time(rig_files, clips):
     for (motion, contacts), a in zip(clips, together):
         b = retarget(motion, rig, mapping, contacts=contacts)
         assert np.array_equal(a.rotations, b.rotations) and np.array_equal(a.translations, b.translations)
+
+
+def test_on_document_hooks_see_the_rigs_document(rig_files, tmp_path):
+    import pygltflib
+    from pxr import Usd
+
+    from motiongen.pipeline.run import run_job
+    from motiongen.schemas.job import Job
+
+    job = Job.model_validate({"output": str(tmp_path / "out"), "assets": [
+        {"group": "g", "count": 1, "seconds": 2, "formats": ["glb"], "rig": str(rig_files["unreal"]), "name": "{group}_{index}"},
+        {"group": "u", "count": 1, "seconds": 2, "formats": ["usda"], "rig": str(rig_files["cc"]), "name": "{group}_{index}"}],
+        "hooks": {"on_document": [{"hook": "examples.hooks:stamp_document", "kwargs": {"studio": "ACME"}}]}})
+    import os
+
+    cwd = os.getcwd()
+    os.chdir(ROOT)   # examples.hooks is imported from the clone
+    try:
+        run_job(job, progress=False)
+    finally:
+        os.chdir(cwd)
+    assert pygltflib.GLTF2().load(str(tmp_path / "out" / "g_0.glb")).asset.extras["studio"] == "ACME"
+    stage = Usd.Stage.Open(str(tmp_path / "out" / "u_0.usda"))
+    assert stage.GetRootLayer().customLayerData["studio"] == "ACME"
