@@ -377,16 +377,6 @@ def _detect_contacts(feet: np.ndarray, fps: float) -> np.ndarray:
                            cfg.contact_min_frames, cfg.contact_max_drift_m, int(round(cfg.contact_smooth_s * fps / 2)))
 
 
-def _blend_weights(contact: np.ndarray, blend: int) -> np.ndarray:
-    """(T,) 1 on contact frames, ramping to 0 over ``blend`` frames either side."""
-    T = len(contact)
-    idx = np.nonzero(contact)[0]
-    if idx.size == 0:
-        return np.zeros(T)
-    d = np.abs(np.arange(T)[:, None] - idx[None, :]).min(axis=1)
-    return np.clip(1.0 - d / (blend + 1.0), 0.0, 1.0)
-
-
 def _plant_feet(anim: RigAnimation, Qw: np.ndarray, scales: np.ndarray, jm, contacts: np.ndarray, blend: int,
                 bounds: np.ndarray, toe_heights: np.ndarray | None = None) -> None:
     """Pin each planted ankle at its mean floor position (x, z) over the contact (two-bone IK of thigh and shin, the
