@@ -25,6 +25,7 @@ COMMANDS: dict[str, str] = {
     "ik": "Solve joint rotations from a joint-positions file (debugging).",
     "convert": "Convert a mocap file (BVH, ASF/AMC) to USD, glTF or BVH.",
     "export": "Generate motions and write them as USD, glTF or BVH assets.",
+    "gallery": "Write an offline HTML page that plays every clip of an output folder (review, reject, redo).",
     "kinds": "List the kinds of motion (--kind) with the minutes of data of each.",
     "run": "Run a batch job file (YAML or JSON).",
     "schema": "Print the JSON Schema of job files or manifests.",

@@ -1,4 +1,4 @@
-"""``motiongen schema {job,manifest,rig-map}``: print a JSON Schema."""
+"""``motiongen schema {job,manifest,rig-map,review}``: print a JSON Schema."""
 
 from __future__ import annotations
 
@@ -6,9 +6,9 @@ import click
 
 
 @click.command(name="schema")
-@click.argument("which", type=click.Choice(["job", "manifest", "rig-map"]))
+@click.argument("which", type=click.Choice(["job", "manifest", "rig-map", "review"]))
 def command(which):
-    """Print the JSON Schema of job files, of manifest.json or of rig map files (for editors and validators)."""
+    """Print the JSON Schema of job files, of manifest.json, of rig map files or of the gallery's review.json (for editors and validators)."""
     from motiongen.schemas import schema_text
 
     click.echo(schema_text(which), nl=False)

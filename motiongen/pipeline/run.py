@@ -413,7 +413,8 @@ def process_chunk(job: Job, chunk: Chunk, out_dir: str, skip: frozenset[str], ho
                               seed=int(chunk.seeds[k]), model=label, checkpoint_sha256=ckpt_sha, frames=motion.num_frames,
                               fps=motion.fps, ik=residuals, sha256=mf.sha256_file(path), bytes=path.stat().st_size,
                               recipe_sha256=asset.recipe or None,
-                              extra={**_provenance(batch, k), **({"rig": Path(group.rig).name, "rig_mapping": anim.meta["mapping"]}
+                              extra={**({"kind": list(group.kind)} if group.kind else {}), **_provenance(batch, k),
+                                     **({"rig": Path(group.rig).name, "rig_mapping": anim.meta["mapping"]}
                                                                   if anim is not None else {})})
             rec_dict = guarded(lambda: run_stage(hooks, "after_export", rec.model_dump(mode="json"), asset=asset.path), asset.path)
             if rec_dict is not None:

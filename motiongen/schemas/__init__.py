@@ -9,14 +9,16 @@ import json
 from importlib import resources
 from pathlib import Path
 
-SCHEMA_FILES = {"job": "job.schema.json", "manifest": "manifest.schema.json", "rig-map": "rig_map.schema.json"}
+SCHEMA_FILES = {"job": "job.schema.json", "manifest": "manifest.schema.json", "rig-map": "rig_map.schema.json",
+                "review": "review.schema.json"}
 
 
 def generate(which: str) -> str:
     from motiongen.schemas.job import Job, Manifest
+    from motiongen.schemas.review import Review
     from motiongen.schemas.rig_map import RigMap
 
-    model = {"job": Job, "manifest": Manifest, "rig-map": RigMap}[which]
+    model = {"job": Job, "manifest": Manifest, "rig-map": RigMap, "review": Review}[which]
     schema = model.model_json_schema()
     schema["$schema"] = "https://json-schema.org/draft/2020-12/schema"
     schema["$id"] = f"https://motiongen.dev/schemas/{SCHEMA_FILES[which]}"

@@ -1,4 +1,4 @@
-from motiongen.schemas import write_all
+from motiongen.schemas import SCHEMA_FILES, write_all
 
 write_all()
-print("wrote motiongen/schemas/job.schema.json, manifest.schema.json and rig_map.schema.json")
+print("wrote " + ", ".join(f"motiongen/schemas/{name}" for name in SCHEMA_FILES.values()))
