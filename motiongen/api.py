@@ -114,8 +114,11 @@ def export(motions: Motion | list[Motion], path: str | Path, format: str | None 
 
 
 def run(job, *, out: str | Path | None = None, shard: str | None = None, workers: int = 1, executor: str = "local",
-        progress: bool = False):
-    """Run a job (path to YAML/JSON, a dict, or a ``Job``) -> RunSummary."""
+        progress: bool = False, redo=None, gallery: bool = False):
+    """Run a job (path to YAML/JSON, a dict, or a ``Job``) -> RunSummary.
+
+    ``redo``: the gallery's review.json (a path or a ``Review``): its rejected clips are remade with new
+    seeds. ``gallery``: also write the review page, ``<output>/index.html`` (``motiongen.gallery``)."""
     from motiongen.pipeline.run import load_job, parse_shard, run_job
     from motiongen.schemas.job import Job
 
@@ -125,4 +128,10 @@ def run(job, *, out: str | Path | None = None, shard: str | None = None, workers
         job = load_job(job)
     elif isinstance(job, dict):
         job = Job.model_validate(job)
-    return run_job(job, base_dir=base, out=out, shard=parse_shard(shard), workers=workers, executor=executor, progress=progress)
+    summary = run_job(job, base_dir=base, out=out, shard=parse_shard(shard), workers=workers, executor=executor,
+                      progress=progress, redo=redo)
+    if gallery:
+        from motiongen.gallery import write_gallery
+
+        summary.gallery = write_gallery(summary.out_dir).page
+    return summary

@@ -51,9 +51,10 @@ from motiongen.registry import CHOICES
 @click.option("--executor", type=click.Choice(["local", "ray"]), default="local", show_default=True, help="Where chunks run.")
 @click.option("--ray-address", default=None, help="Address of an existing Ray cluster (with --executor ray).")
 @click.option("--preview", type=click.Path(dir_okay=False, path_type=Path), default=None, help="Also write a PNG filmstrip grid of the clips.")
+@click.option("--gallery", is_flag=True, help="Also write the review page OUT/index.html (see `motiongen gallery --help`).")
 @click.option("--quiet", is_flag=True, help="No progress bar.")
 def command(formats, model, kinds, sequence, prompt, loop, in_place, rig, rig_map, project, count, seconds, seed, out, name, fps, mesh, clean_feet, refine, on_change, overwrite, workers, shard,
-            executor, ray_address, preview, quiet):
+            executor, ray_address, preview, gallery, quiet):
     """Generate COUNT clips and write them as USD, glTF or BVH assets, with a manifest.
 
     \b
@@ -72,6 +73,7 @@ def command(formats, model, kinds, sequence, prompt, loop, in_place, rig, rig_ma
       motiongen export --format glb --format usdz --count 64 --seconds 6 --seed 100 --out clips/
       motiongen export --format bvh --model wgan-gp --no-project   # the network's raw output
       motiongen export --format glb --count 2000 --shard 3/8     # one of 8 farm tasks
+      motiongen export --format glb --count 24 --gallery         # and a review page, out/index.html
     """
     from motiongen.pipeline.run import parse_shard, run_job
     from motiongen.schemas.job import AssetGroup, IKOptions, Job
@@ -115,6 +117,10 @@ def command(formats, model, kinds, sequence, prompt, loop, in_place, rig, rig_ma
         raise SystemExit(143)  # 128 + SIGTERM: the batch is not finished; rerun to resume
     if preview is not None:
         _preview(summary, preview)
+    if gallery:
+        from motiongen.gallery import write_gallery
+
+        click.echo(write_gallery(summary.out_dir, progress=not quiet).summary())
 
 
 def _preview(summary, path: Path):

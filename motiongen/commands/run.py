@@ -18,9 +18,13 @@ import click
 @click.option("--on-change", type=click.Choice(["redo", "refuse"]), default="redo", show_default=True,
               help="Assets the folder already holds that were made with other options (model, seconds, fps, mesh, IK, "
                    "projection, hooks, version): remake them, or stop before any work.")
+@click.option("--redo", type=click.Path(exists=True, dir_okay=False, path_type=Path), default=None, metavar="REVIEW.JSON",
+              help="Remake the clips rejected in the gallery's review.json with new seeds (the folder remembers them in "
+                   "redo-seeds.json; the rejected files are removed).")
+@click.option("--gallery", is_flag=True, help="Also write the review page OUT/index.html (see `motiongen gallery --help`).")
 @click.option("--check", is_flag=True, help="Only validate the job (schema, paths, hooks) and print the plan.")
 @click.option("--quiet", is_flag=True, help="No progress bar.")
-def command(job_file, out, workers, shard, executor, ray_address, on_change, check, quiet):
+def command(job_file, out, workers, shard, executor, ray_address, on_change, redo, gallery, check, quiet):
     """Run a YAML or JSON job file: several asset groups, formats, seeds, naming, IK options, hooks.
 
     \b
@@ -42,6 +46,11 @@ def command(job_file, out, workers, shard, executor, ray_address, on_change, che
       hooks:
         before_export:
           - hook: examples.hooks:ground_feet
+
+    
+    Review loop:
+      motiongen run job.yaml --gallery                      # then open out/index.html
+      motiongen run job.yaml --redo review.json --gallery   # the rejected clips, new seeds
     """
     from motiongen.pipeline.hooks import load_hooks
     from motiongen.pipeline.run import load_job, parse_shard, plan, resolve_rig_paths, run_job, select_shard
@@ -57,10 +66,14 @@ def command(job_file, out, workers, shard, executor, ray_address, on_change, che
         click.echo(f"{job_file}: valid; {len(chunks)} chunks, {n} assets -> {out_dir}")
         return
     summary = run_job(job, base_dir=base, out=out, shard=parse_shard(shard), workers=workers, executor=executor,
-                      ray_address=ray_address, progress=not quiet, on_change=on_change)
+                      ray_address=ray_address, progress=not quiet, on_change=on_change, redo=redo)
     click.echo(summary.table())
     if summary.interrupted:
         raise SystemExit(143)  # 128 + SIGTERM: the batch is not finished; rerun to resume
+    if gallery:
+        from motiongen.gallery import write_gallery
+
+        click.echo(write_gallery(summary.out_dir, progress=not quiet).summary())
     if summary.failed:
         for f in summary.failed:
             click.echo(f"warning: {f}", err=True)

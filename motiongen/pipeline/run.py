@@ -65,6 +65,8 @@ class RunSummary:
     manifest: Path | None = None
     interrupted: bool = False
     changed: int = 0  # assets the folder held from other options (redone)
+    rejected_removed: int = 0  # files of clips rejected in a review (--redo), removed
+    gallery: Path | None = None  # the review page, when one was written after the run
 
     def table(self) -> str:
         """A human summary: files, frames, IK residuals, time."""
@@ -84,6 +86,8 @@ class RunSummary:
                          "the max, a few cm, is where a blend shortens a limb for some frames or a foot is moved onto its plant)")
         lines.append(f"written {len(self.written)}, already complete {self.skipped}, failed {len(self.failed)}, "
                      f"{self.seconds:.1f} s -> {self.out_dir}")
+        if self.rejected_removed:
+            lines.append(f"{self.rejected_removed} rejected files removed; their clips were remade with new seeds (redo-seeds.json)")
         if self.changed:
             lines.append(f"{self.changed} of them replaced assets made with other options (--on-change refuse stops instead)")
         if self.interrupted:
@@ -515,16 +519,24 @@ def _worker_chunk(args):
 
 def run_job(job: Job, *, base_dir: str | Path = ".", out: str | Path | None = None, shard: tuple[int, int] | None = None,
             workers: int = 1, executor: str = "local", ray_address: str | None = None, progress: bool = True,
-            on_progress: Callable[[int, int], None] | None = None, on_change: str = "redo") -> RunSummary:
+            on_progress: Callable[[int, int], None] | None = None, on_change: str = "redo", redo=None) -> RunSummary:
     """Run a validated job; see the module docstring for determinism and resume.
 
     ``on_change``: what to do with assets the folder holds that were made with other options (another
-    recipe): "redo" them (default) or "refuse" to run (JobError naming them, before any work)."""
+    recipe): "redo" them (default) or "refuse" to run (JobError naming them, before any work).
+    ``redo``: a gallery review (path to review.json or a ``Review``): its rejected clips get new seeds
+    and are remade (:mod:`motiongen.pipeline.redo`); seeds replaced by earlier reviews of the folder
+    (``redo-seeds.json``) apply with or without it."""
+    from motiongen.pipeline.redo import apply_replacements, load_review, redo_replacements, write_redo_seeds
+
     if on_change not in ("redo", "refuse"):
         raise JobError(f"on_change must be 'redo' or 'refuse', got {on_change!r}")
     t0 = time.perf_counter()
     out_dir = Path(out) if out is not None else Path(base_dir) / job.output
     job = resolve_rig_paths(job, base_dir)
+    review = load_review(redo) if isinstance(redo, (str, Path)) else redo
+    replaced = redo_replacements(job, out_dir, review)   # a review for another job fails before any work
+    job = apply_replacements(job, replaced)
     hooks = load_hooks(job.hooks)  # import + signature check before any work
     chunks = select_shard(plan(job, out_dir), shard)  # every path checked before the folder exists
     created = not out_dir.exists()
@@ -534,9 +546,12 @@ def run_job(job: Job, *, base_dir: str | Path = ".", out: str | Path | None = No
         raise JobError(f"output: cannot create the output folder {out_dir}: {e.strerror}") from None
     if not os.access(out_dir, os.W_OK):
         raise JobError(f"output: the output folder {out_dir} is not writable")
+    if review is not None and review.rejected:
+        write_redo_seeds(out_dir, replaced)   # remembered first: a later plain rerun keeps the new seeds
     try:
         return _run_job_in(job, out_dir, chunks, hooks, t0, shard=shard, workers=workers, executor=executor,
-                           ray_address=ray_address, progress=progress, on_progress=on_progress, on_change=on_change)
+                           ray_address=ray_address, progress=progress, on_progress=on_progress, on_change=on_change,
+                           replaced=replaced)
     except BaseException:
         if created:
             _remove_if_empty(out_dir)  # a run that failed before writing any asset leaves no folder behind
@@ -567,7 +582,7 @@ def resolve_rig_paths(job: Job, base_dir: str | Path) -> Job:
 
 
 def _run_job_in(job: Job, out_dir: Path, chunks: list[Chunk], hooks, t0: float, *, shard, workers, executor, ray_address,
-                progress, on_progress, on_change) -> RunSummary:
+                progress, on_progress, on_change, replaced=None) -> RunSummary:
     summary = RunSummary(out_dir)
     jsha = job_sha256(job)
     group_order = {g.group: i for i, g in enumerate(job.assets)}
@@ -580,6 +595,7 @@ def _run_job_in(job: Job, out_dir: Path, chunks: list[Chunk], hooks, t0: float, 
         mf.clean_temp_files(out_dir)
         existing = mf.load_records(out_dir)
         planned = {a.path: a for c in chunks for clip in c.assets for a in clip}
+        summary.rejected_removed = _remove_rejected(out_dir, existing, planned, replaced or {})
         on_disk = {p for p, r in existing.items() if mf.file_verifies(out_dir, r)}
         complete = {p for p in planned if p in on_disk and existing[p].recipe_sha256 == planned[p].recipe}
         changed = sorted(p for p in planned if p in on_disk and p not in complete)
@@ -646,6 +662,26 @@ def _run_job_in(job: Job, out_dir: Path, chunks: list[Chunk], hooks, t0: float, 
             summary.interrupted = _STOP["requested"]
     summary.seconds = time.perf_counter() - t0
     return summary
+
+
+def _remove_rejected(out_dir: Path, existing: dict[str, AssetRecord], planned: dict, replaced: dict[str, dict[int, int]]) -> int:
+    """Forget (and delete) the files of clips whose seed was replaced by a review: a record of a
+    replaced clip made with another seed. Returns how many files were removed."""
+    removed = 0
+    for path, r in list(existing.items()):
+        seed = replaced.get(r.group, {}).get(r.index)
+        if seed is None or r.seed == seed:
+            continue
+        del existing[path]
+        if path not in planned:   # the same path is simply rewritten by this run
+            try:
+                (out_dir / path).unlink()
+                removed += 1
+            except FileNotFoundError:
+                pass
+        else:
+            removed += 1
+    return removed
 
 
 def _run_processes(job: Job, todo: list[Chunk], out_dir: Path, skip, absorb, workers: int):

@@ -1,12 +1,11 @@
 """``review.json``: what a supervisor rejected in the gallery (``motiongen run job.yaml --redo review.json``).
 
-The gallery page writes it (its "Save review.json" button); ``--redo`` gives every rejected clip a new
-seed (:func:`redo_seed`) and remakes it, keeping the accepted ones.
+The gallery page writes it (its "save review.json" button); ``--redo`` gives every rejected clip a new
+seed (:func:`motiongen.pipeline.redo.redo_seed`) and remakes it, keeping the accepted ones.
 """
 
 from __future__ import annotations
 
-import hashlib
 from typing import Literal
 
 from pydantic import BaseModel, ConfigDict, Field
@@ -29,11 +28,3 @@ class Review(BaseModel):
     version: Literal[1] = 1
     job_sha256: str | None = Field(default=None, description="the manifest's job_sha256 when the page was written")
     rejected: list[RejectedClip] = Field(default_factory=list)
-
-
-def redo_seed(group: str, index: int, seed: int) -> int:
-    """The new seed of a rejected clip: a hash of (group, index, rejected seed), so a redo is
-    reproducible, a clip rejected again gets yet another seed, and it does not collide with the
-    neighbouring clips' consecutive seeds. In [0, 2**63)."""
-    digest = hashlib.sha256(f"motiongen-redo:{group}:{index}:{seed}".encode()).digest()
-    return int.from_bytes(digest[:8], "big") >> 1

@@ -1,0 +1,119 @@
+"""Remaking rejected clips: ``motiongen run job.yaml --redo review.json``.
+
+The gallery's ``review.json`` (:mod:`motiongen.schemas.review`) lists rejected clips by group, index
+and the seed they were made with. Each gets a new seed (:func:`redo_seed`);
+the folder remembers the replacements in ``redo-seeds.json``, so a later plain rerun of the job keeps
+the redone clips instead of going back to the rejected ones (delete the file to return to the job's
+own seeds). The rejected files are removed from the folder and its manifest; every other asset is
+kept as it is.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+from motiongen.errors import JobError
+from motiongen.fileio import atomic_write_text
+from motiongen.schemas.job import Job
+from motiongen.schemas.review import Review
+
+REDO_SEEDS_NAME = "redo-seeds.json"
+# A rejected clip's new seed is its old one plus a multiple of this step: readable in file names
+# (seed 11 -> 1000011 -> 2000011 when rejected again), and past the consecutive seeds of any group
+# (a group holds at most MAX_COUNT = 1,000,000 clips).
+REDO_SEED_STEP = 1_000_000
+
+
+def redo_seed(seed: int, used: set[int]) -> int:
+    """The new seed of a clip rejected with ``seed``: ``seed + k * REDO_SEED_STEP`` for the smallest
+    k >= 1 that no clip of its group uses (``used``), wrapping within [0, 2**63)."""
+    k = 1
+    while True:
+        candidate = (seed + k * REDO_SEED_STEP) % (2**63)
+        if candidate not in used:
+            return candidate
+        k += 1
+
+
+def load_review(path: str | Path) -> Review:
+    """Read and validate a review.json; errors name the file and the field."""
+    from pydantic import ValidationError as PydanticValidationError
+
+    from motiongen.pipeline.run import format_validation_error
+
+    path = Path(path)
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except OSError as e:
+        raise JobError(f"{path}: cannot read the review file: {e.strerror}") from None
+    except (UnicodeDecodeError, ValueError) as e:
+        raise JobError(f"{path}: not a JSON review file (the gallery's 'save review.json'): {e}") from None
+    try:
+        return Review.model_validate(data)
+    except PydanticValidationError as e:
+        raise JobError(f"{path}: invalid review file:\n" + format_validation_error(e)) from None
+
+
+def read_redo_seeds(out_dir: Path) -> dict[str, dict[int, int]]:
+    """The folder's seed replacements, ``{group: {clip index: seed}}`` (empty when there are none)."""
+    path = Path(out_dir) / REDO_SEEDS_NAME
+    if not path.is_file():
+        return {}
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+        return {str(g): {int(i): int(s) for i, s in clips.items()} for g, clips in data["seeds"].items()}
+    except (OSError, ValueError, KeyError, TypeError, AttributeError) as e:
+        raise JobError(f"{path}: unreadable seed replacements ({e}); fix or delete the file "
+                       "(deleting it goes back to the job's own seeds)") from None
+
+
+def write_redo_seeds(out_dir: Path, seeds: dict[str, dict[int, int]]) -> Path:
+    data = {"format": "motiongen-redo-seeds", "version": 1,
+            "about": "seeds that replace the job's for clips rejected in the gallery (motiongen run --redo); "
+                     "delete this file to go back to the job's own seeds",
+            "seeds": {g: {str(i): s for i, s in sorted(clips.items())} for g, clips in sorted(seeds.items())}}
+    return atomic_write_text(Path(out_dir) / REDO_SEEDS_NAME, json.dumps(data, indent=1) + "\n")
+
+
+def redo_replacements(job: Job, out_dir: Path, review: Review | None) -> dict[str, dict[int, int]]:
+    """The folder's replacements plus a new seed for every clip ``review`` rejects, checked against
+    the job (a group it lacks, or an index past its count, is an error naming the entry)."""
+    seeds = read_redo_seeds(out_dir)
+    if review is None:
+        return seeds
+    groups = {g.group: g for g in job.assets}
+    for n, clip in enumerate(review.rejected):
+        group = groups.get(clip.group)
+        if group is None:
+            raise JobError(f"review: rejected[{n}]: group {clip.group!r} is not in this job (its groups: "
+                           f"{', '.join(sorted(groups))}); was the review made for another job?")
+        if clip.index >= group.count:
+            raise JobError(f"review: rejected[{n}]: clip {clip.index} is past the end of group {clip.group!r} "
+                           f"(count {group.count})")
+        current = group.clip_seeds()
+        for i, s in seeds.get(clip.group, {}).items():
+            if i < len(current):
+                current[i] = s
+        seeds.setdefault(clip.group, {})[clip.index] = redo_seed(clip.seed, set(current))
+    return seeds
+
+
+def apply_replacements(job: Job, seeds: dict[str, dict[int, int]]) -> Job:
+    """The job with the replaced clips' seeds (groups with replacements get an explicit ``seeds``
+    list; the others are unchanged). Replacements for groups or clips the job no longer has are
+    ignored."""
+    if not seeds:
+        return job
+    groups = []
+    for g in job.assets:
+        replaced = seeds.get(g.group)
+        if not replaced:
+            groups.append(g)
+            continue
+        clip_seeds = g.clip_seeds()
+        for i, s in replaced.items():
+            if 0 <= i < len(clip_seeds):
+                clip_seeds[i] = s
+        groups.append(g.model_copy(update={"seeds": clip_seeds}))
+    return job.model_copy(update={"assets": groups})
