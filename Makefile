@@ -4,6 +4,9 @@ VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 NODE_VALIDATOR := node_modules/gltf-validator/package.json
+# The gallery test drives Debian's chromium headless (playwright-core, no browser download).
+CHROMIUM := /usr/bin/chromium
+SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
 .PHONY: demo test test-slow bench install clean
 
@@ -19,15 +22,19 @@ $(NODE_VALIDATOR): package.json
 	npm install --no-audit --no-fund --silent
 	touch $(NODE_VALIDATOR)
 
+$(CHROMIUM):
+	$(SUDO) apt-get update -qq
+	DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq chromium
+
 install: $(STAMP)
 
 demo: $(STAMP) $(NODE_VALIDATOR)
 	$(VENV)/bin/motiongen demo --out demo-out
 
-test: $(STAMP) $(NODE_VALIDATOR)
+test: $(STAMP) $(NODE_VALIDATOR) $(CHROMIUM)
 	$(PY) -m pytest
 
-test-slow: $(STAMP) $(NODE_VALIDATOR)
+test-slow: $(STAMP) $(NODE_VALIDATOR) $(CHROMIUM)
 	$(PY) -m pytest -m slow
 
 bench: $(STAMP)

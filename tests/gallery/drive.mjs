@@ -62,10 +62,15 @@ try {
     if (opts.joints) {
       result.joints = await page.evaluate(({ id, times }) => times.map((t) => window.MotiongenGallery.jointPositions(id, t)), opts.joints);
     }
-    // filters: choose each requested value and count the tiles shown
+    // filters: choose each requested value (the others cleared, unless "keep") and count the tiles shown
     result.filters = [];
     for (const f of opts.filters || []) {
-      const shown = await page.evaluate(({ id, value }) => {
+      const shown = await page.evaluate(({ id, value, keep }) => {
+        if (!keep) {
+          for (const other of ["search", "kind", "model", "group", "review", "max-ik", "max-skating"]) {
+            const o = document.getElementById(other); o.value = ""; o.dispatchEvent(new Event("input"));
+          }
+        }
         const e = document.getElementById(id);
         e.value = value;
         e.dispatchEvent(new Event("input"));
