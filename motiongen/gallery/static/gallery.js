@@ -147,8 +147,7 @@
         });
       },
     };
-    clip.setTime(0);
-    clip.height = heightOf(out);
+    clip.height = clipHeight(clip);
     return clip;
   }
 
@@ -173,9 +172,19 @@
       joints() { return out; },
       dispose() {},
     };
-    clip.setTime(0);
-    clip.height = heightOf(out);
+    clip.height = clipHeight(clip);
     return clip;
+  }
+
+  function clipHeight(clip) {
+    // the figure's standing height, for framing: the tallest of a few instants (a clip may start crouched)
+    let h = 0.5;
+    for (let i = 0; i <= 8; i++) {
+      clip.setTime(clip.duration * i / 8 * 0.999);
+      h = Math.max(h, heightOf(clip.joints()));
+    }
+    clip.setTime(0);
+    return h;
   }
 
   function heightOf(pos) {
@@ -267,6 +276,7 @@
 
   const scene = new THREE.Scene();
   scene.background = new THREE.Color(BACKGROUND);
+  scene.fog = new THREE.Fog(BACKGROUND, 7, 18);   // the floor fades out instead of ending in a hard edge
   scene.add(new THREE.HemisphereLight(0xffffff, 0x444a55, 2.2));
   const sun = new THREE.DirectionalLight(0xffffff, 1.6);
   sun.position.set(3, 6, 4);
@@ -484,7 +494,9 @@
       viewerRenderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });  // readable for checks and screenshots
       viewerRenderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
     }
-    state.viewer = { tile: t, playing: true, time: 0, last: performance.now(), path: null };
+    state.viewer = { tile: t, playing: true, time: 0, last: performance.now(), path: null, follow: false };
+    document.getElementById("viewer-play").textContent = "pause";
+    document.getElementById("viewer-camera").textContent = "camera: whole path";
     requestPayload(t);
     updateViewerInfo();
     resizeViewer();
@@ -544,13 +556,25 @@
       scrub.value = String(v.time);
     }
     v.last = now;
-    const span = v.path.span;
-    const c = v.path.center;
-    const d = span * 1.4 + clip.height * 2.2;
-    viewerCamera.position.set(c.x + d * 0.5, clip.height * 0.6 + d * 0.45, c.z + d * 0.75);
-    viewerCamera.lookAt(c.x, clip.height * 0.35, c.z);
-    grid.position.set(Math.round(c.x), 0, Math.round(c.z));
+    if (v.follow) {
+      clip.setTime(v.time);
+      hipsOf(clip, hips);
+      const d = clip.height * 1.9 + 0.5;
+      viewerCamera.position.set(hips.x + d * 0.55, clip.height * 0.55 + d * 0.2, hips.z + d * 0.83);
+      viewerCamera.lookAt(hips.x, clip.height * 0.45, hips.z);
+      grid.position.set(Math.round(hips.x), 0, Math.round(hips.z));
+      scene.fog.near = d * 1.5; scene.fog.far = d * 4;
+    } else {
+      const span = v.path.span;
+      const c = v.path.center;
+      const d = span * 1.05 + clip.height * 1.8;
+      viewerCamera.position.set(c.x + d * 0.5, clip.height * 0.5 + d * 0.42, c.z + d * 0.75);
+      viewerCamera.lookAt(c.x, clip.height * 0.3, c.z);
+      grid.position.set(Math.round(c.x), 0, Math.round(c.z));
+      scene.fog.near = d * 1.5; scene.fog.far = d * 4;
+    }
     drawClip(viewerRenderer, viewerCamera, clip, v.time, false);
+    scene.fog.near = 7; scene.fog.far = 18;
     status.textContent = v.time.toFixed(2) + " / " + clip.duration.toFixed(2) + " s · frame " + Math.round(v.time * (t.fps || 30));
   }
 
@@ -648,6 +672,12 @@
       v.playing = false;
       document.getElementById("viewer-play").textContent = "play";
       v.time = parseFloat(ev.target.value) || 0;
+    });
+    document.getElementById("viewer-camera").addEventListener("click", () => {
+      const v = state.viewer;
+      if (!v) return;
+      v.follow = !v.follow;
+      document.getElementById("viewer-camera").textContent = v.follow ? "camera: follow" : "camera: whole path";
     });
     document.getElementById("viewer-reject").addEventListener("click", () => { if (state.viewer) toggleReject(state.viewer.tile); });
     document.addEventListener("keydown", (ev) => {

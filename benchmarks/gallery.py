@@ -1,0 +1,93 @@
+"""The review gallery at scale: writing the page for COUNT assets, and its first render in headless Chromium.
+
+Exports COUNT 4-s glb clips (genmm; reused when FOLDER already holds them), then:
+
+* ``motiongen gallery`` (in process): the first write (every clip's script) and a rewrite (nothing
+  changed: only the page and data are written again);
+* opens the page from ``file://`` in Debian's headless Chromium (``tests/gallery/drive.mjs``, SwiftShader:
+  WebGL on the CPU) ``--repeats`` times and reports, from the page's own clock (``performance.now()``
+  since the viewer script started): the first tile drawn, and every tile visible at load drawn
+  (their clip scripts loaded, parsed by three.js and rendered); and the wall time from navigation to
+  that moment as the driver saw it.
+
+    python benchmarks/gallery.py --count 2000
+    python benchmarks/gallery.py --count 24 --folder runs/gallery-24
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from _common import ROOT, machine  # noqa: E402
+
+DRIVER = ROOT / "tests" / "gallery" / "drive.mjs"
+
+
+def ensure_batch(folder: Path, count: int) -> float | None:
+    manifest = folder / "manifest.json"
+    if manifest.is_file() and len(json.loads(manifest.read_text())["assets"]) == count:
+        return None
+    t0 = time.perf_counter()
+    subprocess.run([sys.executable, "-m", "motiongen.cli", "export", "--format", "glb", "--count", str(count), "--seconds", "4",
+                    "--workers", "2", "--out", str(folder), "--quiet"], check=True, cwd=ROOT)
+    return time.perf_counter() - t0
+
+
+def open_page(page: Path) -> dict:
+    proc = subprocess.run(["node", str(DRIVER), json.dumps({"page": str(page), "mode": "bench", "width": 1400, "height": 900})],
+                          capture_output=True, text=True, check=True, cwd=ROOT)
+    result = json.loads(proc.stdout.strip().splitlines()[-1])
+    if "driver_error" in result:
+        raise SystemExit(result["driver_error"])
+    return result
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--count", type=int, default=2000)
+    ap.add_argument("--folder", type=Path, default=None, help="where the clips are (default runs/gallery-COUNT)")
+    ap.add_argument("--repeats", type=int, default=3)
+    args = ap.parse_args()
+    from motiongen.gallery import write_gallery
+    from motiongen.gallery.build import GALLERY_FOLDER
+
+    folder = args.folder or ROOT / "runs" / f"gallery-{args.count}"
+    exported = ensure_batch(folder, args.count)
+    print(f"machine: {machine()}")
+    print(f"{args.count} glb clips of 4 s in {folder}" + ("" if exported is None else f" (exported in {exported:.0f} s)"))
+    gallery = folder / GALLERY_FOLDER
+    if gallery.exists():
+        import shutil
+
+        shutil.rmtree(gallery)
+    first = write_gallery(folder)
+    again = write_gallery(folder)
+    size = sum(p.stat().st_size for p in gallery.rglob("*") if p.is_file())
+    data_size = (gallery / "data.js").stat().st_size
+    print(f"motiongen gallery: first write {first.seconds:.2f} s ({first.payloads_written} clip scripts), "
+          f"rewrite {again.seconds:.2f} s ({again.payloads_written} written, {again.payloads_kept} unchanged); "
+          f"gallery/ {size / 1e6:.0f} MB, data.js {data_size / 1e3:.0f} kB")
+    runs = [open_page(folder / "index.html") for _ in range(args.repeats)]
+    first_tile = [r["status"]["firstTileMs"] for r in runs]
+    all_visible = [r["status"]["allVisibleMs"] for r in runs]
+    wall = [r["load_wall_ms"] for r in runs]
+    visible = runs[0]["status"]["initialVisible"]
+    errors = sum(len(r["console_errors"]) + len(r["page_errors"]) for r in runs)
+    print(f"headless Chromium (SwiftShader), 1400x900 window, {visible} tiles visible at load, {args.repeats} loads, "
+          f"console errors {errors}:")
+    print(f"  first tile drawn        : median {statistics.median(first_tile) / 1000:.2f} s (all: "
+          + ", ".join(f"{v / 1000:.2f}" for v in first_tile) + ")")
+    print(f"  every visible tile drawn: median {statistics.median(all_visible) / 1000:.2f} s (all: "
+          + ", ".join(f"{v / 1000:.2f}" for v in all_visible) + ")")
+    print(f"  navigation -> all drawn, as the driver saw it: median {statistics.median(wall) / 1000:.2f} s")
+
+
+if __name__ == "__main__":
+    main()
