@@ -5,10 +5,11 @@ Exports COUNT 4-s glb clips (genmm; reused when FOLDER already holds them), then
 * ``motiongen gallery`` (in process): the first write (every clip's script) and a rewrite (nothing
   changed: only the page and data are written again);
 * opens the page from ``file://`` in Debian's headless Chromium (``tests/gallery/drive.mjs``, SwiftShader:
-  WebGL on the CPU) ``--repeats`` times and reports, from the page's own clock (``performance.now()``
-  since the viewer script started): the first tile drawn, and every tile visible at load drawn
-  (their clip scripts loaded, parsed by three.js and rendered); and the wall time from navigation to
-  that moment as the driver saw it.
+  WebGL on the CPU) ``--repeats`` times and reports, from the page's own clock (``performance.now()``,
+  ms since navigation started): the viewer script running, the tiles built, the first tile drawn, and
+  **every tile visible at load drawn** (their clip scripts loaded, parsed by three.js and rendered) —
+  the first render; then the page's frame rate while those tiles play, and how long tiles half-way
+  down the page take to play after a scroll.
 
     python benchmarks/gallery.py --count 2000
     python benchmarks/gallery.py --count 24 --folder runs/gallery-24
@@ -75,18 +76,22 @@ def main() -> None:
           f"rewrite {again.seconds:.2f} s ({again.payloads_written} written, {again.payloads_kept} unchanged); "
           f"gallery/ {size / 1e6:.0f} MB, data.js {data_size / 1e3:.0f} kB")
     runs = [open_page(folder / "index.html") for _ in range(args.repeats)]
-    first_tile = [r["status"]["firstTileMs"] for r in runs]
-    all_visible = [r["status"]["allVisibleMs"] for r in runs]
-    wall = [r["load_wall_ms"] for r in runs]
     visible = runs[0]["status"]["initialVisible"]
-    errors = sum(len(r["console_errors"]) + len(r["page_errors"]) for r in runs)
-    print(f"headless Chromium (SwiftShader), 1400x900 window, {visible} tiles visible at load, {args.repeats} loads, "
-          f"console errors {errors}:")
-    print(f"  first tile drawn        : median {statistics.median(first_tile) / 1000:.2f} s (all: "
-          + ", ".join(f"{v / 1000:.2f}" for v in first_tile) + ")")
-    print(f"  every visible tile drawn: median {statistics.median(all_visible) / 1000:.2f} s (all: "
-          + ", ".join(f"{v / 1000:.2f}" for v in all_visible) + ")")
-    print(f"  navigation -> all drawn, as the driver saw it: median {statistics.median(wall) / 1000:.2f} s")
+    errors = sum(len(r["console_errors"]) + len(r["page_errors"]) + len(r["status"]["errors"]) for r in runs)
+    outside = sum(len(r["outside_requests"]) for r in runs)
+    print(f"headless Chromium (SwiftShader: WebGL on the CPU), 1400x900 window, {visible} tiles visible at load, "
+          f"{args.repeats} loads; console errors {errors}, requests outside the folder {outside}")
+
+    def row(label: str, values: list[float], unit: str = "s", scale: float = 1000.0) -> None:
+        print(f"  {label:<38}: median {statistics.median(values) / scale:.2f} {unit} (all: "
+              + ", ".join(f"{v / scale:.2f}" for v in values) + ")")
+
+    row("viewer script running", [r["status"]["viewerScriptMs"] for r in runs])
+    row("tiles built (data.js read)", [r["status"]["tilesBuiltMs"] for r in runs])
+    row("first tile drawn", [r["status"]["firstTileMs"] for r in runs])
+    row("every visible tile drawn (first render)", [r["status"]["allVisibleMs"] for r in runs])
+    row("playing: page frames per second", [r["page_fps"] for r in runs], unit="fps", scale=1.0)
+    row("scrolled half-way: every tile there drawn", [r["scroll_drawn_ms"] for r in runs])
 
 
 if __name__ == "__main__":

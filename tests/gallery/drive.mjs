@@ -126,6 +126,23 @@ try {
       result.viewer_closed = await page.evaluate(() => document.getElementById("viewer").hidden);
     }
     result.status_end = await page.evaluate(() => window.MotiongenGallery.status());
+  } else if (opts.mode === "bench") {
+    // playback rate once loaded: frames of the whole page (every visible tile drawn) per second
+    const a = await page.evaluate(() => [performance.now(), window.MotiongenGallery.status()]);
+    await page.waitForTimeout(opts.fps_ms || 2000);
+    const b = await page.evaluate(() => [performance.now(), window.MotiongenGallery.status()]);
+    const seconds = (b[0] - a[0]) / 1000;
+    result.page_fps = (b[1].frames - a[1].frames) / seconds;
+    result.tile_fps = (b[1].tileDraws - a[1].tileDraws) / seconds / Math.max(1, b[1].visible);
+    // scrolling far down: the tiles there load and play, the first ones stop
+    await page.evaluate(() => window.scrollTo(0, document.body.scrollHeight / 2));
+    const t0 = Date.now();
+    await page.waitForFunction(() => {
+      const s = window.MotiongenGallery.status();
+      return s.visible > 0 && s.drawnVisible === s.visible && window.MotiongenGallery.visibleIds()[0] > 500;
+    }, null, { timeout: 30000, polling: 50 });
+    result.scroll_drawn_ms = Date.now() - t0;
+    result.status_scrolled = await page.evaluate(() => window.MotiongenGallery.status());
   } else if (opts.mode === "screenshot") {
     await page.waitForTimeout(opts.settle_ms || 800);
     if (opts.grid) await page.screenshot({ path: opts.grid });

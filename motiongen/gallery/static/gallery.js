@@ -14,15 +14,18 @@
 
   const { THREE, GLTFLoader } = window.MotiongenThree;
   const TILE_PX = 200;                 // tile canvas, CSS pixels (and backing pixels)
-  const MAX_LOADING = 6;               // payload scripts in flight at once
+  const MAX_LOADING = 32;              // payload scripts in flight at once (about a screenful)
   const MAX_PARSED = 160;              // parsed clips kept; the least recently seen are disposed
+  const FRAME_BUDGET_MS = 30;          // tile drawing per animation frame; the rest wait for the next (the page stays responsive)
   const BACKGROUND = 0x20242b;
   const STORAGE_PREFIX = "motiongen-review:";
 
   const state = {
     data: null, tiles: [], byKey: new Map(), visible: new Set(), rejected: new Set(),
-    queue: [], loading: 0, parsedOrder: [], errors: [], started: performance.now(),
-    firstTileMs: null, allVisibleMs: null, initialVisible: null, viewer: null, frameCount: 0,
+    queue: [], loading: 0, parsedOrder: [], errors: [], viewerScriptMs: performance.now(),
+    // timings, ms since navigation started (performance.now()'s origin)
+    dataMs: null, tilesBuiltMs: null, firstTileMs: null, allVisibleMs: null, initialVisible: null, viewer: null, frameCount: 0,
+    cursor: 0, tileDraws: 0,
   };
 
   // ------------------------------------------------------------------------------------------------
@@ -194,6 +197,7 @@
   }
 
   function decodeBase64(text) {
+    if (typeof Uint8Array.fromBase64 === "function") return Uint8Array.fromBase64(text);   // native where the browser has it
     const bin = atob(text);
     const bytes = new Uint8Array(bin.length);
     for (let i = 0; i < bin.length; i++) bytes[i] = bin.charCodeAt(i);
@@ -258,6 +262,8 @@
   }
 
   function attachClip(tile, clip) {
+    if (state.firstClipMs === undefined) state.firstClipMs = performance.now();
+    state.lastClipMs = performance.now();
     tile.clip = clip;
     tile.t0 = performance.now();
     state.parsedOrder.push(tile);
@@ -290,7 +296,8 @@
   function renderer() {
     if (!tileRenderer) {
       const canvas = document.createElement("canvas");
-      tileRenderer = new THREE.WebGLRenderer({ canvas, antialias: true });
+      // no MSAA: at 200 px it costs more than it shows (software GL on review machines without a GPU)
+      tileRenderer = new THREE.WebGLRenderer({ canvas, antialias: false });
       tileRenderer.setPixelRatio(1);
       tileRenderer.setSize(TILE_PX, TILE_PX, false);
     }
@@ -614,18 +621,31 @@
     state.frameCount++;
     if (state.viewer) { drawViewer(now); return; }   // the large view has the GPU to itself
     const r = renderer();
-    for (const t of state.visible) {
-      if (!t.clip || !t.ctx) continue;
+    // Tiles never drawn go first, then the others round-robin from where the last frame stopped:
+    // with a slow GPU (or software GL) each tile updates less often, but input never waits long.
+    const ready = [...state.visible].filter((t) => t.clip && t.ctx);
+    const fresh = ready.filter((t) => !t.drawn);
+    const drawn = ready.filter((t) => t.drawn);
+    const start = drawn.length ? state.cursor % drawn.length : 0;
+    const order = fresh.concat(drawn.slice(start), drawn.slice(0, start));
+    const t0 = performance.now();
+    let n = 0;
+    for (const t of order) {
+      if (n > 0 && performance.now() - t0 > FRAME_BUDGET_MS) break;
       drawClip(r, camera, t.clip, tileTime(t, now), true);
       t.ctx.drawImage(r.domElement, 0, 0);
+      n++;
+      state.tileDraws++;
       if (!t.drawn) {
         t.drawn = true;
-        if (state.firstTileMs === null) state.firstTileMs = now - state.started;
+        if (state.firstTileMs === null) state.firstTileMs = performance.now();
+      } else {
+        state.cursor++;
       }
     }
     if (state.allVisibleMs === null && state.initialVisible && state.initialVisible.length &&
         state.initialVisible.every((t) => t.drawn || t.failed)) {
-      state.allVisibleMs = now - state.started;
+      state.allVisibleMs = performance.now();
     }
   }
 
@@ -633,6 +653,7 @@
   // entry points
 
   function load(data) {
+    state.dataMs = performance.now();
     state.data = data;
     document.title = data.title;
     document.getElementById("title").textContent = data.title;
@@ -703,6 +724,7 @@
       if (state.initialVisible === null) state.initialVisible = [...state.visible];
     }, { rootMargin: "100px" });
     for (const t of state.tiles) observer.observe(t.element);
+    state.tilesBuiltMs = performance.now();
     requestAnimationFrame(frame);
   }
 
@@ -716,8 +738,9 @@
         tiles: state.tiles.length, shown: state.shownCount, visible: state.visible.size,
         loaded: state.tiles.filter((t) => t.clip).length,
         drawnVisible: [...state.visible].filter((t) => t.drawn).length,
-        errors: state.errors.slice(), firstTileMs: state.firstTileMs, allVisibleMs: state.allVisibleMs,
-        initialVisible: state.initialVisible ? state.initialVisible.length : null, frames: state.frameCount,
+        errors: state.errors.slice(), viewerScriptMs: state.viewerScriptMs, dataMs: state.dataMs, tilesBuiltMs: state.tilesBuiltMs,
+        firstClipMs: state.firstClipMs, lastClipMs: state.lastClipMs, firstTileMs: state.firstTileMs, allVisibleMs: state.allVisibleMs,
+        initialVisible: state.initialVisible ? state.initialVisible.length : null, frames: state.frameCount, tileDraws: state.tileDraws,
       };
     },
     // joint names and world positions (m) that three.js computes for a tile's clip at time t (s)
