@@ -282,15 +282,35 @@
 
   const scene = new THREE.Scene();
   scene.background = new THREE.Color(BACKGROUND);
-  scene.fog = new THREE.Fog(BACKGROUND, 7, 18);   // the floor fades out instead of ending in a hard edge
+  scene.fog = new THREE.Fog(BACKGROUND, 8, 22);   // the floor fades out instead of ending in a hard edge
   scene.add(new THREE.HemisphereLight(0xffffff, 0x444a55, 2.2));
   const sun = new THREE.DirectionalLight(0xffffff, 1.6);
   sun.position.set(3, 6, 4);
   scene.add(sun);
-  const grid = new THREE.GridHelper(40, 40, 0x8a93a6, 0x4a5160);
+  const grid = makeFloor();
   scene.add(grid);
   const pathGroup = new THREE.Group();   // the large view's root path
   scene.add(pathGroup);
+
+  function makeFloor() {
+    // A 40 x 40 m floor of 1-m cells: a textured plane, not line segments. Lines that reach behind the
+    // camera are dropped whole by some GL implementations (SwiftShader among them); triangles are clipped.
+    const c = document.createElement("canvas");
+    c.width = c.height = 64;
+    const g = c.getContext("2d");
+    g.fillStyle = "#262a32";
+    g.fillRect(0, 0, 64, 64);
+    g.strokeStyle = "#737c8e";
+    g.lineWidth = 3;
+    g.strokeRect(0, 0, 64, 64);
+    const texture = new THREE.CanvasTexture(c);
+    texture.wrapS = texture.wrapT = THREE.RepeatWrapping;
+    texture.repeat.set(40, 40);
+    texture.colorSpace = THREE.SRGBColorSpace;
+    const floor = new THREE.Mesh(new THREE.PlaneGeometry(40, 40).rotateX(-Math.PI / 2), new THREE.MeshBasicMaterial({ map: texture }));
+    floor.renderOrder = -1;
+    return floor;
+  }
 
   let tileRenderer = null;
   function renderer() {
@@ -364,10 +384,7 @@
     const reject = el("button", "tile-reject", "reject");
     reject.type = "button";
     reject.title = "Mark this clip rejected (saved in review.json; motiongen run JOB --redo review.json remakes it with a new seed)";
-    reject.addEventListener("click", (ev) => { ev.stopPropagation(); toggleReject(t); });
     root.append(view, name, line1, figures, formats, reject);
-    root.addEventListener("click", () => openViewer(t));
-    root.addEventListener("keydown", (ev) => { if (ev.key === "Enter") openViewer(t); });
     t.element = root;
     t.view = view;
     t.rejectButton = reject;
@@ -581,7 +598,7 @@
       scene.fog.near = d * 1.5; scene.fog.far = d * 4;
     }
     drawClip(viewerRenderer, viewerCamera, clip, v.time, false);
-    scene.fog.near = 7; scene.fog.far = 18;
+    scene.fog.near = 8; scene.fog.far = 22;
     status.textContent = v.time.toFixed(2) + " / " + clip.duration.toFixed(2) + " s · frame " + Math.round(v.time * (t.fps || 30));
   }
 
@@ -620,6 +637,9 @@
     requestAnimationFrame(frame);
     state.frameCount++;
     if (state.viewer) { drawViewer(now); return; }   // the large view has the GPU to itself
+    // The WebGL context (slow to create on software GL) waits for the first clip to draw, so the
+    // visible tiles' scripts are already being read meanwhile.
+    if (!tileRenderer && ![...state.visible].some((t) => t.clip && t.ctx)) return;
     const r = renderer();
     // Tiles never drawn go first, then the others round-robin from where the last frame stopped:
     // with a slow GPU (or software GL) each tile updates less often, but input never waits long.
@@ -631,7 +651,7 @@
     const t0 = performance.now();
     let n = 0;
     for (const t of order) {
-      if (n > 0 && performance.now() - t0 > FRAME_BUDGET_MS) break;
+      if (n > 0 && t.drawn && performance.now() - t0 > FRAME_BUDGET_MS) break;   // a new tile is always drawn at once
       drawClip(r, camera, t.clip, tileTime(t, now), true);
       t.ctx.drawImage(r.domElement, 0, 0);
       n++;
@@ -671,6 +691,14 @@
     fillSelect(c.model, [...new Set(state.tiles.map((t) => t.model))].sort(), "all models");
     fillSelect(c.group, [...new Set(state.tiles.map((t) => t.group))].sort(), "all groups");
     const gridEl = document.getElementById("grid");
+    // one listener for every tile (thousands of tiles, not thousands of listeners)
+    const tileOf = (ev) => { const e = ev.target.closest(".tile"); return e ? state.tiles[Number(e.dataset.id)] : null; };
+    gridEl.addEventListener("click", (ev) => {
+      const t = tileOf(ev);
+      if (!t) return;
+      if (ev.target.closest(".tile-reject")) toggleReject(t); else openViewer(t);
+    });
+    gridEl.addEventListener("keydown", (ev) => { const t = tileOf(ev); if (t && ev.key === "Enter") openViewer(t); });
     const frag = document.createDocumentFragment();
     for (const t of state.tiles) frag.appendChild(buildTile(t));
     gridEl.appendChild(frag);
