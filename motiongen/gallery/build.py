@@ -144,7 +144,8 @@ def write_gallery(out_dir: str | Path, *, title: str | None = None, progress: bo
             stale.unlink()   # a clip that left the manifest
     data = {"format": "motiongen-gallery", "version": 1, "motiongen_version": __version__,
             "title": title or f"{out_dir.resolve().name}: {len(tiles)} clips", "job_sha256": job_sha, "tiles": tiles}
-    atomic_write_text(gallery_dir / "data.js", f"MotiongenGallery.load({_js_json(data)});\n")
+    # JSON.parse of a string literal: browsers parse JSON several times faster than an object literal
+    atomic_write_text(gallery_dir / "data.js", f"MotiongenGallery.load(JSON.parse({_js_json(_js_json(data))}));\n")
     static = resources.files("motiongen.gallery").joinpath("static")
     for name in STATIC_FILES:
         blob = static.joinpath(name).read_bytes()
@@ -154,6 +155,15 @@ def write_gallery(out_dir: str | Path, *, title: str | None = None, progress: bo
     page = out_dir / PAGE_NAME
     atomic_write_bytes(page, static.joinpath("index.html").read_bytes())
     return GalleryResult(page, len(tiles), written, kept, time.perf_counter() - t0, problems)
+
+
+def read_data(out_dir: str | Path) -> dict:
+    """The gallery data of a folder (what ``gallery/data.js`` hands the page), for tools and tests."""
+    text = (Path(out_dir) / GALLERY_FOLDER / "data.js").read_text()
+    prefix, suffix = "MotiongenGallery.load(JSON.parse(", "));\n"
+    if not (text.startswith(prefix) and text.endswith(suffix)):
+        raise ValidationError(f"{out_dir}/{GALLERY_FOLDER}/data.js: not a gallery data script")
+    return json.loads(json.loads(text[len(prefix):-len(suffix)]))
 
 
 def _job_sha256(out_dir: Path) -> str | None:

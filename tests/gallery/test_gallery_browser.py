@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 
 from motiongen.gallery import write_gallery
+from motiongen.gallery.build import read_data
 
 from conftest import MARKUP_NAME
 
@@ -37,7 +38,7 @@ def page(batch_template, tmp_path_factory) -> tuple[Path, dict]:
     out = tmp_path_factory.mktemp("gallery-page") / "out"
     shutil.copytree(batch_template, out)
     write_gallery(out)
-    tiles = json.loads((out / "gallery" / "data.js").read_text()[len("MotiongenGallery.load("):-3])["tiles"]
+    tiles = read_data(out)["tiles"]
     result = drive({"page": str(out / "index.html"), "mode": "check", "width": 1400, "height": 900,
                     "joints": {"id": 1, "times": [0.0, 0.5, 1.0, 59 / 30]},
                     "filters": [{"id": "kind", "value": "run"}, {"id": "group", "value": "walks"},

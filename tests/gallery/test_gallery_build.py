@@ -14,7 +14,7 @@ import pytest
 from motiongen.errors import ValidationError
 from motiongen.exporters.readback import read_asset
 from motiongen.gallery import write_gallery
-from motiongen.gallery.build import GALLERY_FOLDER, STATIC_FILES
+from motiongen.gallery.build import GALLERY_FOLDER, STATIC_FILES, read_data
 
 from conftest import MARKUP_NAME, MARKUP_NOTE
 
@@ -29,8 +29,7 @@ def script_json(path: Path, call: str):
 
 
 def tiles_of(out: Path) -> list[dict]:
-    [data] = script_json(out / GALLERY_FOLDER / "data.js", "MotiongenGallery.load")
-    return data["tiles"]
+    return read_data(out)["tiles"]
 
 
 def test_every_clip_is_a_tile_that_plays_its_own_file(batch):
@@ -120,8 +119,7 @@ def test_the_cli_writes_the_page(batch):
     res = CliRunner().invoke(cli, ["gallery", str(batch), "--quiet", "--title", "review <1>"])
     assert res.exit_code == 0, res.output
     assert "7 clips" in res.output
-    [data] = script_json(batch / GALLERY_FOLDER / "data.js", "MotiongenGallery.load")
-    assert data["title"] == "review <1>"
+    assert read_data(batch)["title"] == "review <1>"
 
 
 def test_the_shipped_viewer_bundle_is_the_pinned_three_js(tmp_path):
