@@ -13,6 +13,9 @@ Exports COUNT 4-s glb clips (genmm; reused when FOLDER already holds them), then
 
     python benchmarks/gallery.py --count 2000
     python benchmarks/gallery.py --count 24 --folder runs/gallery-24
+
+It also times the first write for OTHER clips written only as USD (usda) and only as BVH, whose
+joint positions the gallery reads back from each file.
 """
 
 from __future__ import annotations
@@ -31,13 +34,13 @@ from _common import ROOT, machine  # noqa: E402
 DRIVER = ROOT / "tests" / "gallery" / "drive.mjs"
 
 
-def ensure_batch(folder: Path, count: int) -> float | None:
+def ensure_batch(folder: Path, count: int, fmt: str = "glb") -> float | None:
     manifest = folder / "manifest.json"
     if manifest.is_file() and len(json.loads(manifest.read_text())["assets"]) == count:
         return None
     t0 = time.perf_counter()
-    subprocess.run([sys.executable, "-m", "motiongen.cli", "export", "--format", "glb", "--count", str(count), "--seconds", "4",
-                    "--workers", "2", "--out", str(folder), "--quiet"], check=True, cwd=ROOT)
+    subprocess.run([sys.executable, "-m", "motiongen.cli", "export", "--format", fmt, "--count", str(count), "--seconds", "4",
+                    "--workers", "2", "--out", str(folder), "--quiet"], check=True, cwd=ROOT, stdout=subprocess.DEVNULL)
     return time.perf_counter() - t0
 
 
@@ -55,6 +58,7 @@ def main() -> None:
     ap.add_argument("--count", type=int, default=2000)
     ap.add_argument("--folder", type=Path, default=None, help="where the clips are (default runs/gallery-COUNT)")
     ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--other", type=int, default=20, help="clips of the USD-only and BVH-only folders")
     args = ap.parse_args()
     from motiongen.gallery import write_gallery
     from motiongen.gallery.build import GALLERY_FOLDER
@@ -92,6 +96,16 @@ def main() -> None:
     row("every visible tile drawn (first render)", [r["status"]["allVisibleMs"] for r in runs])
     row("playing: page frames per second", [r["page_fps"] for r in runs], unit="fps", scale=1.0)
     row("scrolled half-way: every tile there drawn", [r["scroll_drawn_ms"] for r in runs])
+    # clips written only as USD or BVH are read back through their format's API for the page
+    for fmt in ("usda", "bvh"):
+        other = ROOT / "runs" / f"gallery-{fmt}-{args.other}"
+        ensure_batch(other, args.other, fmt)
+        import shutil
+
+        shutil.rmtree(other / GALLERY_FOLDER, ignore_errors=True)
+        result = write_gallery(other)
+        print(f"{args.other} {fmt}-only clips: first write {result.seconds:.2f} s ({result.seconds / args.other * 1000:.0f} ms per clip: "
+              "joint positions read back from each file)")
 
 
 if __name__ == "__main__":
