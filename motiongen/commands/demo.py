@@ -19,8 +19,8 @@ def command(out, count, seconds, seed):
     Equivalent to:
       motiongen export --format usd --out demo-out/usd
       motiongen export --format glb --out demo-out/glb
-    followed by usd-core's UsdValidation validators, the Khronos glTF validator and
-    `motiongen preview`.
+    followed by usd-core's UsdValidation validators, the Khronos glTF validator,
+    `motiongen preview` and `motiongen gallery demo-out/glb` (the review page).
     """
     from motiongen.pipeline.run import run_job
     from motiongen.pipeline.validate import gltf_validator_dir, validate_gltf, validate_usd
@@ -58,6 +58,11 @@ def command(out, count, seconds, seed):
         click.echo(f"preview: {preview}")
     except ImportError:
         pass
+    from motiongen.gallery import write_gallery
+
+    gallery = write_gallery(out / "glb")
+    click.echo(f"review page (offline; motiongen gallery): {gallery.page}")
     if n_bad or gltf_bad:
         raise click.ClickException("some assets did not validate (see above)")
-    click.echo(f"done: open {results['usd'][0]} in usdview or Blender, {results['glb'][0]} in any glTF viewer")
+    click.echo(f"done: open {results['usd'][0]} in usdview or Blender, {results['glb'][0]} in any glTF viewer, "
+               f"{gallery.page} in a browser")
