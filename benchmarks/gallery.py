@@ -79,6 +79,10 @@ def main() -> None:
     print(f"motiongen gallery: first write {first.seconds:.2f} s ({first.payloads_written} clip scripts), "
           f"rewrite {again.seconds:.2f} s ({again.payloads_written} written, {again.payloads_kept} unchanged); "
           f"gallery/ {size / 1e6:.0f} MB, data.js {data_size / 1e3:.0f} kB")
+    import os
+
+    os.sync()   # the page's timings should not include the disk writing back what the gallery just wrote
+    time.sleep(2)
     runs = [open_page(folder / "index.html") for _ in range(args.repeats)]
     visible = runs[0]["status"]["initialVisible"]
     errors = sum(len(r["console_errors"]) + len(r["page_errors"]) + len(r["status"]["errors"]) for r in runs)

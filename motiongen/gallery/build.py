@@ -27,6 +27,7 @@ from __future__ import annotations
 import base64
 import hashlib
 import json
+import os
 import time
 from dataclasses import dataclass, field
 from importlib import resources
@@ -36,7 +37,7 @@ import numpy as np
 
 from motiongen import __version__
 from motiongen.errors import ValidationError
-from motiongen.fileio import atomic_write_bytes, atomic_write_text
+from motiongen.fileio import TEMP_PREFIX, atomic_write_bytes, atomic_write_text
 
 PAGE_NAME = "index.html"
 GALLERY_FOLDER = "gallery"
@@ -122,7 +123,7 @@ def write_gallery(out_dir: str | Path, *, title: str | None = None, progress: bo
             tile["payload"] = f"{ASSETS_FOLDER}/{key}.js"
             tile["key"] = key
             wanted.add(target.name)
-            if target.is_file():
+            if target.is_file() and target.stat().st_size > 0:
                 kept += 1
             else:
                 try:
@@ -132,7 +133,7 @@ def write_gallery(out_dir: str | Path, *, title: str | None = None, progress: bo
                     tile.pop("payload")
                     tile["error"] = str(e)
                 else:
-                    atomic_write_text(target, f"MotiongenGallery.receive({json.dumps(key)}, {_js_json(payload)});\n")
+                    _write_cache(target, f"MotiongenGallery.receive({json.dumps(key)}, {_js_json(payload)});\n")
                     written += 1
         tiles.append(tile)
         if bar is not None:
@@ -216,6 +217,19 @@ def _tile(tile_id: int, recs: list, source) -> dict:
         "sources": [{"trial": s.get("trial"), "tags": s.get("tags"), "share": s.get("share")} for s in sources[:4]],
         "extra": others,
     }
+
+
+def _write_cache(path: Path, text: str) -> None:
+    """Write a payload script: temp file, then rename (no half-written script ever has the name), but
+    without fsync — payloads are a cache named by their content; one lost to a power cut is empty and
+    gets remade by the next write (fsync per file was most of the time for 2,000 clips)."""
+    tmp = path.with_name(f"{TEMP_PREFIX}{os.getpid()}-{path.name}")
+    try:
+        tmp.write_text(text, encoding="ascii")
+        os.replace(tmp, path)
+    except BaseException:
+        tmp.unlink(missing_ok=True)
+        raise
 
 
 def _payload_key(record) -> str:

@@ -637,9 +637,8 @@
     requestAnimationFrame(frame);
     state.frameCount++;
     if (state.viewer) { drawViewer(now); return; }   // the large view has the GPU to itself
-    // The WebGL context (slow to create on software GL) waits for the first clip to draw, so the
-    // visible tiles' scripts are already being read meanwhile.
-    if (!tileRenderer && ![...state.visible].some((t) => t.clip && t.ctx)) return;
+    // The WebGL context is made at the first frame, while the visible tiles' scripts are still being
+    // read (made when the first clip arrives instead, it came after them: slower on software GL).
     const r = renderer();
     // Tiles never drawn go first, then the others round-robin from where the last frame stopped:
     // with a slow GPU (or software GL) each tile updates less often, but input never waits long.
