@@ -44,6 +44,15 @@ def ensure_batch(folder: Path, count: int, fmt: str = "glb") -> float | None:
     return time.perf_counter() - t0
 
 
+def cpu_pressure() -> str:
+    """The share of the last minute some task waited for a CPU (Linux PSI): a busy shared host shows here."""
+    try:
+        line = Path("/proc/pressure/cpu").read_text().splitlines()[0]
+        return next(f.split("=")[1] for f in line.split() if f.startswith("avg60=")) + " %"
+    except (OSError, StopIteration, IndexError):
+        return "n/a"
+
+
 def open_page(page: Path) -> dict:
     proc = subprocess.run(["node", str(DRIVER), json.dumps({"page": str(page), "mode": "bench", "width": 1400, "height": 900})],
                           capture_output=True, text=True, check=True, cwd=ROOT)
@@ -65,7 +74,7 @@ def main() -> None:
 
     folder = args.folder or ROOT / "runs" / f"gallery-{args.count}"
     exported = ensure_batch(folder, args.count)
-    print(f"machine: {machine()}")
+    print(f"machine: {machine()}; CPU pressure before (/proc/pressure/cpu, some avg60): {cpu_pressure()}")
     print(f"{args.count} glb clips of 4 s in {folder}" + ("" if exported is None else f" (exported in {exported:.0f} s)"))
     gallery = folder / GALLERY_FOLDER
     if gallery.exists():
@@ -100,6 +109,7 @@ def main() -> None:
     row("every visible tile drawn (first render)", [r["status"]["allVisibleMs"] for r in runs])
     row("playing: page frames per second", [r["page_fps"] for r in runs], unit="fps", scale=1.0)
     row("scrolled half-way: every tile there drawn", [r["scroll_drawn_ms"] for r in runs])
+    print(f"  CPU pressure after the loads: {cpu_pressure()} (the loads themselves add to it)")
     # clips written only as USD or BVH are read back through their format's API for the page
     for fmt in ("usda", "bvh"):
         other = ROOT / "runs" / f"gallery-{fmt}-{args.other}"

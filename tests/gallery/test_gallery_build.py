@@ -136,3 +136,14 @@ def test_the_shipped_viewer_bundle_is_the_pinned_three_js(tmp_path):
     args = [a if not a.startswith("--outfile=") else f"--outfile={out}" for a in args]
     subprocess.run([str(esbuild), *args], cwd=ROOT, check=True, capture_output=True)
     assert out.read_bytes() == (ROOT / "motiongen" / "gallery" / "static" / "three.bundle.js").read_bytes()
+
+
+def test_the_viewer_uses_only_what_the_bundle_exports():
+    """gallery.js reaches three.js through MotiongenThree.THREE, which holds only what
+    tools/gallery-vendor.js names (so esbuild can leave the rest out): every THREE.X it uses is there."""
+    import re
+
+    used = set(re.findall(r"THREE\.([A-Za-z0-9_]+)", (ROOT / "motiongen" / "gallery" / "static" / "gallery.js").read_text()))
+    entry = (ROOT / "tools" / "gallery-vendor.js").read_text()
+    exported = set(re.findall(r"\b([A-Za-z0-9_]+)\b", entry[entry.index("const THREE = {"):entry.index("};")]))
+    assert used and used <= exported, sorted(used - exported)
