@@ -353,6 +353,7 @@
   }
 
   function showCanvas(tile) {
+    fillTile(tile);
     if (tile.canvas) return;
     const c = el("canvas", "tile-canvas");
     c.width = TILE_PX; c.height = TILE_PX;
@@ -362,15 +363,25 @@
   }
 
   function hideCanvas(tile) {
-    if (!tile.canvas) return;
+    if (!tile.canvas || !tile.view) return;
     tile.canvas.width = 0; tile.canvas.height = 0;   // give the backing store back at once
     tile.canvas = null; tile.ctx = null;
     tile.view.replaceChildren(el("div", "tile-wait", tile.failed ? "error" : ""));
   }
 
   function buildTile(t) {
+    // Only the tile's box: its content is made when it first comes into view (fillTile), so a page of
+    // thousands of clips does not build tens of thousands of elements before it can draw.
     const root = el("article", "tile");
     root.tabIndex = 0;
+    t.element = root;
+    root.dataset.id = String(t.id);
+    return root;
+  }
+
+  function fillTile(t) {
+    if (t.view) return;
+    const root = t.element;
     const view = el("div", "tile-view");
     view.appendChild(el("div", "tile-wait", ""));
     const name = el("div", "tile-name", t.name);
@@ -385,21 +396,23 @@
     reject.type = "button";
     reject.title = "Mark this clip rejected (saved in review.json; motiongen run JOB --redo review.json remakes it with a new seed)";
     root.append(view, name, line1, figures, formats, reject);
-    t.element = root;
     t.view = view;
     t.rejectButton = reject;
-    root.dataset.id = String(t.id);
-    return root;
+    if (state.rejected.has(reviewKey(t))) markRejected(t, true);
   }
 
   function reviewKey(t) { return t.group + "/" + t.index + "/" + t.seed; }
+
+  function markRejected(t, on) {
+    t.element.classList.toggle("rejected", on);
+    if (t.rejectButton) t.rejectButton.textContent = on ? "rejected ✕" : "reject";
+  }
 
   function toggleReject(t, value) {
     const k = reviewKey(t);
     const on = value === undefined ? !state.rejected.has(k) : value;
     if (on) state.rejected.add(k); else state.rejected.delete(k);
-    t.element.classList.toggle("rejected", on);
-    t.rejectButton.textContent = on ? "rejected ✕" : "reject";
+    markRejected(t, on);
     saveLocal();
     updateCounts();
     if (state.viewer && state.viewer.tile === t) updateViewerInfo();
@@ -701,7 +714,7 @@
     const frag = document.createDocumentFragment();
     for (const t of state.tiles) frag.appendChild(buildTile(t));
     gridEl.appendChild(frag);
-    for (const t of state.tiles) if (state.rejected.has(reviewKey(t))) toggleReject(t, true);
+    for (const t of state.tiles) if (state.rejected.has(reviewKey(t))) markRejected(t, true);
     for (const input of Object.values(c)) input.addEventListener("input", applyFilters);
     document.getElementById("save-review").addEventListener("click", downloadReview);
     document.getElementById("clear-review").addEventListener("click", () => {
