@@ -25,7 +25,7 @@
     queue: [], loading: 0, parsedOrder: [], errors: [], viewerScriptMs: performance.now(),
     // timings, ms since navigation started (performance.now()'s origin)
     dataMs: null, tilesBuiltMs: null, firstTileMs: null, allVisibleMs: null, initialVisible: null, viewer: null, frameCount: 0,
-    cursor: 0, tileDraws: 0,
+    cursor: 0, tileDraws: 0, received: new Set(),
   };
 
   // ------------------------------------------------------------------------------------------------
@@ -235,12 +235,21 @@
       const s = document.createElement("script");
       s.src = "gallery/" + tile.payload;
       s.onerror = () => { state.loading--; tile.failed = "could not load " + tile.payload; reportError(tile.failed); s.remove(); pump(); };
-      s.onload = () => { s.remove(); };
+      s.onload = () => {
+        s.remove();
+        if (!state.received.has(tile.key)) {   // a script that did not hand over its clip (damaged file)
+          state.loading = Math.max(0, state.loading - 1);
+          tile.failed = tile.payload + " did not deliver its clip";
+          reportError(tile.failed);
+          pump();
+        }
+      };
       document.head.appendChild(s);
     }
   }
 
   function receive(key, payload) {
+    state.received.add(key);
     const tiles = state.byKey.get(key) || [];
     const done = (clip) => {
       state.loading = Math.max(0, state.loading - 1);
