@@ -26,7 +26,9 @@ try {
   page.on("request", (r) => {
     result.requests++;
     const u = r.url();
-    if (!(u.startsWith("file://") || u.startsWith("data:") || u.startsWith("blob:"))) result.outside_requests.push(u);
+    const home = opts.url ? new URL(opts.url).origin : null;
+    const inside = u.startsWith("data:") || u.startsWith("blob:") || (home ? u.startsWith(home + "/") : u.startsWith("file://"));
+    if (!inside) result.outside_requests.push(u);
   });
   const url = opts.url || pathToFileURL(opts.page).href;
   const t0 = Date.now();

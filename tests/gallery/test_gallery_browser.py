@@ -119,3 +119,24 @@ def test_the_large_view_plays_pauses_and_scrubs(page):
     assert b["hash"] == c["hash"] and b["time"] == c["time"]    # paused: the picture holds
     assert a["hash"] != b["hash"]
     assert r["viewer_closed"] is True
+
+
+def test_the_page_works_from_a_static_server_too(page):
+    """The same folder served over http (python's http.server): it plays, with every request staying
+    on that server."""
+    import functools
+    import http.server
+    import threading
+
+    out, _ = page
+    handler = functools.partial(http.server.SimpleHTTPRequestHandler, directory=str(out))
+    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
+    thread = threading.Thread(target=server.serve_forever, daemon=True)
+    thread.start()
+    try:
+        r = drive({"url": f"http://127.0.0.1:{server.server_address[1]}/index.html", "mode": "check", "width": 1400, "height": 900})
+    finally:
+        server.shutdown()
+    assert r["console_errors"] == [] and r["page_errors"] == [] and r["outside_requests"] == []
+    assert r["status"]["drawnVisible"] == 7
+    assert all(a["hash"] != b["hash"] for a, b in zip(r["first"], r["second"]))
