@@ -363,35 +363,49 @@ def process_chunk(job: Job, chunk: Chunk, out_dir: str, skip: frozenset[str], ho
     if not isinstance(batch, PositionBatch):
         raise HookError(f"after_sample hooks must return a PositionBatch, got {type(batch).__name__}")
     cfg = IKConfig(refine=group.ik.refine, clean_feet=group.ik.clean_feet)
-    for k, clip_index in enumerate(chunk.indices):
-        planned = chunk.assets[k]
-        todo = [a for a in planned if a.path not in skip]
+
+    def prepare(k: int, clip_index: int):
+        """Clip k solved, through its after_ik and before_export hooks, at the group's fps; None when
+        nothing of it is to be written or a hook skipped it."""
+        todo = [a for a in chunk.assets[k] if a.path not in skip]
         if not todo:
-            continue
+            return None
         asset_name = f"{group.group}[{clip_index}]"
         motion, residuals = solve_clip(batch, k, clip_index, label, cfg, in_place=group.in_place)
         motion = guarded(lambda: run_stage(hooks, "after_ik", motion, asset=asset_name), asset_name)
         if motion is None:
-            continue
+            return None
         motion = guarded(lambda: run_stage(hooks, "before_export", motion, asset=asset_name), asset_name)
         if motion is None:
-            continue
+            return None
         if abs(motion.fps - group.fps) > 1e-9:
             loop = motion.meta.get("loop")
             motion = resample_loop(motion, group.fps, loop_travel(loop)) if isinstance(loop, dict) else resample(motion, group.fps)
-        anim = None
-        if group.rig:
-            from motiongen.retarget import retarget
+        return k, clip_index, todo, motion, residuals
 
-            from motiongen.retarget.solve import retarget_loop
+    def contacts_of(k: int, motion):
+        return None if batch.contacts is None or motion.num_frames != batch.num_frames else batch.contacts[k]
 
-            rig, mapping = rig_for(group.rig, group.rig_map)
-            contacts = None if batch.contacts is None or motion.num_frames != batch.num_frames else batch.contacts[k]
-            loop = motion.meta.get("loop")
-            if isinstance(loop, dict):   # a seamless loop: retargeted as a ring, the closing key in glTF
-                anim = retarget_loop(motion, rig, mapping, loop_travel(loop), contacts=contacts)
-            else:
-                anim = retarget(motion, rig, mapping, contacts=contacts)
+    def on_rig(prepared: list) -> list:
+        """The prepared clips retargeted onto the group's rig: the plain ones together (retarget_many,
+        bit-identical to one at a time and about twice as fast), loops one by one as rings."""
+        from motiongen.retarget.solve import retarget_loop, retarget_many
+
+        rig, mapping = rig_for(group.rig, group.rig_map)
+        anims = [None] * len(prepared)
+        plain = [i for i, (_, _, _, motion, _) in enumerate(prepared) if not isinstance(motion.meta.get("loop"), dict)]
+        for fps in sorted({prepared[i][3].fps for i in plain}):   # retarget_many takes one fps
+            same = [i for i in plain if prepared[i][3].fps == fps]
+            for i, anim in zip(same, retarget_many([(prepared[i][3], contacts_of(prepared[i][0], prepared[i][3])) for i in same],
+                                                   rig, mapping)):
+                anims[i] = anim
+        for i, (k, _, _, motion, _) in enumerate(prepared):
+            if anims[i] is None:   # a seamless loop: retargeted as a ring, the closing key in glTF
+                anims[i] = retarget_loop(motion, rig, mapping, loop_travel(motion.meta["loop"]), contacts=contacts_of(k, motion))
+        return anims
+
+    def write(k: int, clip_index: int, todo: list, motion, residuals, anim) -> bool:
+        """Write clip k's assets and records; False when a stop was requested."""
         mesh = body_mesh(motion.skeleton) if (group.mesh and anim is None) else None  # cached per skeleton
         for asset in todo:
             path = out / asset.path
@@ -419,7 +433,7 @@ def process_chunk(job: Job, chunk: Chunk, out_dir: str, skip: frozenset[str], ho
                               recipe_sha256=asset.recipe or None,
                               extra={**({"kind": list(group.kind)} if group.kind else {}), **_provenance(batch, k),
                                      **({"rig": Path(group.rig).name, "rig_mapping": anim.meta["mapping"]}
-                                                                  if anim is not None else {})})
+                                        if anim is not None else {})})
             rec_dict = guarded(lambda: run_stage(hooks, "after_export", rec.model_dump(mode="json"), asset=asset.path), asset.path)
             if rec_dict is not None:
                 extra = {k2: v for k2, v in rec_dict.items() if k2 not in AssetRecord.model_fields}
@@ -428,7 +442,20 @@ def process_chunk(job: Job, chunk: Chunk, out_dir: str, skip: frozenset[str], ho
             records.append(rec)
             mf.journal_append(out, rec)
             if _STOP["requested"]:
+                return False
+        return True
+
+    if group.rig:
+        # every clip of the chunk first (their per-clip hooks included), then one retargeting pass
+        prepared = [p for p in (prepare(k, c) for k, c in enumerate(chunk.indices)) if p is not None]
+        for p, anim in zip(prepared, on_rig(prepared)):
+            if not write(*p, anim):
                 return records, failures
+        return records, failures
+    for k, clip_index in enumerate(chunk.indices):
+        p = prepare(k, clip_index)
+        if p is not None and not write(*p, None):
+            return records, failures
     return records, failures
 
 

@@ -59,11 +59,23 @@ def rig_motion(anim: RigAnimation) -> Motion:
             tr[:, j] = R.apply(R.inverse(D[:, p]), P[:, j] - P[:, p])
     root = int(np.nonzero(rig.parents < 0)[0][0])
     skeleton = Skeleton(rig.names, rig.parents, offsets)
+    return Motion(skeleton, anim.fps, R.make_continuous(R.normalize(local), axis=0), P[:, root], anim.name, _rig_meta(anim), tr)
+
+
+def _rig_meta(anim: RigAnimation) -> dict:
+    """The Motion meta of :func:`rig_motion` (a loop's ``loop`` record added), without its FK."""
     meta = dict(anim.meta or {})
     if meta.get("loop_travel_m") is not None:   # a loop: motiongen's writers add the glTF closing key from this
         x, y, z = meta["loop_travel_m"]
         meta["loop"] = {"cyclic": True, "frames": anim.num_frames, "root_travel_m": {"x": x, "y": y, "z": z}}
-    return Motion(skeleton, anim.fps, R.make_continuous(R.normalize(local), axis=0), P[:, root], anim.name, meta, tr)
+    return meta
+
+
+class _MetaOnly:
+    """What :func:`motiongen.exporters._io.asset_metadata` reads of a Motion, for a RigAnimation."""
+
+    def __init__(self, anim: RigAnimation):
+        self.name, self.fps, self.num_frames, self.meta = anim.name, anim.fps, anim.num_frames, _rig_meta(anim)
 
 
 def write_rig_animation(anim: RigAnimation, path: str | Path, *, metadata: dict | None = None, overwrite: bool = True,
@@ -76,13 +88,15 @@ def write_rig_animation(anim: RigAnimation, path: str | Path, *, metadata: dict 
     path = check_destination(path, overwrite)
     ext = path.suffix.lower()
     rig = anim.rig
-    motion = rig_motion(anim)
-    meta = asset_metadata(motion, {**(metadata or {}), "rig": str(rig.path.name), "rig_mapping": (anim.meta or {}).get("mapping", {})})
+    meta = asset_metadata(_MetaOnly(anim), {**(metadata or {}), "rig": str(rig.path.name),
+                                            "rig_mapping": (anim.meta or {}).get("mapping", {})})
     if rig.format == "gltf" and ext in (".glb", ".gltf"):
         return _write_gltf(anim, path, meta, on_document)
     if rig.format == "usd" and ext in (".usd", ".usda", ".usdc", ".usdz"):
         return _write_usd(anim, path, meta, on_document)
     from motiongen.exporters import export
+
+    motion = rig_motion(anim)
 
     options = {}
     if ext == ".bvh" and rig.format == "bvh":
@@ -94,13 +108,10 @@ def write_rig_animation(anim: RigAnimation, path: str | Path, *, metadata: dict 
 
 # ---- glTF ----------------------------------------------------------------------------------------
 
-def _write_gltf(anim: RigAnimation, path: Path, meta: dict, on_document=None) -> Path:
+def _embedded_doc(rig):
+    """A copy of the rig's glTF document with its images and buffers embedded (one binary blob)."""
     import pygltflib
 
-    from motiongen.exporters.gltf import FLOAT, BufferBuilder, gather_accessor, gltf_bytes
-    from motiongen.fileio import atomic_output
-
-    rig = anim.rig
     gltf = copy.deepcopy(rig.doc)
     gltf._path = rig.doc._path if hasattr(rig.doc, "_path") else rig.path.parent
     try:
@@ -108,6 +119,41 @@ def _write_gltf(anim: RigAnimation, path: Path, meta: dict, on_document=None) ->
         gltf.convert_buffers(pygltflib.BufferFormat.BINARYBLOB)
     except Exception as e:
         raise ExportError(f"{rig.path}: cannot embed the rig's buffers and images ({type(e).__name__}: {e})") from None
+    return gltf
+
+
+def _animation_keys(anim: RigAnimation):
+    """(times (K,), rotations (K, J, 4), translations (K, J, 3)) of the keys, a loop's closing key included:
+    at T/fps, the first pose, the root moved by the travel per cycle (see motiongen.ik.loop and the
+    README's loop convention), so players looping over the keys' range never pop."""
+    rig = anim.rig
+    q = R.make_continuous(R.normalize(anim.rotations), axis=0)
+    translations = anim.translations
+    loop = (anim.meta or {}).get("loop_travel_local")
+    if loop is not None:
+        root = int(np.nonzero(rig.parents < 0)[0][0])
+        closing = translations[:1].copy()
+        closing[0, root] += np.asarray(loop)
+        translations = np.concatenate([translations, closing])
+        first = q[:1] * np.where(np.sum(q[:1] * q[-1:], axis=-1, keepdims=True) < 0, -1.0, 1.0)
+        q = np.concatenate([q, first])
+    times = (np.arange(len(q)) / anim.fps).astype(np.float32)
+    return times, q, translations
+
+
+def _write_gltf(anim: RigAnimation, path: Path, meta: dict, on_document=None) -> Path:
+    import pygltflib
+
+    from motiongen.exporters.gltf import FLOAT, BufferBuilder, gather_accessor, gltf_bytes
+    from motiongen.fileio import atomic_output
+
+    rig = anim.rig
+    if on_document is None and path.suffix.lower() == ".glb":
+        data = _fast_glb_bytes(anim, meta)   # the same bytes, without rebuilding the rig's document per clip
+        with atomic_output(path) as tmp:
+            Path(tmp).write_bytes(data)
+        return path
+    gltf = _embedded_doc(rig)
     blob = gltf.binary_blob() or b""
     if not gltf.buffers:
         gltf.buffers = [pygltflib.Buffer(byteLength=0)]
@@ -122,19 +168,7 @@ def _write_gltf(anim: RigAnimation, path: Path, meta: dict, on_document=None) ->
         channels.append(pygltflib.AnimationChannel(sampler=len(samplers) - 1,
                                                    target=pygltflib.AnimationChannelTarget(node=node, path=prop)))
 
-    q = R.make_continuous(R.normalize(anim.rotations), axis=0)
-    translations = anim.translations
-    loop = (anim.meta or {}).get("loop_travel_local")
-    if loop is not None:
-        # a loop's closing key at T/fps: the first pose, the root moved by the travel per cycle (see
-        # motiongen.ik.loop and the README's loop convention), so players looping over the keys' range never pop
-        root = int(np.nonzero(rig.parents < 0)[0][0])
-        closing = translations[:1].copy()
-        closing[0, root] += np.asarray(loop)
-        translations = np.concatenate([translations, closing])
-        first = q[:1] * np.where(np.sum(q[:1] * q[-1:], axis=-1, keepdims=True) < 0, -1.0, 1.0)
-        q = np.concatenate([q, first])
-    times = (np.arange(len(q)) / anim.fps).astype(np.float32)
+    times, q, translations = _animation_keys(anim)
     inp = gather_accessor(builder, times, FLOAT, minmax=True)
     for j, node in enumerate(rig.joint_nodes):
         if j in anim.moving:
@@ -153,6 +187,115 @@ def _write_gltf(anim: RigAnimation, path: Path, meta: dict, on_document=None) ->
     with atomic_output(path) as tmp:
         Path(tmp).write_bytes(gltf_bytes(gltf, binary=path.suffix.lower() == ".glb"))
     return path
+
+
+def _glb_base(rig):
+    """What every clip's glb of a glTF rig shares, worked out once per rig (cached in ``rig.extra``): the
+    document as pygltflib writes it (a dict in its key order, delete_empty_keys applied), the rig's
+    bufferViews packed as ``GLTF2.buffers_to_binary_blob`` packs them (their bytes and their dicts: the
+    rig's views always come first, so their offsets never change), its accessors and its asset block."""
+    cache = rig.extra.get("_glb_base")
+    if cache is not None:
+        return cache
+    import pygltflib
+    from pygltflib import delete_empty_keys, gltf_asdict
+
+    gltf = _embedded_doc(rig)
+    blob = gltf.binary_blob() or b""
+    alignment = gltf.required_alignment()
+    packed, view_dicts, offset = [], [], 0
+    for v in gltf.bufferViews:
+        start = v.byteOffset or 0
+        data = blob[start:start + v.byteLength]
+        view = copy.copy(v)
+        view.byteOffset, view.buffer = offset, 0
+        view_dicts.append(delete_empty_keys(gltf_asdict(view)))
+        pad = -len(data) % alignment
+        packed.append(data + b"\0" * pad)
+        offset += len(data) + pad
+    accessors = [delete_empty_keys(gltf_asdict(a)) for a in gltf.accessors]
+    asset = copy.deepcopy(gltf.asset)
+    # the keys every clip fills in, present so the dict keeps pygltflib's key order
+    gltf.animations = [pygltflib.Animation()]
+    gltf.buffers = [pygltflib.Buffer(byteLength=1)]
+    gltf.accessors = gltf.accessors or [pygltflib.Accessor()]
+    gltf.bufferViews = gltf.bufferViews or [pygltflib.BufferView()]
+    doc = delete_empty_keys(gltf_asdict(gltf))
+    cache = rig.extra["_glb_base"] = (doc, b"".join(packed), view_dicts, accessors, asset, alignment)
+    return cache
+
+
+def _fast_glb_bytes(anim: RigAnimation, meta: dict) -> bytes:
+    """The .glb that the pygltflib path of :func:`_write_gltf` writes (byte for byte; a test compares
+    them), assembled from :func:`_glb_base` and this clip's animation alone. The pygltflib path copies,
+    rebuilds and re-serialises the rig's whole document (mesh, skin, materials) for every clip; here
+    only the animation's accessors, bufferViews and channels are new (as dicts in pygltflib's key order
+    and with its empty keys left out), packed after the rig's views as ``GLTF2.save_to_bytes`` packs them."""
+    import json
+    import struct
+
+    from pygltflib import JsonEncoder, delete_empty_keys, gltf_asdict, json_serial
+
+    from motiongen.exporters.gltf import _TYPES, FLOAT
+
+    rig = anim.rig
+    doc, base_blob, base_views, base_accessors, base_asset, alignment = _glb_base(rig)
+    chunks = [base_blob]
+    offset = len(base_blob)
+    views = list(base_views)
+    accessors = list(base_accessors)
+    samplers, channels = [], []
+
+    def accessor(values: np.ndarray, minmax: bool = False) -> int:
+        nonlocal offset
+        flat = np.ascontiguousarray(values, dtype=np.float32)
+        n = flat.shape[0]
+        flat = flat.reshape(n, -1)
+        data = flat.tobytes()
+        views.append({"buffer": 0, "byteOffset": offset, "byteLength": len(data)})
+        pad = -len(data) % alignment
+        chunks.append(data + b"\0" * pad)
+        offset += len(data) + pad
+        acc = {"bufferView": len(views) - 1, "byteOffset": 0, "componentType": FLOAT, "normalized": False, "count": n,
+               "type": _TYPES[flat.shape[1]]}
+        if minmax:
+            acc["max"] = [float(x) for x in flat.max(axis=0)]
+            acc["min"] = [float(x) for x in flat.min(axis=0)]
+        accessors.append(acc)
+        return len(accessors) - 1
+
+    times, q, translations = _animation_keys(anim)
+    inp = accessor(times, minmax=True)
+    for j, node in enumerate(rig.joint_nodes):
+        for prop, values in (("translation", translations[:, j]), ("rotation", q[:, j])):
+            if prop == "translation" and j not in anim.moving:
+                continue
+            out = accessor(values)
+            samplers.append({"input": inp, "interpolation": "LINEAR", "output": out})
+            channels.append({"sampler": len(samplers) - 1, "target": {"node": node, "path": prop}})
+    buffer_blob = b"".join(chunks)
+    asset = copy.copy(base_asset)
+    extras = dict(asset.extras or {}) if isinstance(asset.extras, dict) else {}
+    extras["motiongen"] = meta
+    asset.extras = extras
+    animation = {"name": anim.name} if anim.name else {}
+    if channels:
+        animation["channels"] = channels
+        animation["samplers"] = samplers
+    data = dict(doc)
+    data["asset"] = delete_empty_keys(gltf_asdict(asset))
+    data["accessors"] = accessors
+    data["bufferViews"] = views
+    data["animations"] = [animation]
+    data["buffers"] = [{"byteLength": len(buffer_blob)}]
+    json_blob = json.dumps(data, cls=JsonEncoder, skipkeys=True, ensure_ascii=True, check_circular=True, allow_nan=False,
+                           indent=None, separators=(",", ":"), default=json_serial).encode("utf-8")
+    header_len = 12
+    json_blob += b" " * (-(header_len + len(json_blob)) % alignment)
+    length = header_len + 8 * 2 + len(json_blob) + len(buffer_blob)
+    return b"".join([b"glTF", struct.pack("<I", 2), struct.pack("<I", length),
+                     struct.pack("<I", len(json_blob)), b"JSON", json_blob,
+                     struct.pack("<I", len(buffer_blob)), b"BIN\0", buffer_blob])
 
 
 # ---- USD -----------------------------------------------------------------------------------------

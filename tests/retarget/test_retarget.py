@@ -255,6 +255,24 @@ def test_many_clips_at_once_equal_one_at_a_time(rig_files, clips):
         assert np.array_equal(a.rotations, b.rotations) and np.array_equal(a.translations, b.translations)
 
 
+@pytest.mark.parametrize("name", ["mixamo", "unreal"])
+def test_the_fast_glb_writer_writes_pygltflibs_bytes(name, rig_files, clips, tmp_path):
+    """Without on_document hooks a glTF rig's .glb is assembled from the rig's document serialised once;
+    it must equal, byte for byte, the file pygltflib writes from the whole document (a pass-through hook
+    takes that path), for plain clips and a loop (with its closing key)."""
+    import motiongen
+
+    rig = load_rig(rig_files[name])
+    mapping = map_joints(rig)
+    anims = [retarget(motion, rig, mapping, contacts=contacts) for motion, contacts in clips[:2]]
+    anims += motiongen.generate(count=1, seconds=2, kind="walk", loop=True, rig=rig_files[name], seed=2)
+    for i, anim in enumerate(anims):
+        meta = {"seed": i, "empty": [], "nothing": None, "nested": {"a": [], "b": 1}}
+        fast = write_rig_animation(anim, tmp_path / f"fast{i}.glb", metadata=meta)
+        slow = write_rig_animation(anim, tmp_path / f"slow{i}.glb", metadata=meta, on_document=lambda doc: doc)
+        assert fast.read_bytes() == slow.read_bytes(), i
+
+
 def test_on_document_hooks_see_the_rigs_document(rig_files, tmp_path):
     import pygltflib
     from pxr import Usd
