@@ -4,15 +4,15 @@
 // cannot load ES modules. Named imports let esbuild leave out the rest of three.js. One global:
 // MotiongenThree.
 import {
-  AnimationMixer, Box3, BufferGeometry, CanvasTexture, Color, CylinderGeometry, DirectionalLight, Fog, Group,
-  HemisphereLight, Line, LineBasicMaterial, Mesh, MeshBasicMaterial, MeshStandardMaterial, PerspectiveCamera,
+  AnimationMixer, Box3, BufferGeometry, Color, CylinderGeometry, DataTexture, DirectionalLight, Fog, Group,
+  HemisphereLight, LinearFilter, LinearMipmapLinearFilter, Line, LineBasicMaterial, Mesh, MeshBasicMaterial, MeshStandardMaterial, PerspectiveCamera,
   PlaneGeometry, REVISION, RepeatWrapping, RingGeometry, SRGBColorSpace, Scene, SphereGeometry, Vector3, WebGLRenderer,
 } from "three";
 import { GLTFLoader } from "three/examples/jsm/loaders/GLTFLoader.js";
 
 const THREE = {
-  AnimationMixer, Box3, BufferGeometry, CanvasTexture, Color, CylinderGeometry, DirectionalLight, Fog, Group,
-  HemisphereLight, Line, LineBasicMaterial, Mesh, MeshBasicMaterial, MeshStandardMaterial, PerspectiveCamera,
+  AnimationMixer, Box3, BufferGeometry, Color, CylinderGeometry, DataTexture, DirectionalLight, Fog, Group,
+  HemisphereLight, LinearFilter, LinearMipmapLinearFilter, Line, LineBasicMaterial, Mesh, MeshBasicMaterial, MeshStandardMaterial, PerspectiveCamera,
   PlaneGeometry, REVISION, RepeatWrapping, RingGeometry, SRGBColorSpace, Scene, SphereGeometry, Vector3, WebGLRenderer,
 };
 globalThis.MotiongenThree = { THREE, GLTFLoader, REVISION };

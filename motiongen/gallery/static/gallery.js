@@ -302,20 +302,26 @@
   scene.add(pathGroup);
 
   function makeFloor() {
-    // A 40 x 40 m floor of 1-m cells: a textured plane, not line segments. Lines that reach behind the
-    // camera are dropped whole by some GL implementations (SwiftShader among them); triangles are clipped.
-    const c = document.createElement("canvas");
-    c.width = c.height = 64;
-    const g = c.getContext("2d");
-    g.fillStyle = "#262a32";
-    g.fillRect(0, 0, 64, 64);
-    g.strokeStyle = "#737c8e";
-    g.lineWidth = 3;
-    g.strokeRect(0, 0, 64, 64);
-    const texture = new THREE.CanvasTexture(c);
+    // A 40 x 40 m floor of 1-m cells: a textured plane, not line segments (lines that reach behind the
+    // camera are dropped whole by some GL implementations, SwiftShader among them; triangles are clipped).
+    // The cell texture is made from bytes, not drawn on a 2D canvas: the first 2D canvas of a page can
+    // take a few hundred ms to set up on software GL, before anything else can run.
+    const N = 64, px = new Uint8Array(N * N * 4);
+    for (let y = 0; y < N; y++) {
+      for (let x = 0; x < N; x++) {
+        const line = x < 2 || x >= N - 2 || y < 2 || y >= N - 2;
+        const i = 4 * (y * N + x);
+        px[i] = line ? 0x73 : 0x26; px[i + 1] = line ? 0x7c : 0x2a; px[i + 2] = line ? 0x8e : 0x32; px[i + 3] = 255;
+      }
+    }
+    const texture = new THREE.DataTexture(px, N, N);
     texture.wrapS = texture.wrapT = THREE.RepeatWrapping;
     texture.repeat.set(40, 40);
+    texture.magFilter = THREE.LinearFilter;
+    texture.minFilter = THREE.LinearMipmapLinearFilter;
+    texture.generateMipmaps = true;
     texture.colorSpace = THREE.SRGBColorSpace;
+    texture.needsUpdate = true;
     const floor = new THREE.Mesh(new THREE.PlaneGeometry(40, 40).rotateX(-Math.PI / 2), new THREE.MeshBasicMaterial({ map: texture }));
     floor.renderOrder = -1;
     return floor;
