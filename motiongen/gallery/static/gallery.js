@@ -524,6 +524,7 @@
     for (const t of state.tiles) if (!t.shown) frag.appendChild(t.element);
     grid.appendChild(frag);
     state.shownCount = shown.length;
+    state.shownOrder = shown;
     updateCounts();
   }
 
@@ -779,6 +780,18 @@
       if (state.initialVisible === null) state.initialVisible = [...state.visible];
     }, { rootMargin: "100px" });
     for (const t of state.tiles) observer.observe(t.element);
+    // The first screenful asks for its clips now: the observer's first report comes only after the
+    // first frame (and the WebGL context made in it), and the scripts can be read meanwhile.
+    const margin = 100, bottom = window.innerHeight + margin;
+    for (const t of state.shownOrder) {
+      const r = t.element.getBoundingClientRect();
+      if (r.top > bottom) break;
+      if (r.bottom >= -margin) {
+        state.visible.add(t);
+        showCanvas(t);
+        requestPayload(t);
+      }
+    }
     state.tilesBuiltMs = performance.now();
     requestAnimationFrame(frame);
   }
