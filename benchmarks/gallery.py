@@ -92,7 +92,10 @@ def main() -> None:
 
     os.sync()   # the page's timings should not include the disk writing back what the gallery just wrote
     time.sleep(2)
-    runs = [open_page(folder / "index.html") for _ in range(args.repeats)]
+    runs = []
+    for _ in range(args.repeats):
+        runs.append(open_page(folder / "index.html"))
+        time.sleep(3)   # the last browser's processes wind down before the next load is timed
     visible = runs[0]["status"]["initialVisible"]
     errors = sum(len(r["console_errors"]) + len(r["page_errors"]) + len(r["status"]["errors"]) for r in runs)
     outside = sum(len(r["outside_requests"]) for r in runs)
