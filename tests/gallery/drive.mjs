@@ -44,18 +44,11 @@ try {
   result.status = await page.evaluate(() => window.MotiongenGallery.status());
 
   if (opts.mode === "check") {
-    // every visible tile's canvas: non-blank, and different between two instants
+    // every visible tile's picture (its view's rectangle of the page's WebGL stage): non-blank, and
+    // different between two instants
     const snap = () => page.evaluate(() => window.MotiongenGallery.visibleIds().map((id) => {
-      const c = document.querySelector(`.tile[data-id="${id}"] canvas`);
-      if (!c) return { id, canvas: false };
-      const px = c.getContext("2d").getImageData(0, 0, c.width, c.height).data;
-      const bg = [px[0], px[1], px[2]];
-      let differs = 0, hash = 0;
-      for (let i = 0; i < px.length; i += 4) {
-        if (Math.abs(px[i] - bg[0]) + Math.abs(px[i + 1] - bg[1]) + Math.abs(px[i + 2] - bg[2]) > 24) differs++;
-        hash = (hash * 31 + px[i] * 7 + px[i + 1] * 3 + px[i + 2]) >>> 0;
-      }
-      return { id, canvas: true, nonblank: differs, hash };
+      const p = window.MotiongenGallery.tilePixels(id);
+      return p ? { id, canvas: true, nonblank: p.nonblank, hash: p.hash } : { id, canvas: false };
     }));
     result.first = await snap();
     await page.waitForTimeout(opts.gap_ms || 500);

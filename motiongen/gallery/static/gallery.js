@@ -4,19 +4,18 @@
  * and GLTFLoader, gallery/three.bundle.js) and is fed by gallery/data.js (MotiongenGallery.load) and
  * one script per clip (MotiongenGallery.receive), loaded when its tile scrolls into view.
  *
- * Rendering: one WebGL renderer draws every visible tile in turn and copies the picture into the
- * tile's own 2D canvas (browsers allow only a few WebGL contexts; thousands of tiles share one).
- * Tiles out of view are not animated and give their canvas back. All text from the manifest goes
- * through textContent, never innerHTML. World units are meters, +Y up (as in the assets).
+ * Rendering: one page-sized WebGL canvas (the "stage") lies behind the page, fixed to the window;
+ * each frame draws every visible tile's clip into the rectangle of that tile's view, which is a
+ * transparent window in the page (browsers allow only a few WebGL contexts: thousands of tiles share
+ * one, and one canvas composites far faster than one per tile). Tiles out of view are not drawn.
+ * All text from the manifest goes through textContent, never innerHTML. World units are meters, +Y up (as in the assets).
  */
 (function () {
   "use strict";
 
   const { THREE, GLTFLoader } = window.MotiongenThree;
-  const TILE_PX = 200;                 // tile canvas, CSS pixels (and backing pixels)
   const MAX_LOADING = 32;              // payload scripts in flight at once (about a screenful)
   const MAX_PARSED = 160;              // parsed clips kept; the least recently seen are disposed
-  const FRAME_BUDGET_MS = 30;          // tile drawing per animation frame; the rest wait for the next (the page stays responsive)
   const BACKGROUND = 0x20242b;
   const STORAGE_PREFIX = "motiongen-review:";
 
@@ -327,16 +326,18 @@
     return floor;
   }
 
-  let tileRenderer = null;
-  function renderer() {
-    if (!tileRenderer) {
-      const canvas = document.createElement("canvas");
-      // no MSAA: at 200 px it costs more than it shows (software GL on review machines without a GPU)
-      tileRenderer = new THREE.WebGLRenderer({ canvas, antialias: false });
-      tileRenderer.setPixelRatio(1);
-      tileRenderer.setSize(TILE_PX, TILE_PX, false);
+  let stageRenderer = null;
+  function stage() {
+    if (!stageRenderer) {
+      const canvas = document.getElementById("stage");
+      // No MSAA: at tile size it costs more than it shows (software GL on review machines without a GPU).
+      // The drawing buffer is kept so what a frame drew can be read back (tests, screenshots).
+      stageRenderer = new THREE.WebGLRenderer({ canvas, antialias: false, alpha: true, preserveDrawingBuffer: true });
+      stageRenderer.setPixelRatio(1);
+      stageRenderer.autoClear = false;
+      stageRenderer.setScissorTest(true);
     }
-    return tileRenderer;
+    return stageRenderer;
   }
 
   const camera = new THREE.PerspectiveCamera(35, 1, 0.05, 200);
@@ -367,21 +368,13 @@
     return ((now - tile.t0) / 1000) % Math.max(tile.clip.duration, 1e-3);
   }
 
-  function showCanvas(tile) {
+  function showTile(tile) {
     fillTile(tile);
-    if (tile.canvas) return;
-    const c = el("canvas", "tile-canvas");
-    c.width = TILE_PX; c.height = TILE_PX;
-    tile.canvas = c;
-    tile.ctx = c.getContext("2d");
-    tile.view.replaceChildren(c);
+    state.visible.add(tile);
   }
 
-  function hideCanvas(tile) {
-    if (!tile.canvas || !tile.view) return;
-    tile.canvas.width = 0; tile.canvas.height = 0;   // give the backing store back at once
-    tile.canvas = null; tile.ctx = null;
-    tile.view.replaceChildren(el("div", "tile-wait", tile.failed ? "error" : ""));
+  function hideTile(tile) {
+    state.visible.delete(tile);
   }
 
   function buildTile(t) {
@@ -397,8 +390,7 @@
   function fillTile(t) {
     if (t.view) return;
     const root = t.element;
-    const view = el("div", "tile-view");
-    view.appendChild(el("div", "tile-wait", ""));
+    const view = el("div", "tile-view");   // transparent: the stage shows through
     const name = el("div", "tile-name", t.name);
     name.title = t.files.map((f) => f.path).join("\n");
     const line1 = el("div", "tile-line", [t.model, t.kinds.join("+") || "any", t.seconds.toFixed(1) + " s", "seed " + t.seed].join(" · "));
@@ -517,7 +509,7 @@
     for (const t of state.tiles) {
       t.shown = shownSet.has(t);
       t.element.hidden = !t.shown;
-      if (!t.shown && state.visible.has(t)) { state.visible.delete(t); hideCanvas(t); }
+      if (!t.shown && state.visible.has(t)) hideTile(t);
     }
     const frag = document.createDocumentFragment();
     for (const t of shown) frag.appendChild(t.element);
@@ -666,33 +658,40 @@
     requestAnimationFrame(frame);
     state.frameCount++;
     if (state.viewer) { drawViewer(now); return; }   // the large view has the GPU to itself
-    // The WebGL context is made at the first frame, while the visible tiles' scripts are still being
-    // read (made when the first clip arrives instead, it came after them: slower on software GL).
-    const r = renderer();
-    // Tiles never drawn go first, then the others round-robin from where the last frame stopped:
-    // with a slow GPU (or software GL) each tile updates less often, but input never waits long.
-    const ready = [...state.visible].filter((t) => t.clip && t.ctx);
-    const fresh = ready.filter((t) => !t.drawn);
-    const drawn = ready.filter((t) => t.drawn);
-    const start = drawn.length ? state.cursor % drawn.length : 0;
-    const order = fresh.concat(drawn.slice(start), drawn.slice(0, start));
-    const t0 = performance.now();
-    let n = 0;
-    for (const t of order) {
-      if (n > 0 && t.drawn && performance.now() - t0 > FRAME_BUDGET_MS) break;   // a new tile is always drawn at once
+    // The WebGL context is made at the first frame, while the visible tiles' scripts are still being read.
+    const r = stage();
+    const W = window.innerWidth, H = window.innerHeight;
+    if (r.domElement.width !== W || r.domElement.height !== H) r.setSize(W, H, false);
+    r.setScissor(0, 0, W, H);
+    r.setClearColor(0x000000, 0);
+    r.clear();
+    // tiles under the sticky header are cut at its edge
+    const top = Math.max(0, document.querySelector("header").getBoundingClientRect().bottom);
+    for (const t of state.visible) {
+      if (!t.clip || !t.view) continue;
+      const rect = t.view.getBoundingClientRect();
+      const y0 = Math.max(rect.top, top), y1 = Math.min(rect.bottom, H);
+      const x0 = Math.max(rect.left, 0), x1 = Math.min(rect.right, W);
+      if (y1 <= y0 || x1 <= x0) {   // in the observer's margin, not on screen: nothing to draw yet
+        t.offscreen = true;
+        continue;
+      }
+      t.offscreen = false;
+      r.setViewport(rect.left, H - rect.bottom, rect.width, rect.height);
+      r.setScissor(x0, H - y1, x1 - x0, y1 - y0);
+      r.setClearColor(BACKGROUND, 1);
+      r.clear();
+      camera.aspect = rect.width / rect.height;
+      camera.updateProjectionMatrix();
       drawClip(r, camera, t.clip, tileTime(t, now), true);
-      t.ctx.drawImage(r.domElement, 0, 0);
-      n++;
       state.tileDraws++;
       if (!t.drawn) {
         t.drawn = true;
         if (state.firstTileMs === null) state.firstTileMs = performance.now();
-      } else {
-        state.cursor++;
       }
     }
     if (state.allVisibleMs === null && state.initialVisible && state.initialVisible.length &&
-        state.initialVisible.every((t) => t.drawn || t.failed)) {
+        state.initialVisible.every((t) => t.drawn || t.failed || t.offscreen)) {
       state.allVisibleMs = performance.now();
     }
   }
@@ -768,13 +767,11 @@
       for (const e of entries) {
         const t = state.tiles[Number(e.target.dataset.id)];
         if (e.isIntersecting && t.shown) {
-          state.visible.add(t);
-          showCanvas(t);
+          showTile(t);
           requestPayload(t);
           if (t.clip) t.t0 = performance.now();
         } else {
-          state.visible.delete(t);
-          hideCanvas(t);
+          hideTile(t);
         }
       }
       if (state.initialVisible === null) state.initialVisible = [...state.visible];
@@ -787,8 +784,7 @@
       const r = t.element.getBoundingClientRect();
       if (r.top > bottom) break;
       if (r.bottom >= -margin) {
-        state.visible.add(t);
-        showCanvas(t);
+        showTile(t);
         requestPayload(t);
       }
     }
@@ -805,7 +801,7 @@
       return {
         tiles: state.tiles.length, shown: state.shownCount, visible: state.visible.size,
         loaded: state.tiles.filter((t) => t.clip).length,
-        drawnVisible: [...state.visible].filter((t) => t.drawn).length,
+        drawnVisible: [...state.visible].filter((t) => t.drawn || t.offscreen).length,   // (the observer's margin is not on screen)
         errors: state.errors.slice(), viewerScriptMs: state.viewerScriptMs, dataMs: state.dataMs, tilesBuiltMs: state.tilesBuiltMs,
         firstClipMs: state.firstClipMs, lastClipMs: state.lastClipMs, firstTileMs: state.firstTileMs, allVisibleMs: state.allVisibleMs,
         initialVisible: state.initialVisible ? state.initialVisible.length : null, frames: state.frameCount, tileDraws: state.tileDraws,
@@ -818,6 +814,24 @@
       const positions = tile.clip.jointsAt(t);
       tile.clip.setTime(0);
       return { names: tile.clip.names, parents: tile.clip.parents, positions, duration: tile.clip.duration };
+    },
+    // what the stage shows in a tile's view now: pixels that differ from the background, and a hash
+    tilePixels(id) {
+      const t = state.tiles[id];
+      if (!t || !t.view || !stageRenderer) return null;
+      const rect = t.view.getBoundingClientRect();
+      const w = Math.round(rect.width), h = Math.round(rect.height);
+      const px = new Uint8Array(w * h * 4);
+      const gl = stageRenderer.getContext();
+      gl.readPixels(Math.round(rect.left), Math.round(window.innerHeight - rect.bottom), w, h, gl.RGBA, gl.UNSIGNED_BYTE, px);
+      const bg = new THREE.Color(BACKGROUND);
+      const b = [bg.r, bg.g, bg.b].map((c) => Math.round(c * 255));
+      let differs = 0, hash = 0;
+      for (let i = 0; i < px.length; i += 4) {
+        if (Math.abs(px[i] - b[0]) + Math.abs(px[i + 1] - b[1]) + Math.abs(px[i + 2] - b[2]) > 24) differs++;
+        hash = (hash * 31 + px[i] * 7 + px[i + 1] * 3 + px[i + 2]) >>> 0;
+      }
+      return { id, nonblank: differs, hash, width: w, height: h };
     },
     visibleIds() { return [...state.visible].map((t) => t.id).sort((a, b) => a - b); },
     open(id) { openViewer(state.tiles[id]); },
