@@ -117,6 +117,7 @@ def write_gallery(out_dir: str | Path, *, title: str | None = None, progress: bo
         tile = _tile(tile_id, recs, source)
         if source is None:
             problems.append(f"{recs[0].path}: no file of this clip is in the folder; its tile has nothing to play")
+            tile["error"] = "no file of this clip is in the folder"
         else:
             key = _payload_key(source)
             target = assets_dir / f"{key}.js"

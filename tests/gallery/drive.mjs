@@ -80,6 +80,7 @@ try {
     });
     // the text that tiles show (names with markup must stay text)
     result.tile_names = await page.evaluate(() => [...document.querySelectorAll(".tile-name")].map((e) => e.textContent));
+    result.tile_errors = await page.evaluate(() => [...document.querySelectorAll(".tile-error")].map((e) => [Number(e.closest(".tile").dataset.id), e.textContent]));
     result.script_tags = await page.evaluate(() => [...document.querySelectorAll("script")].map((s) => s.getAttribute("src")));
     result.injected = await page.evaluate(() => window.__motiongen_injected === true);
     // reject a tile by clicking its button, then save review.json through the page's own download

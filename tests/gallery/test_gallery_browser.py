@@ -140,3 +140,21 @@ def test_the_page_works_from_a_static_server_too(page):
     assert r["console_errors"] == [] and r["page_errors"] == [] and r["outside_requests"] == []
     assert r["status"]["drawnVisible"] == 7
     assert all(a["hash"] != b["hash"] for a, b in zip(r["first"], r["second"]))
+
+
+def test_a_tile_with_nothing_to_play_says_why(batch):
+    """A clip whose file changed after its record, and one whose file is gone: their tiles say so, as
+    text, and the others still play."""
+    data = json.loads((batch / "manifest.json").read_text())
+    first, second = data["assets"][0]["path"], data["assets"][1]["path"]
+    blob = bytearray((batch / first).read_bytes())
+    blob[-1] ^= 0xFF
+    (batch / first).write_bytes(bytes(blob))
+    (batch / second).unlink()
+    write_gallery(batch)
+    r = drive({"page": str(batch / "index.html"), "mode": "check", "width": 1400, "height": 900})
+    errors = dict(r["tile_errors"])
+    assert sorted(errors) == [0, 1]
+    assert "differs from its manifest record" in errors[0] and "no file of this clip" in errors[1]
+    playing = {s["id"]: s for s in r["first"]}
+    assert all(playing[i]["nonblank"] > 1000 for i in range(2, 7))

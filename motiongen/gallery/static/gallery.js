@@ -233,12 +233,12 @@
       state.loading++;
       const s = document.createElement("script");
       s.src = "gallery/" + tile.payload;
-      s.onerror = () => { state.loading--; tile.failed = "could not load " + tile.payload; reportError(tile.failed); s.remove(); pump(); };
+      s.onerror = () => { state.loading--; markFailed(tile, "could not load " + tile.payload); reportError(tile.failed); s.remove(); pump(); };
       s.onload = () => {
         s.remove();
         if (!state.received.has(tile.key)) {   // a script that did not hand over its clip (damaged file)
           state.loading = Math.max(0, state.loading - 1);
-          tile.failed = tile.payload + " did not deliver its clip";
+          markFailed(tile, tile.payload + " did not deliver its clip");
           reportError(tile.failed);
           pump();
         }
@@ -257,7 +257,7 @@
     };
     const fail = (err) => {
       state.loading = Math.max(0, state.loading - 1);
-      for (const tile of tiles) tile.failed = String(err && err.message ? err.message : err);
+      for (const tile of tiles) markFailed(tile, String(err && err.message ? err.message : err));
       reportError("clip " + key + ": " + (err && err.message ? err.message : err));
       pump();
     };
@@ -267,6 +267,12 @@
       else if (payload.type === "positions") done(positionsClip(payload));
       else fail("unknown payload type " + payload.type);
     } catch (e) { fail(e); }
+  }
+
+  function markFailed(tile, message) {
+    // a tile with nothing to play says why, as text, where its picture would be
+    tile.failed = message;
+    if (tile.view) tile.view.replaceChildren(el("div", "tile-error", "cannot play: " + message));
   }
 
   function attachClip(tile, clip) {
@@ -405,6 +411,7 @@
     root.append(view, name, line1, figures, formats, reject);
     t.view = view;
     t.rejectButton = reject;
+    if (t.error || t.failed) markFailed(t, t.failed || t.error);
     if (state.rejected.has(reviewKey(t))) markRejected(t, true);
   }
 
