@@ -48,7 +48,7 @@ try {
     // different between two instants
     const snap = () => page.evaluate(() => window.MotiongenGallery.visibleIds().map((id) => {
       const p = window.MotiongenGallery.tilePixels(id);
-      return p ? { id, canvas: true, nonblank: p.nonblank, hash: p.hash } : { id, canvas: false };
+      return p ? { id, canvas: true, nonblank: p.nonblank, hash: p.hash, figure: p.figure, figureHash: p.figureHash } : { id, canvas: false };
     }));
     result.first = await snap();
     await page.waitForTimeout(opts.gap_ms || 500);

@@ -63,8 +63,11 @@ def test_every_tile_plays(page):
     assert sorted(first) == list(range(7))
     for i in range(7):
         assert first[i]["canvas"] and second[i]["canvas"]
-        assert first[i]["nonblank"] > 1000 and second[i]["nonblank"] > 1000, (i, first[i], second[i])   # a figure and a floor
-        assert first[i]["hash"] != second[i]["hash"], i   # the picture changed: the clip is playing
+        assert first[i]["nonblank"] > 1000 and second[i]["nonblank"] > 1000, (i, first[i], second[i])   # not blank
+        # the character itself (bright neutral-grey pixels; the floor is dark and bluish) is there...
+        assert first[i]["figure"] > 300 and second[i]["figure"] > 300, (i, first[i], second[i])
+        # ...and moved: its pixels are elsewhere 0.5 s later (the clip is playing, not just the camera)
+        assert first[i]["figureHash"] != second[i]["figureHash"], i
 
 
 def test_three_js_joint_positions_agree_with_the_tools_fk(page):
@@ -139,7 +142,7 @@ def test_the_page_works_from_a_static_server_too(page):
         server.shutdown()
     assert r["console_errors"] == [] and r["page_errors"] == [] and r["outside_requests"] == []
     assert r["status"]["drawnVisible"] == 7
-    assert all(a["hash"] != b["hash"] for a, b in zip(r["first"], r["second"]))
+    assert all(a["figure"] > 300 and a["figureHash"] != b["figureHash"] for a, b in zip(r["first"], r["second"]))
 
 
 def test_a_tile_with_nothing_to_play_says_why(batch):
@@ -157,4 +160,5 @@ def test_a_tile_with_nothing_to_play_says_why(batch):
     assert sorted(errors) == [0, 1]
     assert "differs from its manifest record" in errors[0] and "no file of this clip" in errors[1]
     playing = {s["id"]: s for s in r["first"]}
-    assert all(playing[i]["nonblank"] > 1000 for i in range(2, 7))
+    assert all(playing[i]["figure"] > 300 for i in range(2, 7))
+    assert all(playing[i]["figure"] == 0 for i in (0, 1))   # nothing drawn where there is nothing to play

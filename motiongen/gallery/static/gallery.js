@@ -57,7 +57,7 @@
 
   const boneGeometry = new THREE.CylinderGeometry(0.018, 0.018, 1, 6, 1).translate(0, 0.5, 0);
   const jointGeometry = new THREE.SphereGeometry(0.03, 8, 6);
-  const stickMaterial = new THREE.MeshStandardMaterial({ color: 0xd9c7a3, roughness: 0.7 });
+  const stickMaterial = new THREE.MeshStandardMaterial({ color: 0xcfcfcf, roughness: 0.7 });   // the grey of the body mesh
   const UP = new THREE.Vector3(0, 1, 0);
 
   function makeSticks(parents) {
@@ -833,12 +833,19 @@
       gl.readPixels(Math.round(rect.left), Math.round(window.innerHeight - rect.bottom), w, h, gl.RGBA, gl.UNSIGNED_BYTE, px);
       const bg = new THREE.Color(BACKGROUND);
       const b = [bg.r, bg.g, bg.b].map((c) => Math.round(c * 255));
-      let differs = 0, hash = 0;
+      // "figure" pixels: bright and neutral grey, as motiongen's body mesh is; the floor and the
+      // background are dark and bluish, so these are the character (for a colourful rig, use nonblank)
+      let differs = 0, hash = 0, figure = 0, figureHash = 0;
       for (let i = 0; i < px.length; i += 4) {
         if (Math.abs(px[i] - b[0]) + Math.abs(px[i + 1] - b[1]) + Math.abs(px[i + 2] - b[2]) > 24) differs++;
         hash = (hash * 31 + px[i] * 7 + px[i + 1] * 3 + px[i + 2]) >>> 0;
+        const hi = Math.max(px[i], px[i + 1], px[i + 2]), lo = Math.min(px[i], px[i + 1], px[i + 2]);
+        if (hi - lo < 14 && (px[i] + px[i + 1] + px[i + 2]) / 3 > 95) {
+          figure++;
+          figureHash = (figureHash * 31 + i) >>> 0;
+        }
       }
-      return { id, nonblank: differs, hash, width: w, height: h };
+      return { id, nonblank: differs, hash, figure, figureHash, width: w, height: h };
     },
     visibleIds() { return [...state.visible].map((t) => t.id).sort((a, b) => a - b); },
     open(id) { openViewer(state.tiles[id]); },
