@@ -121,10 +121,17 @@ def export(
     check_motion(motion)
     path = check_destination(path, overwrite)
     module = importlib.import_module(spec.module)
-    doc = apply_hook(module.gather(motion, mesh=mesh, metadata=metadata, **options), on_document)
+    # A writer may assemble the same bytes without building the document (glTF's .glb) when no hook
+    # needs to see the document.
+    fast = getattr(module, "fast_bytes", None)
+    data = fast(motion, path, mesh=mesh, metadata=metadata, **options) if (fast is not None and on_document is None) else None
+    doc = None if data is not None else apply_hook(module.gather(motion, mesh=mesh, metadata=metadata, **options), on_document)
     try:
         with atomic_output(path, suffix=ext, replace=overwrite) as tmp:
-            module.write(doc, tmp, path)
+            if data is not None:
+                tmp.write_bytes(data)
+            else:
+                module.write(doc, tmp, path)
             if not tmp.exists() or tmp.stat().st_size == 0:
                 raise ExportError(f"writing {path} produced no data")
     except FileExistsError:

@@ -115,18 +115,13 @@ def gather_accessor(builder: BufferBuilder, array: np.ndarray, component_type: i
 
 def gather_gltf(motion: Motion, *, mesh: Any = "default", metadata: dict | None = None) -> "GLTF2":
     """The complete GLTF2 document of ``motion`` with its binary blob attached."""
-    from motiongen.exporters.mesh import BodyMesh, body_mesh
-
     gltf = GLTF2()
     gltf.asset = gather_asset(motion, metadata)
     builder = BufferBuilder(gltf)
     gather_joint_nodes(gltf, motion.skeleton)
     roots = [0]
-    if mesh is not None:
-        body = body_mesh(motion.skeleton) if isinstance(mesh, str) else mesh
-        if not isinstance(body, BodyMesh):
-            raise ExportError(f"mesh must be 'default', None or a BodyMesh, got {type(mesh).__name__}")
-        body.check_skeleton(motion.skeleton)
+    body = body_for(motion, mesh)
+    if body is not None:
         mesh_index = gather_mesh(gltf, builder, body, motion.skeleton.num_joints)
         skin_index = gather_skin(gltf, builder, motion.skeleton)
         gltf.nodes.append(pygltflib.Node(name="Body", mesh=mesh_index, skin=skin_index))
@@ -138,6 +133,20 @@ def gather_gltf(motion: Motion, *, mesh: Any = "default", metadata: dict | None 
     gltf.buffers.append(pygltflib.Buffer(byteLength=len(blob)))
     gltf.set_binary_blob(blob)
     return gltf
+
+
+def body_for(motion: Motion, mesh: Any):
+    """The BodyMesh to write for ``mesh`` ("default": the skeleton's simple humanoid; None: none),
+    checked against the motion's skeleton."""
+    from motiongen.exporters.mesh import BodyMesh, body_mesh
+
+    if mesh is None:
+        return None
+    body = body_mesh(motion.skeleton) if isinstance(mesh, str) else mesh
+    if not isinstance(body, BodyMesh):
+        raise ExportError(f"mesh must be 'default', None or a BodyMesh, got {type(mesh).__name__}")
+    body.check_skeleton(motion.skeleton)
+    return body
 
 
 def gather_asset(motion: Motion, metadata: dict | None) -> "pygltflib.Asset":
@@ -202,10 +211,13 @@ def gather_weights(weights: np.ndarray) -> np.ndarray:
     return w
 
 
-def gather_animation(gltf: "GLTF2", builder: BufferBuilder, motion: Motion) -> int:
-    """One animation: per-joint rotation channels, translation channels for the root (world) and for
-    joints with animated translations; LINEAR, input ``arange(T) / fps`` seconds (a loop: ``arange(T + 1)``,
-    the closing key being the first pose again)."""
+def animation_keys(motion: Motion) -> tuple[np.ndarray, list[tuple[int, str, np.ndarray]]]:
+    """The animation's keys: input times (K,) float32 seconds ``arange(K) / fps`` and the channels in
+    file order, ``(node, "translation" | "rotation", values (K, 3 | 4) float32)`` — per joint, its
+    translation (the root's world position, and joints with animated translations) then its rotation
+    (xyzw). A loop gets a closing key at T/fps: the first pose (sign-continuous with the last), the
+    root moved by the travel per cycle, so a player looping over the keys' range never skips or
+    repeats a frame."""
     from motiongen.exporters.bvh import translated_joints
 
     translations = motion.local_translations()
@@ -214,8 +226,6 @@ def gather_animation(gltf: "GLTF2", builder: BufferBuilder, motion: Motion) -> i
     loop = motion.meta.get("loop")
     keys = motion.num_frames
     if isinstance(loop, dict) and loop.get("cyclic"):
-        # a loop's closing key at T/fps: the first pose (sign-continuous with the last), the root moved by
-        # the travel per cycle, so a player looping over the keys' range never skips or repeats a frame
         t = loop["root_travel_m"]
         closing = translations[:1].copy()
         closing[0, 0] += np.array([t["x"], t["y"], t["z"]])
@@ -223,22 +233,27 @@ def gather_animation(gltf: "GLTF2", builder: BufferBuilder, motion: Motion) -> i
         first = q[:1] * np.where(np.sum(q[:1] * q[-1:], axis=-1, keepdims=True) < 0, -1.0, 1.0).astype(np.float32)
         q = np.concatenate([q, first])
         keys += 1
-    times = np.arange(keys, dtype=np.float64) / motion.fps
-    inp = gather_accessor(builder, times.astype(np.float32), FLOAT, minmax=True)
+    times = (np.arange(keys, dtype=np.float64) / motion.fps).astype(np.float32)
     moving = translated_joints(motion)
     moving[0] = True
-    samplers, channels = [], []
+    channels = []
+    for j in range(motion.skeleton.num_joints):
+        if moving[j]:
+            channels.append((j, "translation", np.asarray(translations[:, j], dtype=np.float32)))
+        channels.append((j, "rotation", np.asarray(q[:, j], dtype=np.float32)))
+    return times, channels
 
-    def channel(node: int, prop: str, values: np.ndarray) -> None:
+
+def gather_animation(gltf: "GLTF2", builder: BufferBuilder, motion: Motion) -> int:
+    """One animation (:func:`animation_keys`): LINEAR samplers sharing one input accessor (with min/max)."""
+    times, keyed = animation_keys(motion)
+    inp = gather_accessor(builder, times, FLOAT, minmax=True)
+    samplers, channels = [], []
+    for node, prop, values in keyed:
         out = gather_accessor(builder, values, FLOAT)
         samplers.append(pygltflib.AnimationSampler(input=inp, output=out, interpolation="LINEAR"))
         channels.append(pygltflib.AnimationChannel(
             sampler=len(samplers) - 1, target=pygltflib.AnimationChannelTarget(node=node, path=prop)))
-
-    for j in range(motion.skeleton.num_joints):
-        if moving[j]:
-            channel(j, "translation", translations[:, j])
-        channel(j, "rotation", q[:, j])
     gltf.animations.append(pygltflib.Animation(name=motion.name, samplers=samplers, channels=channels))
     return len(gltf.animations) - 1
 
@@ -270,3 +285,126 @@ def gltf_bytes(gltf: "GLTF2", *, binary: bool) -> bytes:
         return gltf.gltf_to_json().encode("utf-8")
     finally:  # leave the caller's document as it was (blob attached, no URI)
         buf.uri, buf.byteLength = saved
+
+
+# --------------------------------------------------------------------------------------------------
+# the same .glb, assembled without rebuilding the static part per clip
+
+_STATIC_CACHE: dict = {}
+_STATIC_CACHE_SIZE = 16
+
+
+def fast_bytes(motion: Motion, path: Path, *, mesh: Any = "default", metadata: dict | None = None) -> bytes | None:
+    """The bytes :func:`write` gives ``gather(motion, mesh, metadata)`` for a ``.glb`` (byte for byte; a
+    test compares them), or None for a ``.gltf`` (the caller then takes the document path). Exports with
+    ``on_document`` hooks take the document path too: the hook needs the document.
+
+    pygltflib rebuilds and re-serialises the whole document per clip — joint nodes, the body mesh and
+    the skin, the same for every clip of a skeleton; here they are serialised once per (skeleton, mesh)
+    (:func:`_static_part`) and only the asset block, the animation and the scene are new, as dicts in
+    pygltflib's key order with its empty keys left out, packed after the static bufferViews as
+    ``GLTF2.save_to_bytes`` packs them (in order, each padded to the alignment)."""
+    import json
+    import struct
+
+    from pygltflib import JsonEncoder, delete_empty_keys, gltf_asdict, json_serial
+
+    if path.suffix.lower() != ".glb":
+        return None
+    body = body_for(motion, mesh)
+    doc, static_blob, static_views, static_accessors, roots, alignment = _static_part(motion.skeleton, body)
+    chunks, offset = [static_blob], len(static_blob)
+    views, accessors = list(static_views), list(static_accessors)
+
+    def accessor(values: np.ndarray, minmax: bool = False) -> int:
+        nonlocal offset
+        flat = np.ascontiguousarray(values, dtype=np.float32)
+        n = flat.shape[0]
+        flat = flat.reshape(n, -1)
+        data = flat.tobytes()
+        views.append({"buffer": 0, "byteOffset": offset, "byteLength": len(data)})
+        pad = -len(data) % alignment
+        chunks.append(data + b"\0" * pad)
+        offset += len(data) + pad
+        acc = {"bufferView": len(views) - 1, "byteOffset": 0, "componentType": FLOAT, "normalized": False, "count": n,
+               "type": _TYPES[flat.shape[1]]}
+        if minmax:
+            acc["max"] = [float(x) for x in flat.max(axis=0)]
+            acc["min"] = [float(x) for x in flat.min(axis=0)]
+        accessors.append(acc)
+        return len(accessors) - 1
+
+    times, keyed = animation_keys(motion)
+    inp = accessor(times, minmax=True)
+    samplers, channels = [], []
+    for node, prop, values in keyed:
+        samplers.append({"input": inp, "interpolation": "LINEAR", "output": accessor(values)})
+        channels.append({"sampler": len(samplers) - 1, "target": {"node": node, "path": prop}})
+    animation = {"name": motion.name} if motion.name else {}
+    animation.update({"channels": channels, "samplers": samplers})
+    buffer_blob = b"".join(chunks)
+    data = dict(doc)
+    data["asset"] = delete_empty_keys(gltf_asdict(gather_asset(motion, metadata)))
+    data["accessors"] = accessors
+    data["bufferViews"] = views
+    data["animations"] = [animation]
+    data["scenes"] = [delete_empty_keys(gltf_asdict(pygltflib.Scene(name=motion.name, nodes=list(roots))))]
+    data["buffers"] = [{"byteLength": len(buffer_blob)}]
+    json_blob = json.dumps(data, cls=JsonEncoder, skipkeys=True, ensure_ascii=True, check_circular=True, allow_nan=False,
+                           indent=None, separators=(",", ":"), default=json_serial).encode("utf-8")
+    header_len = 12
+    json_blob += b" " * (-(header_len + len(json_blob)) % alignment)
+    length = header_len + 8 * 2 + len(json_blob) + len(buffer_blob)
+    return b"".join([b"glTF", struct.pack("<I", 2), struct.pack("<I", length),
+                     struct.pack("<I", len(json_blob)), b"JSON", json_blob,
+                     struct.pack("<I", len(buffer_blob)), b"BIN\0", buffer_blob])
+
+
+def _static_part(skeleton: Skeleton, body):
+    """What every clip of (skeleton, body mesh) shares in its .glb (see :func:`fast_bytes`): the
+    document dict in pygltflib's key order (per-clip keys present as placeholders), the static
+    bufferViews packed (bytes and dicts; they come first, so their offsets never change), the
+    accessor dicts, the scene's root nodes and the chunk alignment. Cached by content (names, parents,
+    offsets) and by the mesh object."""
+    from pygltflib import delete_empty_keys, gltf_asdict
+
+    key = (skeleton.names, tuple(int(p) for p in skeleton.parents), np.asarray(skeleton.offsets).tobytes(), id(body))
+    hit = _STATIC_CACHE.get(key)
+    if hit is not None and hit[0] is body:
+        return hit[1]
+    gltf = GLTF2()
+    builder = BufferBuilder(gltf)
+    gather_joint_nodes(gltf, skeleton)
+    roots = [0]
+    if body is not None:
+        mesh_index = gather_mesh(gltf, builder, body, skeleton.num_joints)
+        skin_index = gather_skin(gltf, builder, skeleton)
+        gltf.nodes.append(pygltflib.Node(name="Body", mesh=mesh_index, skin=skin_index))
+        roots.append(len(gltf.nodes) - 1)
+    blob = builder.blob()
+    alignment = gltf.required_alignment()
+    packed, view_dicts, offset = [], [], 0
+    for v in gltf.bufferViews:   # as GLTF2.buffers_to_binary_blob packs them
+        start = v.byteOffset or 0
+        data = blob[start:start + v.byteLength]
+        v.byteOffset, v.buffer = offset, 0
+        view_dicts.append(delete_empty_keys(gltf_asdict(v)))
+        pad = -len(data) % alignment
+        packed.append(data + b"\0" * pad)
+        offset += len(data) + pad
+    accessors = [delete_empty_keys(gltf_asdict(a)) for a in gltf.accessors]
+    # per-clip keys, present so the dict keeps pygltflib's key order
+    gltf.asset = pygltflib.Asset(version="2.0")
+    gltf.animations = [pygltflib.Animation()]
+    gltf.scenes = [pygltflib.Scene(nodes=[0])]
+    gltf.scene = 0
+    gltf.buffers = [pygltflib.Buffer(byteLength=1)]
+    gltf.accessors = gltf.accessors or [pygltflib.Accessor()]
+    gltf.bufferViews = gltf.bufferViews or [pygltflib.BufferView()]
+    doc = delete_empty_keys(gltf_asdict(gltf))
+    part = (doc, b"".join(packed), view_dicts, accessors, tuple(roots), alignment)
+    if len(_STATIC_CACHE) >= _STATIC_CACHE_SIZE:
+        _STATIC_CACHE.pop(next(iter(_STATIC_CACHE)))
+    _STATIC_CACHE[key] = (body, part)   # the mesh object is kept alive, so its id stays its own
+    return part
+

@@ -134,3 +134,23 @@ def test_many_joints_use_unsigned_short(tmp_path):
     from motiongen.core import positions
 
     assert np.abs(read_gltf(path).positions - positions(motion)).max() < 1e-4
+
+
+@pytest.mark.parametrize("case", ["mesh", "no mesh", "joint translations", "loop", "unnamed"])
+def test_the_fast_glb_path_writes_pygltflibs_bytes(skeletons, tmp_path, case):
+    """Without an on_document hook a .glb is assembled from the static part (nodes, body mesh, skin)
+    serialised once per skeleton and mesh; it must equal, byte for byte, what pygltflib writes from the
+    whole document (a pass-through hook takes that path)."""
+    import motiongen
+
+    if case == "loop":
+        motion = motiongen.generate(count=1, seconds=2, seed=2, kind="walk", loop=True)[0]
+    else:
+        motion = random_motion(skeletons["small"], frames=9, seed=5, translations=case == "joint translations",
+                               name="" if case == "unnamed" else "clip")
+    mesh = None if case == "no mesh" else "default"
+    meta = {"seed": 1, "nothing": None, "empty": [], "nested": {"a": [], "b": "<x>"}}
+    for _ in range(2):   # the second time from the cache
+        fast = export(motion, tmp_path / "fast.glb", mesh=mesh, metadata=meta, overwrite=True)
+        slow = export(motion, tmp_path / "slow.glb", mesh=mesh, metadata=meta, overwrite=True, on_document=lambda doc: doc)
+        assert fast.read_bytes() == slow.read_bytes()
