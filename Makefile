@@ -37,7 +37,7 @@ test: $(STAMP) $(NODE_VALIDATOR) $(CHROMIUM)
 test-slow: $(STAMP) $(NODE_VALIDATOR) $(CHROMIUM)
 	$(PY) -m pytest -m slow
 
-bench: $(STAMP)
+bench: $(STAMP) $(NODE_VALIDATOR) $(CHROMIUM)
 	@if [ ! -f data/cmu30.npz ] && [ -f ../shared/data/cmu/cmu-mocap.zip ]; then \
 		$(VENV)/bin/motiongen data prepare --source ../shared/data/cmu/cmu-mocap.zip --out data/cmu30.npz; fi
 	for b in benchmarks/[a-z]*.py; do echo "== $$b"; $(PY) $$b || exit 1; done
