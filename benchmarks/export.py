@@ -78,6 +78,22 @@ def main(argv=None) -> int:
                     s = statistics.median(times)
                     label = "yes" if mesh else "no"
                     print(f"{spec.name:<6} {ext:<6} {label:<5} {s:>16.4f} {1 / s:>9.1f} {path.stat().st_size:>10,}")
+        # .glb is assembled from a part serialised once per skeleton unless an on_document hook needs the
+        # document; a pass-through hook takes the whole-document path: the same bytes, slower
+        timed = {}
+        for name, hook in (("assembled", None), ("document", lambda doc: doc)):
+            path = Path(d) / f"{name}.glb"
+            export(motion, path, overwrite=True, on_document=hook)
+            times = []
+            for _ in range(args.repeat):
+                t0 = time.perf_counter()
+                export(motion, path, overwrite=True, on_document=hook)
+                times.append(time.perf_counter() - t0)
+            timed[name] = statistics.median(times)
+        same = (Path(d) / "assembled.glb").read_bytes() == (Path(d) / "document.glb").read_bytes()
+        print(f"glb with mesh: {timed['assembled']:.4f} s/clip assembled, {timed['document']:.4f} through the whole "
+              f"pygltflib document (an on_document hook's path), ratio {timed['document'] / timed['assembled']:.1f}; "
+              f"same bytes: {same}")
     return 0
 
 

@@ -289,66 +289,102 @@ def gltf_bytes(gltf: "GLTF2", *, binary: bool) -> bytes:
 
 # --------------------------------------------------------------------------------------------------
 # the same .glb, assembled without rebuilding the static part per clip
+#
+# pygltflib rebuilds and re-serialises the whole document for every file. When most of a document is
+# the same for many files (motiongen's joint nodes, body mesh and skin per skeleton; a user rig's whole
+# document), that part is turned into dicts and packed bytes once (:func:`pack_static`), and each file
+# adds only its animation (:class:`GlbPacker`) and is written by :func:`glb_container` — the bytes
+# ``GLTF2.save_to_bytes`` writes for the whole document (tests compare them).
 
-_STATIC_CACHE: dict = {}
-_STATIC_CACHE_SIZE = 16
+
+def pack_static(gltf: "GLTF2") -> tuple[bytes, list[dict], list[dict], int]:
+    """The bufferViews of ``gltf`` (buffer 0 as its binary blob) packed as
+    ``GLTF2.buffers_to_binary_blob`` packs them — in order, each padded to the alignment — and the
+    dicts pygltflib writes for them and for the accessors: (blob, view dicts, accessor dicts, alignment).
+    Views added later come after these, so their offsets never change."""
+    from pygltflib import delete_empty_keys, gltf_asdict
+
+    blob = gltf.binary_blob() or b""
+    alignment = gltf.required_alignment()
+    packed, views, offset = [], [], 0
+    for v in gltf.bufferViews:
+        start = v.byteOffset or 0
+        data = blob[start:start + v.byteLength]
+        view = pygltflib.BufferView(**{**vars(v), "byteOffset": offset, "buffer": 0})
+        views.append(delete_empty_keys(gltf_asdict(view)))
+        pad = -len(data) % alignment
+        packed.append(data + b"\0" * pad)
+        offset += len(data) + pad
+    accessors = [delete_empty_keys(gltf_asdict(a)) for a in gltf.accessors]
+    return b"".join(packed), views, accessors, alignment
 
 
-def fast_bytes(motion: Motion, path: Path, *, mesh: Any = "default", metadata: dict | None = None) -> bytes | None:
-    """The bytes :func:`write` gives ``gather(motion, mesh, metadata)`` for a ``.glb`` (byte for byte; a
-    test compares them), or None for a ``.gltf`` (the caller then takes the document path). Exports with
-    ``on_document`` hooks take the document path too: the hook needs the document.
+def document_template(gltf: "GLTF2") -> dict:
+    """The dict pygltflib writes for ``gltf`` with placeholders for what each file fills in (asset,
+    accessors, bufferViews, animations, scenes, buffers), so that the file's dict keeps pygltflib's key
+    order. Changes ``gltf``: call it on a copy that is no longer needed."""
+    from pygltflib import delete_empty_keys, gltf_asdict
 
-    pygltflib rebuilds and re-serialises the whole document per clip — joint nodes, the body mesh and
-    the skin, the same for every clip of a skeleton; here they are serialised once per (skeleton, mesh)
-    (:func:`_static_part`) and only the asset block, the animation and the scene are new, as dicts in
-    pygltflib's key order with its empty keys left out, packed after the static bufferViews as
-    ``GLTF2.save_to_bytes`` packs them (in order, each padded to the alignment)."""
-    import json
-    import struct
+    gltf.asset = gltf.asset or pygltflib.Asset(version="2.0")
+    gltf.animations = [pygltflib.Animation()]
+    gltf.buffers = [pygltflib.Buffer(byteLength=1)]
+    gltf.accessors = gltf.accessors or [pygltflib.Accessor()]
+    gltf.bufferViews = gltf.bufferViews or [pygltflib.BufferView()]
+    return delete_empty_keys(gltf_asdict(gltf))
 
-    from pygltflib import JsonEncoder, delete_empty_keys, gltf_asdict, json_serial
 
-    if path.suffix.lower() != ".glb":
-        return None
-    body = body_for(motion, mesh)
-    doc, static_blob, static_views, static_accessors, roots, alignment = _static_part(motion.skeleton, body)
-    chunks, offset = [static_blob], len(static_blob)
-    views, accessors = list(static_views), list(static_accessors)
+class GlbPacker:
+    """One file's new float accessors and its animation, after a :func:`pack_static` part: accessor
+    and bufferView dicts as pygltflib writes them, the bytes packed with the part's alignment."""
 
-    def accessor(values: np.ndarray, minmax: bool = False) -> int:
-        nonlocal offset
+    def __init__(self, static_blob: bytes, static_views: list[dict], static_accessors: list[dict], alignment: int):
+        self.chunks, self.offset = [static_blob], len(static_blob)
+        self.views, self.accessors = list(static_views), list(static_accessors)
+        self.alignment = alignment
+
+    def accessor(self, values: np.ndarray, minmax: bool = False) -> int:
+        """A float32 accessor of ``values`` (N,) or (N, width); its index."""
         flat = np.ascontiguousarray(values, dtype=np.float32)
         n = flat.shape[0]
         flat = flat.reshape(n, -1)
         data = flat.tobytes()
-        views.append({"buffer": 0, "byteOffset": offset, "byteLength": len(data)})
-        pad = -len(data) % alignment
-        chunks.append(data + b"\0" * pad)
-        offset += len(data) + pad
-        acc = {"bufferView": len(views) - 1, "byteOffset": 0, "componentType": FLOAT, "normalized": False, "count": n,
-               "type": _TYPES[flat.shape[1]]}
+        self.views.append({"buffer": 0, "byteOffset": self.offset, "byteLength": len(data)})
+        pad = -len(data) % self.alignment
+        self.chunks.append(data + b"\0" * pad)
+        self.offset += len(data) + pad
+        acc = {"bufferView": len(self.views) - 1, "byteOffset": 0, "componentType": FLOAT, "normalized": False,
+               "count": n, "type": _TYPES[flat.shape[1]]}
         if minmax:
             acc["max"] = [float(x) for x in flat.max(axis=0)]
             acc["min"] = [float(x) for x in flat.min(axis=0)]
-        accessors.append(acc)
-        return len(accessors) - 1
+        self.accessors.append(acc)
+        return len(self.accessors) - 1
 
-    times, keyed = animation_keys(motion)
-    inp = accessor(times, minmax=True)
-    samplers, channels = [], []
-    for node, prop, values in keyed:
-        samplers.append({"input": inp, "interpolation": "LINEAR", "output": accessor(values)})
-        channels.append({"sampler": len(samplers) - 1, "target": {"node": node, "path": prop}})
-    animation = {"name": motion.name} if motion.name else {}
-    animation.update({"channels": channels, "samplers": samplers})
-    buffer_blob = b"".join(chunks)
-    data = dict(doc)
-    data["asset"] = delete_empty_keys(gltf_asdict(gather_asset(motion, metadata)))
-    data["accessors"] = accessors
-    data["bufferViews"] = views
-    data["animations"] = [animation]
-    data["scenes"] = [delete_empty_keys(gltf_asdict(pygltflib.Scene(name=motion.name, nodes=list(roots))))]
+    def animation(self, name: str, times: np.ndarray, keyed) -> dict:
+        """The animation dict of ``keyed`` channels ``(node, path, values)`` sharing the input ``times``
+        (LINEAR samplers), in the order given."""
+        inp = self.accessor(times, minmax=True)
+        samplers, channels = [], []
+        for node, prop, values in keyed:
+            samplers.append({"input": inp, "interpolation": "LINEAR", "output": self.accessor(values)})
+            channels.append({"sampler": len(samplers) - 1, "target": {"node": int(node), "path": prop}})
+        out = {"name": name} if name else {}
+        if channels:
+            out.update({"channels": channels, "samplers": samplers})
+        return out
+
+    def blob(self) -> bytes:
+        return b"".join(self.chunks)
+
+
+def glb_container(data: dict, buffer_blob: bytes, alignment: int) -> bytes:
+    """The .glb bytes of the document dict ``data`` (its ``buffers`` set to the blob's length here) and
+    the packed ``buffer_blob``, as ``GLTF2.save_to_bytes`` lays them out."""
+    import json
+    import struct
+
+    from pygltflib import JsonEncoder, json_serial
+
     data["buffers"] = [{"byteLength": len(buffer_blob)}]
     json_blob = json.dumps(data, cls=JsonEncoder, skipkeys=True, ensure_ascii=True, check_circular=True, allow_nan=False,
                            indent=None, separators=(",", ":"), default=json_serial).encode("utf-8")
@@ -360,14 +396,33 @@ def fast_bytes(motion: Motion, path: Path, *, mesh: Any = "default", metadata: d
                      struct.pack("<I", len(buffer_blob)), b"BIN\0", buffer_blob])
 
 
-def _static_part(skeleton: Skeleton, body):
-    """What every clip of (skeleton, body mesh) shares in its .glb (see :func:`fast_bytes`): the
-    document dict in pygltflib's key order (per-clip keys present as placeholders), the static
-    bufferViews packed (bytes and dicts; they come first, so their offsets never change), the
-    accessor dicts, the scene's root nodes and the chunk alignment. Cached by content (names, parents,
-    offsets) and by the mesh object."""
+_STATIC_CACHE: dict = {}
+_STATIC_CACHE_SIZE = 16
+
+
+def fast_bytes(motion: Motion, path: Path, *, mesh: Any = "default", metadata: dict | None = None) -> bytes | None:
+    """The bytes :func:`write` gives ``gather(motion, mesh, metadata)`` for a ``.glb``, assembled from the
+    joint nodes, body mesh and skin serialised once per (skeleton, mesh) (:func:`_static_part`) and this
+    clip's asset block, animation and scene; None for a ``.gltf`` (the caller then takes the document
+    path, as it does for exports with ``on_document`` hooks: the hook needs the document)."""
     from pygltflib import delete_empty_keys, gltf_asdict
 
+    if path.suffix.lower() != ".glb":
+        return None
+    doc, static, roots = _static_part(motion.skeleton, body_for(motion, mesh))
+    packer = GlbPacker(*static)
+    times, keyed = animation_keys(motion)
+    data = dict(doc)
+    data["animations"] = [packer.animation(motion.name, times, keyed)]
+    data["asset"] = delete_empty_keys(gltf_asdict(gather_asset(motion, metadata)))
+    data["accessors"], data["bufferViews"] = packer.accessors, packer.views
+    data["scenes"] = [delete_empty_keys(gltf_asdict(pygltflib.Scene(name=motion.name, nodes=list(roots))))]
+    return glb_container(data, packer.blob(), packer.alignment)
+
+
+def _static_part(skeleton: Skeleton, body):
+    """(document template, :func:`pack_static` of the joint nodes + body mesh + skin, scene roots) of
+    (skeleton, body mesh), cached by the skeleton's content and the mesh object."""
     key = (skeleton.names, tuple(int(p) for p in skeleton.parents), np.asarray(skeleton.offsets).tobytes(), id(body))
     hit = _STATIC_CACHE.get(key)
     if hit is not None and hit[0] is body:
@@ -381,30 +436,12 @@ def _static_part(skeleton: Skeleton, body):
         skin_index = gather_skin(gltf, builder, skeleton)
         gltf.nodes.append(pygltflib.Node(name="Body", mesh=mesh_index, skin=skin_index))
         roots.append(len(gltf.nodes) - 1)
-    blob = builder.blob()
-    alignment = gltf.required_alignment()
-    packed, view_dicts, offset = [], [], 0
-    for v in gltf.bufferViews:   # as GLTF2.buffers_to_binary_blob packs them
-        start = v.byteOffset or 0
-        data = blob[start:start + v.byteLength]
-        v.byteOffset, v.buffer = offset, 0
-        view_dicts.append(delete_empty_keys(gltf_asdict(v)))
-        pad = -len(data) % alignment
-        packed.append(data + b"\0" * pad)
-        offset += len(data) + pad
-    accessors = [delete_empty_keys(gltf_asdict(a)) for a in gltf.accessors]
-    # per-clip keys, present so the dict keeps pygltflib's key order
-    gltf.asset = pygltflib.Asset(version="2.0")
-    gltf.animations = [pygltflib.Animation()]
+    gltf.set_binary_blob(builder.blob())
+    static = pack_static(gltf)
     gltf.scenes = [pygltflib.Scene(nodes=[0])]
     gltf.scene = 0
-    gltf.buffers = [pygltflib.Buffer(byteLength=1)]
-    gltf.accessors = gltf.accessors or [pygltflib.Accessor()]
-    gltf.bufferViews = gltf.bufferViews or [pygltflib.BufferView()]
-    doc = delete_empty_keys(gltf_asdict(gltf))
-    part = (doc, b"".join(packed), view_dicts, accessors, tuple(roots), alignment)
+    part = (document_template(gltf), static, tuple(roots))
     if len(_STATIC_CACHE) >= _STATIC_CACHE_SIZE:
         _STATIC_CACHE.pop(next(iter(_STATIC_CACHE)))
     _STATIC_CACHE[key] = (body, part)   # the mesh object is kept alive, so its id stays its own
     return part
-

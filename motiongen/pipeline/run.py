@@ -393,12 +393,11 @@ def process_chunk(job: Job, chunk: Chunk, out_dir: str, skip: frozenset[str], ho
 
         rig, mapping = rig_for(group.rig, group.rig_map)
         anims = [None] * len(prepared)
+        # every prepared clip is at the group's fps (prepare resamples), as retarget_many needs
         plain = [i for i, (_, _, _, motion, _) in enumerate(prepared) if not isinstance(motion.meta.get("loop"), dict)]
-        for fps in sorted({prepared[i][3].fps for i in plain}):   # retarget_many takes one fps
-            same = [i for i in plain if prepared[i][3].fps == fps]
-            for i, anim in zip(same, retarget_many([(prepared[i][3], contacts_of(prepared[i][0], prepared[i][3])) for i in same],
-                                                   rig, mapping)):
-                anims[i] = anim
+        together = retarget_many([(prepared[i][3], contacts_of(prepared[i][0], prepared[i][3])) for i in plain], rig, mapping)
+        for i, anim in zip(plain, together):
+            anims[i] = anim
         for i, (k, _, _, motion, _) in enumerate(prepared):
             if anims[i] is None:   # a seamless loop: retargeted as a ring, the closing key in glTF
                 anims[i] = retarget_loop(motion, rig, mapping, loop_travel(motion.meta["loop"]), contacts=contacts_of(k, motion))

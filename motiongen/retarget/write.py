@@ -190,112 +190,46 @@ def _write_gltf(anim: RigAnimation, path: Path, meta: dict, on_document=None) ->
 
 
 def _glb_base(rig):
-    """What every clip's glb of a glTF rig shares, worked out once per rig (cached in ``rig.extra``): the
-    document as pygltflib writes it (a dict in its key order, delete_empty_keys applied), the rig's
-    bufferViews packed as ``GLTF2.buffers_to_binary_blob`` packs them (their bytes and their dicts: the
-    rig's views always come first, so their offsets never change), its accessors and its asset block."""
+    """What every clip's glb of a glTF rig shares, worked out once per rig (cached in ``rig.extra``):
+    the document template, the rig's packed bufferViews and accessors
+    (:func:`motiongen.exporters.gltf.pack_static`) and its asset block."""
     cache = rig.extra.get("_glb_base")
-    if cache is not None:
-        return cache
-    import pygltflib
-    from pygltflib import delete_empty_keys, gltf_asdict
+    if cache is None:
+        from motiongen.exporters.gltf import document_template, pack_static
 
-    gltf = _embedded_doc(rig)
-    blob = gltf.binary_blob() or b""
-    alignment = gltf.required_alignment()
-    packed, view_dicts, offset = [], [], 0
-    for v in gltf.bufferViews:
-        start = v.byteOffset or 0
-        data = blob[start:start + v.byteLength]
-        view = copy.copy(v)
-        view.byteOffset, view.buffer = offset, 0
-        view_dicts.append(delete_empty_keys(gltf_asdict(view)))
-        pad = -len(data) % alignment
-        packed.append(data + b"\0" * pad)
-        offset += len(data) + pad
-    accessors = [delete_empty_keys(gltf_asdict(a)) for a in gltf.accessors]
-    asset = copy.deepcopy(gltf.asset)
-    # the keys every clip fills in, present so the dict keeps pygltflib's key order
-    gltf.animations = [pygltflib.Animation()]
-    gltf.buffers = [pygltflib.Buffer(byteLength=1)]
-    gltf.accessors = gltf.accessors or [pygltflib.Accessor()]
-    gltf.bufferViews = gltf.bufferViews or [pygltflib.BufferView()]
-    doc = delete_empty_keys(gltf_asdict(gltf))
-    cache = rig.extra["_glb_base"] = (doc, b"".join(packed), view_dicts, accessors, asset, alignment)
+        gltf = _embedded_doc(rig)
+        static = pack_static(gltf)
+        asset = copy.deepcopy(gltf.asset)
+        cache = rig.extra["_glb_base"] = (document_template(gltf), static, asset)
     return cache
 
 
 def _fast_glb_bytes(anim: RigAnimation, meta: dict) -> bytes:
     """The .glb that the pygltflib path of :func:`_write_gltf` writes (byte for byte; a test compares
-    them), assembled from :func:`_glb_base` and this clip's animation alone. The pygltflib path copies,
-    rebuilds and re-serialises the rig's whole document (mesh, skin, materials) for every clip; here
-    only the animation's accessors, bufferViews and channels are new (as dicts in pygltflib's key order
-    and with its empty keys left out), packed after the rig's views as ``GLTF2.save_to_bytes`` packs them."""
-    import json
-    import struct
+    them), assembled from :func:`_glb_base` and this clip's animation alone
+    (:class:`motiongen.exporters.gltf.GlbPacker`)."""
+    from pygltflib import delete_empty_keys, gltf_asdict
 
-    from pygltflib import JsonEncoder, delete_empty_keys, gltf_asdict, json_serial
-
-    from motiongen.exporters.gltf import _TYPES, FLOAT
+    from motiongen.exporters.gltf import GlbPacker, glb_container
 
     rig = anim.rig
-    doc, base_blob, base_views, base_accessors, base_asset, alignment = _glb_base(rig)
-    chunks = [base_blob]
-    offset = len(base_blob)
-    views = list(base_views)
-    accessors = list(base_accessors)
-    samplers, channels = [], []
-
-    def accessor(values: np.ndarray, minmax: bool = False) -> int:
-        nonlocal offset
-        flat = np.ascontiguousarray(values, dtype=np.float32)
-        n = flat.shape[0]
-        flat = flat.reshape(n, -1)
-        data = flat.tobytes()
-        views.append({"buffer": 0, "byteOffset": offset, "byteLength": len(data)})
-        pad = -len(data) % alignment
-        chunks.append(data + b"\0" * pad)
-        offset += len(data) + pad
-        acc = {"bufferView": len(views) - 1, "byteOffset": 0, "componentType": FLOAT, "normalized": False, "count": n,
-               "type": _TYPES[flat.shape[1]]}
-        if minmax:
-            acc["max"] = [float(x) for x in flat.max(axis=0)]
-            acc["min"] = [float(x) for x in flat.min(axis=0)]
-        accessors.append(acc)
-        return len(accessors) - 1
-
+    doc, static, base_asset = _glb_base(rig)
+    packer = GlbPacker(*static)
     times, q, translations = _animation_keys(anim)
-    inp = accessor(times, minmax=True)
+    keyed = []
     for j, node in enumerate(rig.joint_nodes):
-        for prop, values in (("translation", translations[:, j]), ("rotation", q[:, j])):
-            if prop == "translation" and j not in anim.moving:
-                continue
-            out = accessor(values)
-            samplers.append({"input": inp, "interpolation": "LINEAR", "output": out})
-            channels.append({"sampler": len(samplers) - 1, "target": {"node": node, "path": prop}})
-    buffer_blob = b"".join(chunks)
+        if j in anim.moving:
+            keyed.append((node, "translation", translations[:, j]))
+        keyed.append((node, "rotation", q[:, j]))
     asset = copy.copy(base_asset)
     extras = dict(asset.extras or {}) if isinstance(asset.extras, dict) else {}
     extras["motiongen"] = meta
     asset.extras = extras
-    animation = {"name": anim.name} if anim.name else {}
-    if channels:
-        animation["channels"] = channels
-        animation["samplers"] = samplers
     data = dict(doc)
     data["asset"] = delete_empty_keys(gltf_asdict(asset))
-    data["accessors"] = accessors
-    data["bufferViews"] = views
-    data["animations"] = [animation]
-    data["buffers"] = [{"byteLength": len(buffer_blob)}]
-    json_blob = json.dumps(data, cls=JsonEncoder, skipkeys=True, ensure_ascii=True, check_circular=True, allow_nan=False,
-                           indent=None, separators=(",", ":"), default=json_serial).encode("utf-8")
-    header_len = 12
-    json_blob += b" " * (-(header_len + len(json_blob)) % alignment)
-    length = header_len + 8 * 2 + len(json_blob) + len(buffer_blob)
-    return b"".join([b"glTF", struct.pack("<I", 2), struct.pack("<I", length),
-                     struct.pack("<I", len(json_blob)), b"JSON", json_blob,
-                     struct.pack("<I", len(buffer_blob)), b"BIN\0", buffer_blob])
+    data["animations"] = [packer.animation(anim.name, times, keyed)]
+    data["accessors"], data["bufferViews"] = packer.accessors, packer.views
+    return glb_container(data, packer.blob(), packer.alignment)
 
 
 # ---- USD -----------------------------------------------------------------------------------------

@@ -24,7 +24,7 @@
     queue: [], loading: 0, parsedOrder: [], errors: [], viewerScriptMs: performance.now(),
     // timings, ms since navigation started (performance.now()'s origin)
     dataMs: null, tilesBuiltMs: null, firstTileMs: null, allVisibleMs: null, initialVisible: null, viewer: null, frameCount: 0,
-    cursor: 0, tileDraws: 0, received: new Set(),
+    tileDraws: 0, received: new Set(),
   };
 
   // ------------------------------------------------------------------------------------------------
@@ -850,6 +850,5 @@
     visibleIds() { return [...state.visible].map((t) => t.id).sort((a, b) => a - b); },
     open(id) { openViewer(state.tiles[id]); },
     close: closeViewer,
-    load_tile(id) { requestPayload(state.tiles[id]); },
   };
 })();
