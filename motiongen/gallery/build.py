@@ -31,7 +31,7 @@ import os
 import time
 from dataclasses import dataclass, field
 from importlib import resources
-from pathlib import Path
+from pathlib import Path, PurePosixPath
 
 import numpy as np
 
@@ -90,9 +90,11 @@ def write_gallery(out_dir: str | Path, *, title: str | None = None, progress: bo
         raise ValidationError(f"{out_dir}: no {MANIFEST_NAME} (or shard manifests) with assets in it; "
                               "run motiongen export or motiongen run into this folder first")
     job_sha = _job_sha256(out_dir)
-    clips: dict[tuple[str, int, int], list] = {}
+    # A clip's files share their path up to the extension (formats differ only there); group, index
+    # and seed alone do not tell clips apart: two runs into one folder can both have clip 0, seed 0.
+    clips: dict[tuple[str, int, int, str], list] = {}
     for r in records.values():   # manifest order: group order, then index, then format
-        clips.setdefault((r.group, r.index, r.seed), []).append(r)
+        clips.setdefault((r.group, r.index, r.seed, str(PurePosixPath(r.path).with_suffix(""))), []).append(r)
 
     gallery_dir = out_dir / GALLERY_FOLDER
     assets_dir = gallery_dir / ASSETS_FOLDER
@@ -106,7 +108,7 @@ def write_gallery(out_dir: str | Path, *, title: str | None = None, progress: bo
         from tqdm import tqdm
 
         bar = tqdm(total=len(items), unit="clip", desc="gallery", leave=True)
-    for tile_id, ((group, index, seed), recs) in enumerate(items):
+    for tile_id, (_, recs) in enumerate(items):
         recs = sorted(recs, key=lambda r: (PLAY_ORDER.index(r.format) if r.format in PLAY_ORDER else 99, r.path))
         source = None
         for r in recs:

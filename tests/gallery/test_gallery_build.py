@@ -147,3 +147,19 @@ def test_the_viewer_uses_only_what_the_bundle_exports():
     entry = (ROOT / "tools" / "gallery-vendor.js").read_text()
     exported = set(re.findall(r"\b([A-Za-z0-9_]+)\b", entry[entry.index("const THREE = {"):entry.index("};")]))
     assert used and used <= exported, sorted(used - exported)
+
+
+def test_two_runs_into_one_folder_keep_their_clips_apart(tmp_path):
+    """Clips of two exports into one folder can share group, index and seed (a walk and a run, both
+    clip 0 with seed 7): each is its own tile, with its own files."""
+    import motiongen
+
+    out = tmp_path / "out"
+    for kind in ("walk", "run"):
+        motiongen.run({"output": str(out), "assets": [{"kind": kind, "count": 1, "seconds": 1, "seed": 7,
+                                                       "formats": ["glb", "bvh"], "name": kind + "/{seed}"}]})
+    write_gallery(out)
+    tiles = tiles_of(out)
+    assert [t["kinds"] for t in tiles] == [["walk"], ["run"]] or [t["kinds"] for t in tiles] == [["run"], ["walk"]]
+    assert sorted(f["path"] for t in tiles for f in t["files"]) == ["run/7.bvh", "run/7.glb", "walk/7.bvh", "walk/7.glb"]
+    assert all({f["path"].split("/")[0] for f in t["files"]} == set(t["kinds"]) for t in tiles)
