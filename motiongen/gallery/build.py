@@ -208,7 +208,7 @@ def _tile(tile_id: int, recs: list, source) -> dict:
         others.append([str(key)[:80], text[:_EXTRA_TEXT_LIMIT]])
     ik = first.ik
     return {
-        "id": tile_id, "name": Path(first.path).stem, "group": first.group, "index": first.index, "seed": first.seed,
+        "id": tile_id, "name": str(PurePosixPath(first.path).with_suffix("")), "group": first.group, "index": first.index, "seed": first.seed,
         "model": first.model, "kinds": kinds, "kind_requested": requested,
         "seconds": round(first.frames / first.fps, 4), "frames": first.frames, "fps": first.fps,
         "play_format": None if source is None else source.format,
