@@ -36,6 +36,7 @@ from motiongen.schemas.job import FORMAT_EXTENSIONS, AssetGroup, AssetRecord, IK
 from motiongen.registry import DEFAULT_MODEL  # noqa: E402
 # The bank that projects seed-model clips onto real motion (--project).
 PROJECTOR_MODEL = "genmm"
+MANIFEST_INTERVAL_S = 5.0   # a running batch rewrites its manifest at most this often (journals hold the rest)
 
 
 @dataclass(frozen=True)
@@ -330,6 +331,13 @@ def segment_record(segments: list[dict], fps: float) -> dict:
 
 def process_chunk(job: Job, chunk: Chunk, out_dir: str, skip: frozenset[str], hooks=None) -> tuple[list[AssetRecord], list[str]]:
     """Sample, solve and write one chunk; returns the records of the assets written and failures."""
+    from motiongen.core.threads import single_blas_thread
+
+    with single_blas_thread():   # clip-sized products: faster on one BLAS thread (motiongen.core.threads)
+        return _process_chunk(job, chunk, out_dir, skip, hooks)
+
+
+def _process_chunk(job: Job, chunk: Chunk, out_dir: str, skip: frozenset[str], hooks=None) -> tuple[list[AssetRecord], list[str]]:
     from motiongen.core.motion import PositionBatch
     from motiongen.exporters import export as export_motion
     from motiongen.exporters.mesh import body_mesh
@@ -533,8 +541,11 @@ def _request_stop(signum, frame):
 
 
 def _worker_init():
+    from motiongen.core.threads import one_thread_per_process
+
     signal.signal(signal.SIGTERM, _request_stop)
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    one_thread_per_process()   # one worker per core: more threads per worker only contend
 
 
 def _worker_chunk(args):
@@ -646,13 +657,21 @@ def _run_job_in(job: Job, out_dir: Path, chunks: list[Chunk], hooks, t0: float, 
         signal.signal(signal.SIGTERM, _request_stop)
         _STOP["requested"] = False
 
+        last_manifest = [float("-inf")]
+
         def absorb(records, failures):
             nonlocal done_assets
             for r in records:
                 kept[r.path] = r
             summary.written.extend(records)
             summary.failed.extend(failures)
-            summary.manifest = mf.write_manifest(out_dir, list(kept.values()), jsha, shard, order)
+            # Every finished asset is already in its worker's journal (a killed run loses nothing), so the
+            # manifest, which grows with the batch, is rewritten at most every MANIFEST_INTERVAL_S and at the end:
+            # rewriting it after every chunk made a 2,000-clip batch quadratic (0.13 s per write at 1,200 records).
+            now = time.perf_counter()
+            if now - last_manifest[0] >= MANIFEST_INTERVAL_S:
+                summary.manifest = mf.write_manifest(out_dir, list(kept.values()), jsha, shard, order)
+                last_manifest[0] = now
             done_assets += len(records) + len(failures)
             if bar is not None:
                 bar.update(len(records) + len(failures))
@@ -670,8 +689,6 @@ def _run_job_in(job: Job, out_dir: Path, chunks: list[Chunk], hooks, t0: float, 
                     if _STOP["requested"]:
                         break
                     absorb(*process_chunk(job, c, str(out_dir), skip, hooks))
-            if summary.manifest is None:
-                summary.manifest = mf.write_manifest(out_dir, list(kept.values()), jsha, shard, order)
             # every journaled asset is in the manifest now (absorb saw it, or the next run's load will)
             journaled = mf.load_records(out_dir)
             for p, r in journaled.items():

@@ -162,11 +162,11 @@ def test_integer_code_search_is_exact_and_batch_independent():
         alone = S.code_search(lev, index, q[m:m + 1], 4, block=1000)[0]
         assert set(alone[alone >= 0]) == set(whole[m][whole[m] >= 0])
     # the float32 score of integer codes equals the exact integer arithmetic
-    codes = index.augmented.numpy().astype(np.int64)
+    codes = index.augmented.astype(np.int64)
     qc = index.encode(q.reshape(len(q), -1)).astype(np.int64)
     exact = 2 * qc @ codes[:, :-1].T + codes[:, -1][None, :]
-    qa = torch.from_numpy(np.concatenate([2.0 * qc, np.ones((len(q), 1))], axis=1).astype(np.float32))
-    assert np.array_equal((qa @ index.augmented.T).numpy().astype(np.int64), exact)
+    qa = np.concatenate([2.0 * qc, np.ones((len(q), 1))], axis=1).astype(np.float32)
+    assert np.array_equal((qa @ index.augmented.T).astype(np.int64), exact)
     # a tied twin comes with its original: the set holds whole tie groups
     twins = lev.patch_offsets[-2]
     first = S.code_search(lev, index, lev.gather(np.array([0])), 1)[0]

@@ -23,6 +23,7 @@ import numpy as np
 import torch
 
 from motiongen.core.motion import PositionBatch
+from motiongen.core.threads import single_blas_thread
 from motiongen.errors import ValidationError
 from motiongen.models.base import Generator
 from motiongen.models.genmm.bank import CONTACT_BLOCK, label_contacts, matching_weights
@@ -201,12 +202,13 @@ class GenMMGenerator(Generator):
             schedule = self.schedule_for(segments)
         reject = self._is_copy if self.novelty_threshold_m is not None else None
         out, runs, sources = [], [], []
-        for s in range(0, len(seeds), SYNTH_CHUNK):
-            res = syn.run([np.random.default_rng(int(x)) for x in seeds[s:s + SYNTH_CHUNK]], int(frames), reject=reject,
-                          schedule=schedule, cyclic=loop)
-            out.append(res.X)
-            runs.append(res.runs)
-            sources += [self._source_summary(row) for row in res.trials]
+        with single_blas_thread():   # clip-sized products run faster on one BLAS thread (motiongen.core.threads)
+            for s in range(0, len(seeds), SYNTH_CHUNK):
+                res = syn.run([np.random.default_rng(int(x)) for x in seeds[s:s + SYNTH_CHUNK]], int(frames), reject=reject,
+                              schedule=schedule, cyclic=loop)
+                out.append(res.X)
+                runs.append(res.runs)
+                sources += [self._source_summary(row) for row in res.trials]
         # handed to batch() with the clips (see Generator._sample_request): provenance of each clip
         self._made = {"longest_source_run": [float(r) for r in np.concatenate(runs)], "sources": sources, "loop": loop}
         return torch.from_numpy(np.concatenate(out) / self.weights)   # z-scores, float64

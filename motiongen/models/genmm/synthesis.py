@@ -148,7 +148,7 @@ class CodeIndex:
     mean: np.ndarray      # (p·F,)
     basis: np.ndarray     # (p·F, D) float64, orthonormal columns
     scale: float          # code = round((patch - mean) @ basis * scale), clipped to +-CODE_LIMIT
-    augmented: torch.Tensor   # (B, D+1) float32 integers: the codes and -|code|^2, for the score matmul
+    augmented: np.ndarray     # (B, D+1) float32 integers: the codes and -|code|^2, for the score matmul
 
     def encode(self, patches: np.ndarray) -> np.ndarray:
         """(M, p·F) float64 -> (M, D) integer-valued float64 codes."""
@@ -182,7 +182,7 @@ def build_codes(level: Level, mean: np.ndarray, basis: np.ndarray) -> CodeIndex:
     scale = CODE_LIMIT / max(float(np.abs(raw).max()), 1e-12)
     codes = np.clip(np.rint(raw * scale), -CODE_LIMIT, CODE_LIMIT)
     augmented = np.concatenate([codes, -(codes.astype(np.int64) ** 2).sum(1, keepdims=True)], axis=1)
-    return CodeIndex(mean, basis, scale, torch.from_numpy(augmented.astype(np.float32)))
+    return CodeIndex(mean, basis, scale, np.ascontiguousarray(augmented, dtype=np.float32))
 
 
 def exact_choice(level: Level, queries: np.ndarray, candidates: np.ndarray) -> np.ndarray:
@@ -200,14 +200,17 @@ def exact_choice(level: Level, queries: np.ndarray, candidates: np.ndarray) -> n
     if rows.size == 0:
         raise ValidationError("no valid candidate patch for some query")
     cand = order[rows, cols]
-    diff = level.gather(cand) - queries[rows].astype(np.float32)
-    d = (diff * diff).sum(axis=(-2, -1))
-    # per query: smallest distance, then smallest index (cand is ascending within a row)
-    pick = np.lexsort((cand, d, rows))
-    first = np.ones(pick.size, dtype=bool)
-    first[1:] = rows[pick][1:] != rows[pick][:-1]
+    diff = level.gather(cand)
+    diff -= queries.astype(np.float32)[rows]
+    np.square(diff, out=diff)
+    d = diff.sum(axis=(-2, -1))
+    # per query: smallest distance, then smallest index. rows ascend (np.nonzero's row-major order) and
+    # cand ascends within a row, so the first frame of a row at its minimum is the lowest index there
+    starts = np.flatnonzero(np.r_[True, rows[1:] != rows[:-1]])
+    at_min = np.flatnonzero(d == np.repeat(np.minimum.reduceat(d, starts), np.diff(np.r_[starts, d.size])))
+    first = at_min[np.r_[True, rows[at_min][1:] != rows[at_min][:-1]]]
     out = np.full(M, -1, dtype=np.int64)
-    out[rows[pick][first]] = cand[pick][first]
+    out[rows[first]] = cand[first]
     if np.any(out < 0):
         raise ValidationError("no valid candidate patch for some query")
     return out
@@ -220,7 +223,8 @@ def code_search(level: Level, index: CodeIndex, queries: np.ndarray, k: int, exc
 
     The score 2 q.b - |b|^2 (= |q|^2 - |q - b|^2) comes from one float32 matmul of integer codes
     augmented by a column: every partial sum is an integer below 2^24, so it is exact whatever the
-    BLAS blocking or thread count. The set returned is every patch scoring at least the k-th best
+    BLAS, its blocking or thread count (numpy's BLAS runs this skinny (M, 33) x (33, B) product about
+    3x faster than torch's on one core; the result is the same integers). The set returned is every patch scoring at least the k-th best
     score (so all of a group tied at the k-th place: the set never depends on the order topk happens
     to meet equal scores); a tie group too large for the margin is redone with the bank index as
     tie-breaker. ``exclude_trial`` (M,): a trial whose patches query m must not use (-1: none);
@@ -228,23 +232,23 @@ def code_search(level: Level, index: CodeIndex, queries: np.ndarray, k: int, exc
     """
     M = queries.shape[0]
     q = index.encode(queries.reshape(M, -1))
-    qa = torch.from_numpy(np.concatenate([2.0 * q, np.ones((M, 1))], axis=1).astype(np.float32))
+    qa = np.concatenate([2.0 * q, np.ones((M, 1))], axis=1).astype(np.float32)
     B = level.num_patches
     k = min(k, B)
     kk = min(k + TIE_MARGIN, B)
     if exclude_trial is not None:
-        trials = torch.from_numpy(level.patch_trial(np.arange(B)))
-        excl = torch.from_numpy(np.asarray(exclude_trial, dtype=np.int64))
-    barred = None if allowed is None else torch.from_numpy(~np.asarray(allowed, dtype=bool))
+        trials = level.patch_trial(np.arange(B))
+        excl = np.asarray(exclude_trial, dtype=np.int64)
+    barred = None if allowed is None else ~np.asarray(allowed, dtype=bool)
     vals, idxs = [], []
     for s in range(0, B, block):
         e = min(B, s + block)
         score = qa @ index.augmented[s:e].T                               # (M, e-s) exact integers
         if exclude_trial is not None:
-            score[trials[None, s:e] == excl[:, None]] = float("-inf")
+            score[trials[None, s:e] == excl[:, None]] = -np.inf
         if barred is not None:
-            score[:, barred[s:e]] = float("-inf")
-        v, i = torch.topk(score, min(kk, e - s), dim=1, largest=True, sorted=False)
+            score[:, barred[s:e]] = -np.inf
+        v, i = torch.topk(torch.from_numpy(score), min(kk, e - s), dim=1, largest=True, sorted=False)
         vals.append(v)
         idxs.append(i + s)
     v, pos = torch.topk(torch.cat(vals, dim=1), kk, dim=1, largest=True, sorted=True)
@@ -262,20 +266,20 @@ def code_search(level: Level, index: CodeIndex, queries: np.ndarray, k: int, exc
     return idx
 
 
-def _exact_topk_rows(qa: torch.Tensor, index: CodeIndex, k: int, exclude, block: int = 16384, barred=None) -> np.ndarray:
+def _exact_topk_rows(qa: np.ndarray, index: CodeIndex, k: int, exclude, block: int = 16384, barred=None) -> np.ndarray:
     """Rows whose k-th best score ties: their k best with ties broken by the lower bank index."""
     B = index.augmented.shape[0]
     keys, idxs = [], []
     for s in range(0, B, block):
         e = min(B, s + block)
-        score = (qa @ index.augmented[s:e].T).double()                  # exact integers
+        score = (qa @ index.augmented[s:e].T).astype(np.float64)        # exact integers
         if exclude is not None:
             trials, t = exclude
-            score[trials[None, s:e] == t[:, None]] = float("-inf")
+            score[trials[None, s:e] == t[:, None]] = -np.inf
         if barred is not None:
-            score[:, barred[s:e]] = float("-inf")
-        key = score * B - torch.arange(s, e, dtype=torch.float64)[None, :]   # exact: |score| < 2^24, B < 2^29
-        val, ind = torch.topk(key, min(k, e - s), dim=1, largest=True, sorted=False)
+            score[:, barred[s:e]] = -np.inf
+        key = score * B - np.arange(s, e, dtype=np.float64)[None, :]    # exact: |score| < 2^24, B < 2^29
+        val, ind = torch.topk(torch.from_numpy(key), min(k, e - s), dim=1, largest=True, sorted=False)
         keys.append(val)
         idxs.append(ind + s)
     val, pos = torch.topk(torch.cat(keys, dim=1), k, dim=1, largest=True, sorted=True)
