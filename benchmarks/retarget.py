@@ -84,7 +84,7 @@ def fidelity_table(rigs: dict[str, Path]) -> None:
         ratio = max(r["skating_rig_mps"] / max(r["skating_source_mps"], 1e-9) for r in rows)
         print(f"{name:10s} {max(r['angle_median_deg'] for r in rows):10.2f} / {max(r['angle_max_deg'] for r in rows):5.1f}"
               f" {ratio:19.2f} {max(abs(r['contact_floor_median_m']) for r in rows) * 100:13.1f} / "
-              f"{max(r['contact_floor_p95_m'] for r in rows) * 100:.1f} / {max(r['contact_floor_max_m'] for r in rows) * 100:.1f}"
+              f"{max(r['contact_floor_p95_m'] for r in rows) * 100:.2f} / {max(r['contact_floor_max_m'] for r in rows) * 100:.2f}"
               f" {max(r['source_floor_p95_m'] for r in rows) * 100:14.1f}")
 
 

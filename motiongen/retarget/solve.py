@@ -350,8 +350,20 @@ def retarget_many(items, rig: Rig, mapping: JointMap, *, blend_s: float = PIN_BL
     src_toe_y = feet_src[:, [1, 3], 1]
     on_floor = contacts_all[:, [1, 3]] & (np.abs(src_toe_y - toe_planted) <= 0.01)
     toe_rest = np.array([P_rest[jm[f"{s}ToeBase"], 1] if f"{s}ToeBase" in jm else np.nan for s in ("Left", "Right")])
-    toe_heights = np.where(on_floor, toe_rest[None] + scale * (src_toe_y - toe_planted), np.nan)
-    _plant_feet(anim, Qw, scales, jm, contacts_all, max(1, int(round(blend_s * motion.fps))), bounds, toe_heights)
+    # (the source's offset from its planted height carried over, scaled down for a smaller rig but never up:
+    # a planted foot's centimetre of noise is no bigger on a bigger character)
+    shrink = min(float(scale), 1.0)
+    toe_heights = np.where(on_floor, toe_rest[None] + shrink * (src_toe_y - toe_planted), np.nan)
+    # the same for the ankles: where the source's heel is down, the rig's ankle is at its rest height plus the
+    # source's offset (the transferred leg directions alone leave the rig's ankle up to 2 cm off the floor:
+    # its leg proportions are not the source's)
+    ankle_planted = IKConfig().planted_height_m[0]
+    src_ankle_y = feet_src[:, [0, 2], 1]
+    heel_down = contacts_all[:, [0, 2]] & (np.abs(src_ankle_y - ankle_planted) <= 0.01)
+    ankle_rest = P_rest[[jm["LeftFoot"], jm["RightFoot"]], 1]
+    ankle_heights = np.where(heel_down, ankle_rest[None] + shrink * (src_ankle_y - ankle_planted), np.nan)
+    _plant_feet(anim, Qw, scales, jm, contacts_all, max(1, int(round(blend_s * motion.fps))), bounds, toe_heights,
+                ankle_heights)
     meta = {"scale": float(scale), "lift_m": float(lift), "mapping": mapping.names(rig)}
     return [RigAnimation(rig, anim.rotations[a:b], anim.translations[a:b], m.fps, tuple(moving), m.name, dict(meta))
             for (m, _), a, b in zip(items, bounds[:-1], bounds[1:])]
@@ -377,8 +389,61 @@ def _detect_contacts(feet: np.ndarray, fps: float) -> np.ndarray:
                            cfg.contact_min_frames, cfg.contact_max_drift_m, int(round(cfg.contact_smooth_s * fps / 2)))
 
 
+def floor_ramp(heights: np.ndarray, current: np.ndarray, blend: int, bounds: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Height targets (T, K) m for foot joints at ``current`` heights (T, K) that must be on the floor at
+    ``heights`` (T, K; NaN where they need not): exactly ``heights`` on every such frame (a planted foot's
+    first and last frames included), and on the ``blend`` frames before and after, the nearest such frame's
+    correction (its target minus its current height) fading linearly to 0, so the foot meets and leaves
+    the transferred motion without a pop. Returns (targets, weights (T, K): 1 on the floor, the fade
+    around it, 0 elsewhere). Fades never cross the clips' ``bounds``."""
+    T, K = heights.shape
+    on = np.isfinite(heights)
+    weights = np.zeros((T, K))
+    targets = np.array(current, dtype=np.float64, copy=True)
+    for a, b in zip(bounds[:-1], bounds[1:]):
+        o = on[a:b]
+        if not o.any():
+            continue
+        t = np.arange(b - a)[:, None]
+        last = np.maximum.accumulate(np.where(o, t, -(1 << 30)), axis=0)                 # latest on-frame <= t
+        nxt = np.flip(np.minimum.accumulate(np.flip(np.where(o, t, 1 << 30), axis=0), axis=0), axis=0)   # next >= t
+        near = np.clip(np.where(t - last <= nxt - t, last, nxt), 0, b - a - 1)
+        w = np.clip(1.0 - np.abs(near - t) / float(blend + 1), 0.0, 1.0)
+        cols = np.broadcast_to(np.arange(K), o.shape)
+        delta = np.nan_to_num(heights[a:b][near, cols] - current[a:b][near, cols])
+        weights[a:b] = w
+        targets[a:b] = current[a:b] + w * delta
+    return targets, weights
+
+
+def _reach_drop(reach: np.ndarray, length: np.ndarray, active: np.ndarray, blend: int, bounds: np.ndarray) -> np.ndarray:
+    """(T,) m the hips must come down so that every active leg (``active`` (T, 2)) reaches its target:
+    ``reach`` (T, 2, 3) hip-to-target vectors, ``length`` (2,) the legs' reach. Where a target lies beyond
+    a leg's reach below the hip, the drop is what brings it within; spread over ``blend`` frames either
+    side (a running maximum, then a mean of the same width, which never falls below the need) so the body
+    eases down and up instead of stepping."""
+    horizontal = reach[..., 0] ** 2 + reach[..., 2] ** 2
+    room = np.sqrt(np.maximum(length[None, :] ** 2 - horizontal, 0.0))
+    need = np.where(active & (horizontal < length[None, :] ** 2), np.maximum(-reach[..., 1] - room, 0.0), 0.0).max(axis=1)
+    out = np.zeros_like(need)
+    for a, b in zip(bounds[:-1], bounds[1:]):
+        x = need[a:b]
+        if not x.any():
+            continue
+        pad = np.pad(x, blend)
+        widest = np.max(np.stack([pad[k:k + len(x)] for k in range(2 * blend + 1)]), axis=0)
+        pad = np.pad(widest, blend)
+        out[a:b] = np.mean(np.stack([pad[k:k + len(x)] for k in range(2 * blend + 1)]), axis=0)
+    return out
+
+
+def _affine_vector(M: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """The linear part of M (4, 4) applied to vectors v (..., 3), elementwise (see :func:`_affine`)."""
+    return v[..., 0:1] * M[:3, 0] + v[..., 1:2] * M[:3, 1] + v[..., 2:3] * M[:3, 2]
+
+
 def _plant_feet(anim: RigAnimation, Qw: np.ndarray, scales: np.ndarray, jm, contacts: np.ndarray, blend: int,
-                bounds: np.ndarray, toe_heights: np.ndarray | None = None) -> None:
+                bounds: np.ndarray, toe_heights: np.ndarray | None = None, ankle_heights: np.ndarray | None = None) -> None:
     """Pin each planted ankle at its mean floor position (x, z) over the contact (two-bone IK of thigh and shin, the
     knee in the transferred bend plane; the foot keeps its world turn), ramped in and out over ``blend``
     frames inside the contact: the legs' directions change only as much as stopping the slide needs.
@@ -403,9 +468,22 @@ def _plant_feet(anim: RigAnimation, Qw: np.ndarray, scales: np.ndarray, jm, cont
     target, w = np.empty_like(ankle), np.empty(ankle_contact.shape)          # (T, 2, 3), (T, 2)
     for a, b in zip(bounds[:-1], bounds[1:]):
         target[a:b], w[a:b] = pinned_targets(ankle[a:b], ankle_contact[a:b], blend)
-    target[..., 1] = ankle[..., 1]   # pinned over the floor only: the height stays the source's (a heel that rises, rises)
+    # pinned over the floor; the height stays the transferred one (a heel that rises, rises) except where the
+    # source's heel is down: there it is ``ankle_heights`` (T, 2) m, faded in and out around those frames
+    target[..., 1] = ankle[..., 1]
+    if ankle_heights is not None:
+        target[..., 1], wh = floor_ramp(ankle_heights, ankle[..., 1], blend, bounds)
+        w = np.maximum(w, wh)
     l1 = np.linalg.norm(P_rest[legs] - P_rest[ups], axis=-1)                   # (2,)
     l2 = np.linalg.norm(P_rest[feet] - P_rest[legs], axis=-1)
+    drop = _reach_drop(target - hip, (l1 + l2) * (1 - 1e-4), w > 0, blend, bounds)
+    if drop.any():
+        # a leg too short for its planted foot (a heel strike on a straight leg, other proportions): the whole
+        # body comes down by the few millimetres it needs, instead of the foot floating
+        root = anim.moving[0]
+        anim.translations[:, root] += _affine_vector(np.linalg.inv(rig.above), drop[:, None] * np.array([0.0, -1.0, 0.0]))
+        down = drop[:, None, None] * np.array([0.0, 1.0, 0.0])
+        hip, knee, ankle = hip - down, knee - down, ankle - down     # the legs as they are now (targets stay)
     reach = target - hip
     dist = np.linalg.norm(reach, axis=-1)
     D = np.clip(dist, np.abs(l1 - l2) + 1e-6, (l1 + l2) * (1 - 1e-6))
@@ -440,10 +518,9 @@ def _plant_feet(anim: RigAnimation, Qw: np.ndarray, scales: np.ndarray, jm, cont
 
 def _pitch_feet(anim, Qw, scales, jm, ups, feet, legs, toe_heights, blend: int, bounds, hip) -> None:
     """Where the source's toe is on the floor, tip the rig's foot about its ankle so the toe is at its
-    height (``toe_heights`` (T, 2) m, NaN elsewhere), ramped in and out over ``blend`` frames: a rest foot
-    tilts its toe differently from a planted one, and the toe would ride above or below the floor."""
-    from motiongen.ik.feet import pinned_targets
-
+    height (``toe_heights`` (T, 2) m, NaN elsewhere) on all those frames, the correction ramped in and out
+    over ``blend`` frames around them (:func:`floor_ramp`): a rest foot tilts its toe differently from a
+    planted one, and the toe would ride above or below the floor."""
     rig = anim.rig
     toes = np.array([jm["LeftToeBase"], jm["RightToeBase"]])
     on = np.isfinite(toe_heights)
@@ -459,12 +536,11 @@ def _pitch_feet(anim, Qw, scales, jm, ups, feet, legs, toe_heights, blend: int, 
     else:
         P = fk_positions(rig, Qw, anim.translations, scales)
         ankle, toe = P[:, feet], P[:, toes]
-    w = np.zeros(on.shape)
-    for a, b in zip(bounds[:-1], bounds[1:]):
-        w[a:b] = pinned_targets(toe[a:b], on[a:b], blend)[1]
+    heights, w = floor_ramp(toe_heights, toe[..., 1], blend, bounds)
+    on = w > 0
     v = toe - ankle
     L = np.linalg.norm(v, axis=-1)
-    dy = np.clip(np.where(on, toe_heights, toe[..., 1]) - ankle[..., 1], -0.99 * L, 0.99 * L)
+    dy = np.clip(heights - ankle[..., 1], -0.99 * L, 0.99 * L)
     flat = v * np.array([1.0, 0.0, 1.0])
     n = np.linalg.norm(flat, axis=-1, keepdims=True)
     want = flat / np.maximum(n, 1e-12) * np.sqrt(np.maximum(L * L - dy * dy, 0.0))[..., None]
@@ -473,7 +549,7 @@ def _pitch_feet(anim, Qw, scales, jm, ups, feet, legs, toe_heights, blend: int, 
     want = np.where(ok[..., None], want, v)
     new_foot = R.multiply(R.between_vectors(v, want), Qw[:, feet])
     q = R.multiply(R.inverse(Qw[:, legs]), new_foot)
-    anim.rotations[:, feet] = R.slerp(anim.rotations[:, feet], q, np.where(ok, w, 0.0))
+    anim.rotations[:, feet] = R.slerp(anim.rotations[:, feet], q, ok.astype(np.float64))   # the ramp is in the target
     Qw[:, feet] = R.multiply(Qw[:, legs], anim.rotations[:, feet])
 
 
