@@ -5,10 +5,12 @@
    per second clip by clip, 16 clips per call (``retarget_many``, a job's chunk; bit-identical results),
    and that with one process per core (``--workers``), the clips dealt round-robin.
 2. The acceptance figures per rig over 12 clips (walk, run, jump, dance), worst clip per column.
-3. ``motiongen export --format glb --rig <Mixamo test rig> --count N --seconds 4`` against the same
-   export without ``--rig``, one worker: clips per second (the process start included), in the same run.
+3. ``motiongen export --format glb --rig <Mixamo test rig> --count N --seconds 4 --workers W`` (W = one
+   worker per core) against the same export without ``--rig``, in the same run: clips per second and per
+   core, the process start included (and the steady rate: the last N/2 clips, from the timestamps of the
+   files written).
 
-    python benchmarks/retarget.py --clips 64 --count 200
+    python benchmarks/retarget.py --clips 64 --count 1000
 """
 
 from __future__ import annotations
@@ -21,6 +23,8 @@ import tempfile
 import time
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
+
+import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tests" / "retarget"))
@@ -88,19 +92,25 @@ def fidelity_table(rigs: dict[str, Path]) -> None:
               f" {max(r['source_floor_p95_m'] for r in rows) * 100:14.1f}")
 
 
-def export_rate(args: list[str], count: int) -> float:
+def export_rate(args: list[str], count: int, workers: int) -> tuple[float, float]:
+    """(clips/s over the whole command, process start included; steady clips/s over the last half of the
+    clips, from the files' modification times)."""
     with tempfile.TemporaryDirectory() as d:
         t0 = time.perf_counter()
         subprocess.run([sys.executable, "-m", "motiongen.cli", "export", "--format", "glb", "--count", str(count), "--seconds", "4",
-                        "--out", d, "--quiet", *args], cwd=ROOT, check=True, capture_output=True)
-        return count / (time.perf_counter() - t0)
+                        "--out", d, "--quiet", "--workers", str(workers), *args], cwd=ROOT, check=True, capture_output=True)
+        whole = count / (time.perf_counter() - t0)
+        stamps = np.sort([p.stat().st_mtime for p in Path(d).rglob("*.glb")])
+        half = stamps[len(stamps) // 2:]
+        steady = (len(half) - 1) / max(half[-1] - half[0], 1e-9)
+        return whole, steady
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--clips", type=int, default=64)
-    ap.add_argument("--count", type=int, default=200, help="clips for the end-to-end export")
-    ap.add_argument("--workers", type=int, default=os.cpu_count() or 1)
+    ap.add_argument("--count", type=int, default=1000, help="clips for the end-to-end export")
+    ap.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="processes (retargeting) and export workers")
     args = ap.parse_args()
     print(f"machine: {os.cpu_count()} CPUs; {args.clips} clips of 4 s (120 frames)")
     with tempfile.TemporaryDirectory() as d:
@@ -116,10 +126,13 @@ def main():
                 # the processes run side by side: all their frames over the slowest one's time (warm, as in a batch)
                 print(f"{name:10s} {f1 / w1:23.0f} {f16 / w16:17.0f} {sum(f for f, _ in results) / max(w for _, w in results):24.0f}")
         fidelity_table(rigs)
-        plain = export_rate([], args.count)
-        rigged = export_rate(["--rig", str(rigs["mixamo"])], args.count)
-        print(f"end to end, {args.count} glb clips of 4 s, one worker: {plain:.1f} clips/s without a rig, {rigged:.1f} with "
-              f"--rig (Mixamo-style glTF with its mesh), ratio {rigged / plain:.2f}")
+        w = args.workers
+        plain, plain_steady = export_rate([], args.count, w)
+        rigged, rigged_steady = export_rate(["--rig", str(rigs["mixamo"])], args.count, w)
+        print(f"end to end, {args.count} glb clips of 4 s, {w} workers on {os.cpu_count()} cores, process start included:")
+        print(f"  without a rig: {plain:.1f} clips/s = {plain / w:.1f} per core (steady {plain_steady / w:.1f} per core)")
+        print(f"  --rig (Mixamo-style glTF with its mesh): {rigged:.1f} clips/s = {rigged / w:.1f} per core "
+              f"(steady {rigged_steady / w:.1f} per core); ratio to without {rigged / plain:.2f}")
 
 
 if __name__ == "__main__":
