@@ -9,8 +9,10 @@
   Skeleton; meshes, skin weights (primvars) and materials stay as they are; time codes 0..T-1.
 * anything else (a BVH rig, or another format than the rig's): the rig's skeleton through motiongen's
   own writers — its joint names, hierarchy and rest positions (in meters; BVH in the rig's own units
-  when the rig is a BVH), with joint frames aligned with the world at rest as those formats expect,
-  and no mesh (a BVH has none; a glTF/USD rig's mesh needs its own format).
+  when the rig is a BVH), with joint frames aligned with the world at rest as those formats expect.
+  A glTF rig written as USD or a USD rig as glTF carries the rig's own skinned body across
+  (:mod:`motiongen.retarget.mesh`: vertices, triangles, normals, up to four joint influences per
+  vertex; materials, UVs and textures stay with the rig's own format); a BVH rig has no mesh.
 
 Every writer goes through :func:`motiongen.fileio.atomic_output` (temp file, then rename).
 """
@@ -32,7 +34,8 @@ from motiongen.retarget.solve import RigAnimation
 
 def rig_motion(anim: RigAnimation) -> Motion:
     """The animation as a Motion on the rig's joints with world-aligned rest frames (meters): offsets are
-    the rest positions' differences, rotations the turn of each joint from its rest."""
+    the rest positions' differences (the root's: its rest position), rotations the turn of each joint
+    from its rest."""
     rig = anim.rig
     rest_w = rig.rest_world()
     P_rest = rest_w[:, :3, 3]
@@ -58,6 +61,7 @@ def rig_motion(anim: RigAnimation) -> Motion:
             p = int(rig.parents[j])
             tr[:, j] = R.apply(R.inverse(D[:, p]), P[:, j] - P[:, p])
     root = int(np.nonzero(rig.parents < 0)[0][0])
+    offsets[root] = P_rest[root]   # the rest pose stands where the rig's does (a BVH rig's root rest is the origin)
     skeleton = Skeleton(rig.names, rig.parents, offsets)
     return Motion(skeleton, anim.fps, R.make_continuous(R.normalize(local), axis=0), P[:, root], anim.name, _rig_meta(anim), tr)
 
@@ -96,13 +100,16 @@ def write_rig_animation(anim: RigAnimation, path: str | Path, *, metadata: dict 
         return _write_usd(anim, path, meta, on_document)
     from motiongen.exporters import export
 
+    from motiongen.retarget.mesh import rig_body_mesh
+
     motion = rig_motion(anim)
 
     options = {}
     if ext == ".bvh" and rig.format == "bvh":
         options["scale"] = float(rig.doc.meta.get("scale_m_per_unit", 1.0))
-    export(motion, path, mesh=None, overwrite=True, metadata={k: v for k, v in meta.items() if k not in motion.meta},
-           on_document=on_document, **options)
+    # a glTF rig written as USD, or a USD rig as glTF: the rig's own skinned body crosses over (motiongen.retarget.mesh)
+    export(motion, path, mesh=None if ext == ".bvh" else rig_body_mesh(rig), overwrite=True,
+           metadata={k: v for k, v in meta.items() if k not in motion.meta}, on_document=on_document, **options)
     return path
 
 

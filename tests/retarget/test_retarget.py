@@ -296,3 +296,49 @@ def test_on_document_hooks_see_the_rigs_document(rig_files, tmp_path):
     assert pygltflib.GLTF2().load(str(tmp_path / "out" / "g_0.glb")).asset.extras["studio"] == "ACME"
     stage = Usd.Stage.Open(str(tmp_path / "out" / "u_0.usda"))
     assert stage.GetRootLayer().customLayerData["studio"] == "ACME"
+
+
+def test_a_rigs_body_crosses_formats_skinned_as_in_its_own_file(rig_files, clips, tmp_path):
+    """A glTF rig written as USD, and a USD rig written as glb, carry the rig's own body: the same
+    vertices, skinned by the other format's own rules (UsdSkel's skinning, the glTF spec's), land where
+    the rig's own format puts them, frame by frame; validators clean; weights sum to 1."""
+    from motiongen.exporters.readback import gltf_skinned_points, usd_skinned_points
+    from motiongen.pipeline.validate import validate_gltf, validate_usd
+    from motiongen.retarget.mesh import rig_body_mesh
+
+    motion, contacts = clips[0]
+    keys = range(0, motion.num_frames, 11)
+    for name, native_ext, other_ext in (("mixamo", ".glb", ".usda"), ("cc", ".usda", ".glb")):
+        rig = load_rig(rig_files[name])
+        anim = retarget(motion, rig, map_joints(rig), contacts=contacts)
+        native = write_rig_animation(anim, tmp_path / f"{name}{native_ext}")
+        other = write_rig_animation(anim, tmp_path / f"{name}_other{other_ext}")
+        body = rig_body_mesh(rig)
+        assert body is not None and body.num_vertices > 100
+        np.testing.assert_allclose(body.joint_weights.sum(axis=1), 1.0, atol=1e-6)
+        for k in keys:
+            if native_ext == ".glb":
+                want, got = gltf_skinned_points(native, k), usd_skinned_points(other, float(k))
+            else:
+                want, got = usd_skinned_points(native, float(k)), gltf_skinned_points(other, k)
+            assert want.shape == got.shape
+            np.testing.assert_allclose(got, want, atol=1e-4)
+        if other_ext == ".glb":
+            report = validate_gltf([other])[str(other)]
+            assert report["errors"] == 0 and report["warnings"] == 0, report
+        else:
+            assert validate_usd(other) == []
+        # the skeleton still is the rig's (USD joint names are path tokens: "mixamorig:Hips" becomes "mixamorig_Hips")
+        back = load_rig(other)
+        names = rig.names
+        if other_ext == ".usda":
+            from motiongen.core.skeleton import Skeleton
+            from motiongen.exporters.usd import joint_tokens
+
+            names = tuple(t.rsplit("/", 1)[-1] for t in joint_tokens(Skeleton(rig.names, rig.parents, np.zeros((rig.num_joints, 3)))))
+        # (joint order may differ: motiongen's glTF loader lists joints by depth) names, parents, rest positions
+        assert sorted(back.names) == sorted(names)
+        order = [back.names.index(n) for n in names]
+        parent_name = lambda r, j: r.names[r.parents[j]] if r.parents[j] >= 0 else None  # noqa: E731
+        assert [parent_name(back, j) for j in order] == [None if p < 0 else names[p] for p in rig.parents]
+        np.testing.assert_allclose(back.rest_positions()[order], rig.rest_positions(), atol=1e-5)

@@ -1,0 +1,237 @@
+"""A glTF or USD rig's own skinned mesh as a :class:`~motiongen.exporters.mesh.BodyMesh`, so that a
+rig's character can go into the *other* format (a Mixamo glb's body in a UsdSkel asset, a UsdSkel
+character's body in a glb).
+
+Every skinned mesh bound to the rig's skeleton is posed at the rig's rest pose with its own skinning —
+``p = sum_k w_k * RestWorld[j_k] * Bind_k * p_mesh``, where ``Bind`` is the glTF skin's inverse bind
+matrix, or UsdSkel's ``inverse(bindTransform) * geomBindTransform`` — which puts it in the world, in
+meters, +Y up, exactly where the rig's viewer shows it at rest: the bind pose of the skeleton
+:func:`motiongen.retarget.write.rig_motion` gives motiongen's writers (its root at the rig's rest
+position). The meshes are merged into one.
+
+What crosses: vertices, triangles (polygons fanned), vertex normals (the file's, turned with the
+skinning; computed from the faces where the file has none), and joint influences, the four largest
+per vertex renormalised to sum to 1 (glTF's JOINTS_0/WEIGHTS_0 convention; a vertex with no weight
+follows the root joint). What does not: materials, UVs and textures, blend shapes, meshes that are not
+skinned — those stay with the rig's own format, where the writer keeps its document whole.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from motiongen.errors import ExportError
+
+INFLUENCES = 4   # joint influences per vertex that motiongen's writers store
+
+
+def rig_body_mesh(rig):
+    """The rig's skinned meshes as one :class:`BodyMesh` on the rig's joints (see the module doc), or None
+    when the rig has none (a BVH rig, a skeleton-only file). Computed once per rig."""
+    if "_body_mesh" not in rig.extra:
+        if rig.format == "gltf":
+            parts = _gltf_parts(rig)
+        elif rig.format == "usd":
+            parts = _usd_parts(rig)
+        else:
+            parts = []
+        rig.extra["_body_mesh"] = _merge(rig, parts) if parts else None
+    return rig.extra["_body_mesh"]
+
+
+def _pose(rig, points: np.ndarray, joints: np.ndarray, weights: np.ndarray, bind: np.ndarray,
+          normals: np.ndarray | None) -> tuple[np.ndarray, np.ndarray | None]:
+    """Points (V, 3) skinned at the rig's rest: joints (V, K) rig joint indices, weights (V, K), bind
+    (V, K, 4, 4) each influence's bind matrix (column vectors). Returns world points and normals."""
+    rest = rig.rest_world()                                   # (J, 4, 4), meters, +Y up
+    M = np.einsum("vk,vkij->vij", weights, rest[joints] @ bind)  # blended skinning matrix per vertex
+    p = np.einsum("vij,vj->vi", M[:, :3, :3], points) + M[:, :3, 3]
+    n = None
+    if normals is not None:
+        n = np.einsum("vji,vj->vi", np.linalg.inv(M[:, :3, :3]), normals)   # inverse transpose
+        n /= np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-12)
+    return p, n
+
+
+def _top_influences(joints: np.ndarray, weights: np.ndarray, root: int) -> tuple[np.ndarray, np.ndarray]:
+    """(V, K) influences -> the INFLUENCES largest per vertex, renormalised; a vertex without weight
+    follows the root."""
+    V, K = weights.shape
+    if K < INFLUENCES:
+        joints = np.concatenate([joints, np.zeros((V, INFLUENCES - K), dtype=joints.dtype)], axis=1)
+        weights = np.concatenate([weights, np.zeros((V, INFLUENCES - K))], axis=1)
+    order = np.argsort(-weights, axis=1, kind="stable")[:, :INFLUENCES]
+    j = np.take_along_axis(joints, order, axis=1)
+    w = np.clip(np.take_along_axis(weights, order, axis=1), 0.0, None)
+    total = w.sum(axis=1, keepdims=True)
+    none = total[:, 0] <= 1e-12
+    w = np.where(none[:, None], np.array([1.0, 0.0, 0.0, 0.0]), w / np.maximum(total, 1e-12))
+    j = np.where(none[:, None], root, j)
+    j = np.where(w > 0, j, 0)
+    return j.astype(np.int64), w
+
+
+def _merge(rig, parts):
+    import trimesh
+
+    from motiongen.exporters.mesh import BodyMesh
+
+    root = int(np.nonzero(rig.parents < 0)[0][0])
+    verts, faces, normals, joints, weights = [], [], [], [], []
+    base = 0
+    for p, f, n, j, w in parts:
+        if n is None:
+            n = trimesh.Trimesh(p, f, process=False).vertex_normals
+        j, w = _top_influences(j, w, root)
+        verts.append(p)
+        faces.append(f + base)
+        normals.append(n)
+        joints.append(j)
+        weights.append(w)
+        base += len(p)
+    n = np.concatenate(normals)
+    bad = ~np.isfinite(n).all(axis=1) | (np.linalg.norm(n, axis=1) < 0.5)
+    n[bad] = [0.0, 1.0, 0.0]   # a degenerate vertex (no area around it) gets an arbitrary unit normal
+    w = np.concatenate(weights)
+    return BodyMesh(np.concatenate(verts), n / np.linalg.norm(n, axis=1, keepdims=True), np.concatenate(faces),
+                    np.concatenate(joints), w / w.sum(axis=1, keepdims=True))
+
+
+# ---- glTF ----------------------------------------------------------------------------------------
+
+def _gltf_parts(rig) -> list:
+    from motiongen.exporters.readback import gltf_accessor
+
+    gltf = rig.doc
+    where = rig.path
+    node_to_joint = {n: i for i, n in enumerate(rig.joint_nodes)}
+    parts = []
+    for node in gltf.nodes:
+        if node.mesh is None or node.skin is None:
+            continue
+        skin = gltf.skins[node.skin]
+        slots = [node_to_joint.get(n) for n in skin.joints]
+        if any(s is None for s in slots):
+            continue   # skinned to another skeleton than the rig's
+        slots = np.array(slots)
+        if skin.inverseBindMatrices is not None:
+            ibm = gltf_accessor(gltf, skin.inverseBindMatrices, where).astype(np.float64).reshape(-1, 4, 4).transpose(0, 2, 1)
+        else:
+            ibm = np.tile(np.eye(4), (len(slots), 1, 1))
+        for prim in gltf.meshes[node.mesh].primitives:
+            if prim.mode not in (None, 4):
+                continue   # points, lines, strips: not a surface motiongen's writers carry
+            a = prim.attributes
+            if a.POSITION is None or a.JOINTS_0 is None or a.WEIGHTS_0 is None:
+                continue
+            try:
+                p = gltf_accessor(gltf, a.POSITION, where).astype(np.float64)
+                j = gltf_accessor(gltf, a.JOINTS_0, where).astype(np.int64)
+                w = _weights(gltf, a.WEIGHTS_0, where)
+                if getattr(a, "JOINTS_1", None) is not None and getattr(a, "WEIGHTS_1", None) is not None:
+                    j = np.concatenate([j, gltf_accessor(gltf, a.JOINTS_1, where).astype(np.int64)], axis=1)
+                    w = np.concatenate([w, _weights(gltf, a.WEIGHTS_1, where)], axis=1)
+                n = gltf_accessor(gltf, a.NORMAL, where).astype(np.float64) if a.NORMAL is not None else None
+                f = (gltf_accessor(gltf, prim.indices, where).reshape(-1) if prim.indices is not None
+                     else np.arange(len(p))).astype(np.int64).reshape(-1, 3)
+            except Exception as e:
+                raise ExportError(f"{rig.path}: cannot read mesh {gltf.meshes[node.mesh].name!r} of the rig "
+                                  f"({type(e).__name__}: {e})") from None
+            if j.max(initial=0) >= len(slots):
+                raise ExportError(f"{rig.path}: mesh {gltf.meshes[node.mesh].name!r} names joint slot {int(j.max())}, but its "
+                                  f"skin has {len(slots)} joints")
+            joints = slots[j]
+            posed, normals = _pose(rig, p, joints, w, ibm[j], n)
+            parts.append((posed, f, normals, joints, w))
+    return parts
+
+
+def _weights(gltf, index: int, where) -> np.ndarray:
+    """A WEIGHTS_n accessor as floats (normalized unsigned byte/short weights scaled to 0..1)."""
+    from motiongen.exporters.readback import gltf_accessor
+
+    raw = gltf_accessor(gltf, index, where)
+    if raw.dtype == np.uint8:
+        return raw / 255.0
+    if raw.dtype == np.uint16:
+        return raw / 65535.0
+    return raw.astype(np.float64)
+
+
+# ---- USD ------------------------------------------------------------------------------------------
+
+def _usd_parts(rig) -> list:
+    from pxr import Usd, UsdGeom, UsdSkel
+
+    stage = rig.doc
+    skel_path = rig.extra["skeleton_path"]
+    skel = UsdSkel.Skeleton(stage.GetPrimAtPath(skel_path))
+    joint_index = {j: i for i, j in enumerate(rig.joint_nodes)}
+    bind = skel.GetBindTransformsAttr().Get()
+    if bind is None or len(bind) != rig.num_joints:
+        return []   # no bind pose: the meshes' skinning is undefined
+    bind = np.array([np.array(m, dtype=np.float64).T for m in bind])    # Gf row vectors -> column vectors
+    inv_bind = np.linalg.inv(bind)
+    # the rig's rest world is (up, meters) @ skeleton's local-to-world @ skeleton space; bind transforms and
+    # geomBindTransform live in the skeleton's space, so p_world = RestWorld[j] @ inv(bind[j]) @ geomBind @ p
+    parts = []
+    for prim in stage.Traverse():
+        if not prim.IsA(UsdGeom.Mesh):
+            continue
+        binding = UsdSkel.BindingAPI(prim)
+        target = binding.GetInheritedSkeleton()
+        if not target or str(target.GetPath()) != skel_path:
+            continue
+        mesh = UsdGeom.Mesh(prim)
+        points = mesh.GetPointsAttr().Get(Usd.TimeCode.EarliestTime())
+        counts = mesh.GetFaceVertexCountsAttr().Get()
+        indices = mesh.GetFaceVertexIndicesAttr().Get()
+        ji_pv, jw_pv = binding.GetJointIndicesPrimvar(), binding.GetJointWeightsPrimvar()
+        if points is None or counts is None or indices is None or not ji_pv or not jw_pv or ji_pv.Get() is None:
+            continue
+        p = np.array(points, dtype=np.float64)
+        k = max(1, ji_pv.GetElementSize())
+        ji = np.array(ji_pv.Get(), dtype=np.int64).reshape(-1, k)
+        jw = np.array(jw_pv.Get(), dtype=np.float64).reshape(-1, k)
+        if ji_pv.GetInterpolation() == UsdGeom.Tokens.constant:   # rigidly bound: one set for every point
+            ji, jw = np.repeat(ji[:1], len(p), axis=0), np.repeat(jw[:1], len(p), axis=0)
+        if ji.shape[0] != len(p) or jw.shape != ji.shape:
+            raise ExportError(f"{rig.path}: mesh {prim.GetPath()} has {ji.shape[0]} joint influences for {len(p)} points")
+        local_joints = binding.GetJointsAttr().Get()
+        if local_joints:   # the mesh's own joint order: map to the skeleton's
+            try:
+                order = np.array([joint_index[str(j)] for j in local_joints])
+            except KeyError as e:
+                raise ExportError(f"{rig.path}: mesh {prim.GetPath()} is bound to joint {e.args[0]!r}, not one of the "
+                                  "skeleton's") from None
+        else:
+            order = np.arange(rig.num_joints)
+        if ji.max(initial=0) >= len(order):
+            raise ExportError(f"{rig.path}: mesh {prim.GetPath()} names joint {int(ji.max())}, but it is bound to "
+                              f"{len(order)} joints")
+        joints = order[ji]
+        gb = binding.GetGeomBindTransformAttr().Get()
+        geom_bind = np.eye(4) if gb is None else np.array(gb, dtype=np.float64).T
+        normals_attr = mesh.GetNormalsAttr().Get()
+        n = None
+        if normals_attr is not None and len(normals_attr) == len(p) and mesh.GetNormalsInterpolation() in (
+                UsdGeom.Tokens.vertex, UsdGeom.Tokens.varying):
+            n = np.array(normals_attr, dtype=np.float64)
+        posed, normals = _pose(rig, p, joints, jw, inv_bind[joints] @ geom_bind, n)
+        counts = np.array(counts, dtype=np.int64)
+        indices = np.array(indices, dtype=np.int64)
+        faces = _fan(counts, indices)
+        if mesh.GetOrientationAttr().Get() == UsdGeom.Tokens.leftHanded:
+            faces = faces[:, ::-1]   # glTF and motiongen's writers wind counter-clockwise
+        parts.append((posed, faces, normals, joints, jw))
+    return parts
+
+
+def _fan(counts: np.ndarray, indices: np.ndarray) -> np.ndarray:
+    """Polygons (face vertex counts, indices) -> triangles (F, 3), each polygon fanned from its first vertex."""
+    starts = np.concatenate([[0], np.cumsum(counts)[:-1]])
+    tris = [np.stack([np.full(c - 2, s), s + np.arange(1, c - 1), s + np.arange(2, c)], axis=1)
+            for s, c in zip(starts, counts) if c >= 3]
+    if not tris:
+        return np.zeros((0, 3), dtype=np.int64)
+    return indices[np.concatenate(tris)]
