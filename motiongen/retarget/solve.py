@@ -447,7 +447,10 @@ def _plant_feet(anim: RigAnimation, Qw: np.ndarray, scales: np.ndarray, jm, cont
     """Pin each planted ankle at its mean floor position (x, z) over the contact (two-bone IK of thigh and shin, the
     knee in the transferred bend plane; the foot keeps its world turn), ramped in and out over ``blend``
     frames inside the contact: the legs' directions change only as much as stopping the slide needs.
-    Both legs at once, every frame (weight 0 leaves a frame as it is). ``Qw`` (T, J, 4): world rotations;
+    Where the source's heel is down (``ankle_heights`` (T, 2) m, NaN elsewhere), the ankle is put at that
+    height on every such frame (:func:`floor_ramp`); where a leg cannot reach its target the body comes
+    down as far as needed (:func:`_reach_drop`). Both legs at once, every frame (weight 0 leaves a frame
+    as it is). ``Qw`` (T, J, 4): world rotations;
     ``bounds``: the clips' first frames and the end (contacts and signs never run across clips)."""
     from motiongen.ik.feet import pinned_targets
 
