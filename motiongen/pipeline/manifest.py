@@ -78,9 +78,21 @@ def journal_append(out_dir: Path, record: AssetRecord) -> None:
         f.flush()
 
 
-def remove_journals(out_dir: Path) -> None:
+def remove_journals(out_dir: Path, still_needed=None) -> None:
+    """Remove the folder's journals, except (given ``still_needed(record) -> bool``) one holding a record
+    that is still needed: a shard run's manifest lists only its own assets, so another shard's journal
+    stays for that shard's next run."""
     for journal in Path(out_dir).glob(JOURNAL_PREFIX + "*.jsonl"):
         try:
+            if still_needed is not None:
+                records = []
+                for line in journal.read_text().splitlines():
+                    try:
+                        records.append(AssetRecord.model_validate_json(line))
+                    except Exception:
+                        continue   # the line a kill cut short: that asset was not finished
+                if any(still_needed(r) for r in records):
+                    continue
             journal.unlink()
         except OSError:
             pass

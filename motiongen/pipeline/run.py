@@ -696,7 +696,14 @@ def _run_job_in(job: Job, out_dir: Path, chunks: list[Chunk], hooks, t0: float, 
                         and (p not in planned or r.recipe_sha256 == planned[p].recipe):
                     kept[p] = r
             summary.manifest = mf.write_manifest(out_dir, list(kept.values()), jsha, shard, order)
-            mf.remove_journals(out_dir)
+            # a journal is done with once its assets are in this manifest; another shard's finished ones are not
+            mf.remove_journals(out_dir, lambda r: r.path not in kept and r.path not in planned and mf.file_verifies(out_dir, r))
+        except BaseException:
+            try:   # best effort: the manifest lists what finished (the journals stay, so nothing is lost either way)
+                summary.manifest = mf.write_manifest(out_dir, list(kept.values()), jsha, shard, order)
+            except Exception:
+                pass
+            raise
         finally:
             if bar is not None:
                 bar.close()

@@ -408,8 +408,9 @@ def floor_ramp(heights: np.ndarray, current: np.ndarray, blend: int, bounds: np.
         last = np.maximum.accumulate(np.where(o, t, -(1 << 30)), axis=0)                 # latest on-frame <= t
         nxt = np.flip(np.minimum.accumulate(np.flip(np.where(o, t, 1 << 30), axis=0), axis=0), axis=0)   # next >= t
         near = np.clip(np.where(t - last <= nxt - t, last, nxt), 0, b - a - 1)
-        w = np.clip(1.0 - np.abs(near - t) / float(blend + 1), 0.0, 1.0)
         cols = np.broadcast_to(np.arange(K), o.shape)
+        # a column with no planted frame in this clip has no correction (its "nearest" is a clamped sentinel)
+        w = np.where(o[near, cols], np.clip(1.0 - np.abs(near - t) / float(blend + 1), 0.0, 1.0), 0.0)
         delta = np.nan_to_num(heights[a:b][near, cols] - current[a:b][near, cols])
         weights[a:b] = w
         targets[a:b] = current[a:b] + w * delta
@@ -483,8 +484,16 @@ def _plant_feet(anim: RigAnimation, Qw: np.ndarray, scales: np.ndarray, jm, cont
     if drop.any():
         # a leg too short for its planted foot (a heel strike on a straight leg, other proportions): the whole
         # body comes down by the few millimetres it needs, instead of the foot floating
-        root = anim.moving[0]
-        anim.translations[:, root] += _affine_vector(np.linalg.inv(rig.above), drop[:, None] * np.array([0.0, -1.0, 0.0]))
+        # the hips come down (under a separate root, the root stays on the floor), only on the frames that need it
+        # (+0.0 elsewhere could turn a -0.0 and break the bit-identity of retarget_many with retarget)
+        rows = np.nonzero(drop > 0)[0]
+        hips = anim.moving[-1]
+        parent = int(rig.parents[hips])
+        fall = drop[rows, None] * np.array([0.0, -1.0, 0.0])
+        if parent < 0:
+            anim.translations[rows, hips] += _affine_vector(np.linalg.inv(rig.above), fall)
+        else:
+            anim.translations[rows, hips] += R.apply(R.inverse(Qw[rows, parent]), fall) / scales[parent]
         down = drop[:, None, None] * np.array([0.0, 1.0, 0.0])
         hip, knee, ankle = hip - down, knee - down, ankle - down     # the legs as they are now (targets stay)
     reach = target - hip
@@ -625,7 +634,7 @@ def fidelity(motion: Motion, anim: RigAnimation, mapping: JointMap, contacts: np
 
 
 def retarget_loop(motion: Motion, rig: Rig, mapping: JointMap, travel, *, contacts: np.ndarray | None = None,
-                  margin: int = 15, blend_s: float = PIN_BLEND_S) -> RigAnimation:
+                  margin: int | None = None, blend_s: float = PIN_BLEND_S) -> RigAnimation:
     """:func:`retarget` of a seamless loop (T frames; frame T would be frame 0 with the root moved by
     ``travel`` (3,) m): retargeted as a ring — the cycle extended by ``margin`` frames on each side, so a
     contact that crosses the seam is pinned as one — and cut back to its T frames. The result's
@@ -634,6 +643,10 @@ def retarget_loop(motion: Motion, rig: Rig, mapping: JointMap, travel, *, contac
     from motiongen.ik.loop import cycle_extend
 
     T = motion.num_frames
+    if margin is None:
+        # the foot corrections reach 3 x blend frames (floor_ramp's fade, _reach_drop's easing): the ring's
+        # margin must cover them at any fps, so the cut-back cycle is periodic at its seam
+        margin = max(15, 3 * max(1, int(round(blend_s * motion.fps))) + 2)
     m = min(int(margin), T)
     travel = np.asarray(travel, dtype=np.float64).reshape(3)
     rot = cycle_extend(np.asarray(motion.rotations), m)

@@ -65,6 +65,28 @@ def test_same_job_twice_is_byte_identical_and_shards_union_equals_whole(tiny_mod
     assert sorted(r.model_dump_json() for r in shard_records) == sorted(r.model_dump_json() for r in whole)
 
 
+def test_a_shard_run_leaves_another_shards_journal_alone(tiny_model, tmp_path):
+    """A killed shard's finished assets live in its journal until its manifest lists them (the manifest is
+    rewritten only every few seconds): a run of another shard in the same folder must not delete it."""
+    from motiongen.pipeline import manifest as mf
+
+    out = tmp_path / "out"
+    _run(job_dict(tiny_model, out, count=6), shard=(0, 2))
+    name = "manifest-shard-0-of-2.json"
+    m = Manifest.model_validate_json((out / name).read_text())
+    # as if shard 0 was killed before its last manifest write: one finished asset only in a journal
+    lost, rest = m.assets[-1], m.assets[:-1]
+    (out / name).write_text(m.model_copy(update={"assets": rest}).model_dump_json())
+    journal = out / f"{mf.JOURNAL_PREFIX}999999.jsonl"
+    journal.write_text(lost.model_dump_json() + "\n")
+    _run(job_dict(tiny_model, out, count=6), shard=(1, 2))
+    assert journal.exists()                                   # shard 1's run kept shard 0's journal
+    again = _run(job_dict(tiny_model, out, count=6), shard=(0, 2))
+    assert lost.path not in {r.path for r in again.written}    # shard 0's rerun found it finished
+    assert lost.path in {r.path for r in Manifest.model_validate_json((out / name).read_text()).assets}
+    assert not journal.exists()                               # and, now listed, its journal is gone
+
+
 def test_rerun_skips_complete_assets_and_redoes_damaged_ones(tiny_model, tmp_path):
     out = tmp_path / "out"
     _run(job_dict(tiny_model, out, count=4))

@@ -347,12 +347,13 @@ def test_a_rigs_body_crosses_formats_skinned_as_in_its_own_file(rig_files, clips
 def test_floor_ramp_holds_every_planted_frame_and_fades_outside_within_each_clip():
     from motiongen.retarget.solve import floor_ramp
 
-    heights = np.full((12, 1), np.nan)
+    heights = np.full((12, 2), np.nan)   # column 1: a foot never planted
     heights[3:6, 0] = 0.0          # clip 1 (frames 0..7): planted on 3..5
     heights[8, 0] = 0.0            # clip 2 (frames 8..11): planted on its first frame
-    current = np.full((12, 1), 0.03)
+    current = np.full((12, 2), 0.03)
     targets, weights = floor_ramp(heights, current, blend=2, bounds=np.array([0, 8, 12]))
     np.testing.assert_allclose(targets[3:6, 0], 0.0)                     # on the floor on every planted frame
     np.testing.assert_allclose(weights[:, 0], [0, 1 / 3, 2 / 3, 1, 1, 1, 2 / 3, 1 / 3, 1, 2 / 3, 1 / 3, 0])
     np.testing.assert_allclose(targets[1, 0], 0.03 - 0.03 / 3)           # the correction fades
     assert targets[7, 0] == pytest.approx(0.02) and targets[11, 0] == 0.03   # no fade across the clips' bound
+    assert not weights[:, 1].any() and np.array_equal(targets[:, 1], current[:, 1])   # never planted: untouched

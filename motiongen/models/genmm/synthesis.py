@@ -207,7 +207,7 @@ def exact_choice(level: Level, queries: np.ndarray, candidates: np.ndarray) -> n
     # per query: smallest distance, then smallest index. rows ascend (np.nonzero's row-major order) and
     # cand ascends within a row, so the first frame of a row at its minimum is the lowest index there
     starts = np.flatnonzero(np.r_[True, rows[1:] != rows[:-1]])
-    at_min = np.flatnonzero(d == np.repeat(np.minimum.reduceat(d, starts), np.diff(np.r_[starts, d.size])))
+    at_min = np.flatnonzero(d == np.repeat(np.fmin.reduceat(d, starts), np.diff(np.r_[starts, d.size])))   # fmin: a NaN never wins
     first = at_min[np.r_[True, rows[at_min][1:] != rows[at_min][:-1]]]
     out = np.full(M, -1, dtype=np.int64)
     out[rows[first]] = cand[first]
