@@ -161,69 +161,70 @@ def _weights(gltf, index: int, where) -> np.ndarray:
 # ---- USD ------------------------------------------------------------------------------------------
 
 def _usd_parts(rig) -> list:
+    """The skinned meshes UsdSkel itself binds to the rig's skeleton (``UsdSkel.Cache``: skinning queries
+    resolve inherited bindings, joint orders and rigid influences as usdview does); meshes outside a
+    SkelRoot are not skinned in USD, so they are not the character's body either."""
     from pxr import Usd, UsdGeom, UsdSkel
 
     stage = rig.doc
-    skel_path = rig.extra["skeleton_path"]
-    skel = UsdSkel.Skeleton(stage.GetPrimAtPath(skel_path))
-    joint_index = {j: i for i, j in enumerate(rig.joint_nodes)}
+    skel_prim = stage.GetPrimAtPath(rig.extra["skeleton_path"])
+    root = UsdSkel.Root.Find(skel_prim)
+    skel = UsdSkel.Skeleton(skel_prim)
     bind = skel.GetBindTransformsAttr().Get()
-    if bind is None or len(bind) != rig.num_joints:
-        return []   # no bind pose: the meshes' skinning is undefined
-    bind = np.array([np.array(m, dtype=np.float64).T for m in bind])    # Gf row vectors -> column vectors
-    inv_bind = np.linalg.inv(bind)
+    if not root or bind is None or len(bind) != rig.num_joints:
+        return []   # no SkelRoot or no bind pose: nothing is skinned to this skeleton
+    inv_bind = np.linalg.inv(np.array([np.array(m, dtype=np.float64).T for m in bind]))   # Gf row vectors -> columns
+    joint_index = {j: i for i, j in enumerate(rig.joint_nodes)}
     # the rig's rest world is (up, meters) @ skeleton's local-to-world @ skeleton space; bind transforms and
     # geomBindTransform live in the skeleton's space, so p_world = RestWorld[j] @ inv(bind[j]) @ geomBind @ p
+    cache = UsdSkel.Cache()
+    predicate = Usd.TraverseInstanceProxies()
+    cache.Populate(root, predicate)
     parts = []
-    for prim in stage.Traverse():
-        if not prim.IsA(UsdGeom.Mesh):
+    for binding in cache.ComputeSkelBindings(root, predicate):
+        if binding.GetSkeleton().GetPrim().GetPath() != skel_prim.GetPath():
             continue
-        binding = UsdSkel.BindingAPI(prim)
-        target = binding.GetInheritedSkeleton()
-        if not target or str(target.GetPath()) != skel_path:
-            continue
-        mesh = UsdGeom.Mesh(prim)
-        points = mesh.GetPointsAttr().Get(Usd.TimeCode.EarliestTime())
-        counts = mesh.GetFaceVertexCountsAttr().Get()
-        indices = mesh.GetFaceVertexIndicesAttr().Get()
-        ji_pv, jw_pv = binding.GetJointIndicesPrimvar(), binding.GetJointWeightsPrimvar()
-        if points is None or counts is None or indices is None or not ji_pv or not jw_pv or ji_pv.Get() is None:
-            continue
-        p = np.array(points, dtype=np.float64)
-        k = max(1, ji_pv.GetElementSize())
-        ji = np.array(ji_pv.Get(), dtype=np.int64).reshape(-1, k)
-        jw = np.array(jw_pv.Get(), dtype=np.float64).reshape(-1, k)
-        if ji_pv.GetInterpolation() == UsdGeom.Tokens.constant:   # rigidly bound: one set for every point
-            ji, jw = np.repeat(ji[:1], len(p), axis=0), np.repeat(jw[:1], len(p), axis=0)
-        if ji.shape[0] != len(p) or jw.shape != ji.shape:
-            raise ExportError(f"{rig.path}: mesh {prim.GetPath()} has {ji.shape[0]} joint influences for {len(p)} points")
-        local_joints = binding.GetJointsAttr().Get()
-        if local_joints:   # the mesh's own joint order: map to the skeleton's
-            try:
-                order = np.array([joint_index[str(j)] for j in local_joints])
-            except KeyError as e:
-                raise ExportError(f"{rig.path}: mesh {prim.GetPath()} is bound to joint {e.args[0]!r}, not one of the "
-                                  "skeleton's") from None
-        else:
-            order = np.arange(rig.num_joints)
-        if ji.max(initial=0) >= len(order):
-            raise ExportError(f"{rig.path}: mesh {prim.GetPath()} names joint {int(ji.max())}, but it is bound to "
-                              f"{len(order)} joints")
-        joints = order[ji]
-        gb = binding.GetGeomBindTransformAttr().Get()
-        geom_bind = np.eye(4) if gb is None else np.array(gb, dtype=np.float64).T
-        normals_attr = mesh.GetNormalsAttr().Get()
-        n = None
-        if normals_attr is not None and len(normals_attr) == len(p) and mesh.GetNormalsInterpolation() in (
-                UsdGeom.Tokens.vertex, UsdGeom.Tokens.varying):
-            n = np.array(normals_attr, dtype=np.float64)
-        posed, normals = _pose(rig, p, joints, jw, inv_bind[joints] @ geom_bind, n)
-        counts = np.array(counts, dtype=np.int64)
-        indices = np.array(indices, dtype=np.int64)
-        faces = _fan(counts, indices)
-        if mesh.GetOrientationAttr().Get() == UsdGeom.Tokens.leftHanded:
-            faces = faces[:, ::-1]   # glTF and motiongen's writers wind counter-clockwise
-        parts.append((posed, faces, normals, joints, jw))
+        for query in binding.GetSkinningTargets():
+            prim = query.GetPrim()
+            if not prim.IsA(UsdGeom.Mesh) or not query.HasJointInfluences():
+                continue
+            mesh = UsdGeom.Mesh(prim)
+            points = mesh.GetPointsAttr().Get(Usd.TimeCode.EarliestTime())
+            counts = mesh.GetFaceVertexCountsAttr().Get()
+            indices = mesh.GetFaceVertexIndicesAttr().Get()
+            if points is None or counts is None or indices is None:
+                continue
+            p = np.array(points, dtype=np.float64)
+            influences = query.ComputeVaryingJointInfluences(len(p))   # rigid bindings expanded to every point
+            if not influences:
+                raise ExportError(f"{rig.path}: mesh {prim.GetPath()}: its joint influences do not fit its {len(p)} points")
+            k = query.GetNumInfluencesPerComponent()
+            ji = np.array(influences[0], dtype=np.int64).reshape(len(p), k)
+            jw = np.array(influences[1], dtype=np.float64).reshape(len(p), k)
+            order = query.GetJointOrder()
+            if order:   # the mesh's own joint order: map to the skeleton's
+                try:
+                    slots = np.array([joint_index[str(j)] for j in order])
+                except KeyError as e:
+                    raise ExportError(f"{rig.path}: mesh {prim.GetPath()} is bound to joint {e.args[0]!r}, not one of "
+                                      "the skeleton's") from None
+            else:
+                slots = np.arange(rig.num_joints)
+            if ji.max(initial=0) >= len(slots):
+                raise ExportError(f"{rig.path}: mesh {prim.GetPath()} names joint {int(ji.max())}, but it is bound to "
+                                  f"{len(slots)} joints")
+            joints = slots[ji]
+            geom_bind = np.array(query.GetGeomBindTransform(), dtype=np.float64).T
+            normals_attr = mesh.GetNormalsAttr().Get()
+            n = None
+            if normals_attr is not None and len(normals_attr) == len(p) and mesh.GetNormalsInterpolation() in (
+                    UsdGeom.Tokens.vertex, UsdGeom.Tokens.varying):
+                n = np.array(normals_attr, dtype=np.float64)
+            posed, normals = _pose(rig, p, joints, jw, inv_bind[joints] @ geom_bind, n)
+            faces = _fan(np.array(counts, dtype=np.int64), np.array(indices, dtype=np.int64))
+            if mesh.GetOrientationAttr().Get() == UsdGeom.Tokens.leftHanded:
+                faces = faces[:, ::-1]   # glTF and motiongen's writers wind counter-clockwise
+            parts.append((posed, faces, normals, joints, jw))
     return parts
 
 

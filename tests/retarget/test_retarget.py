@@ -357,3 +357,31 @@ def test_floor_ramp_holds_every_planted_frame_and_fades_outside_within_each_clip
     np.testing.assert_allclose(targets[1, 0], 0.03 - 0.03 / 3)           # the correction fades
     assert targets[7, 0] == pytest.approx(0.02) and targets[11, 0] == 0.03   # no fade across the clips' bound
     assert not weights[:, 1].any() and np.array_equal(targets[:, 1], current[:, 1])   # never planted: untouched
+
+
+def test_a_usd_rigs_body_keeps_its_own_joint_order_across_formats(rig_files, clips, tmp_path):
+    """A mesh bound with its own ``skel:joints`` order (here the skeleton's reversed, indices remapped):
+    the glb's body is skinned where UsdSkel skins the USD's."""
+    import shutil
+
+    from pxr import Usd, UsdSkel, Vt
+
+    from motiongen.exporters.readback import gltf_skinned_points, usd_skinned_points
+
+    path = tmp_path / "cc_reordered.usda"
+    shutil.copy(rig_files["cc"], path)
+    stage = Usd.Stage.Open(str(path))
+    skel = next(UsdSkel.Skeleton(p) for p in stage.Traverse() if p.IsA(UsdSkel.Skeleton))
+    joints = list(skel.GetJointsAttr().Get())
+    binding = UsdSkel.BindingAPI(stage.GetPrimAtPath("/Character/Body"))
+    binding.CreateJointsAttr().Set(Vt.TokenArray(joints[::-1]))
+    indices = binding.GetJointIndicesPrimvar()
+    indices.Set(Vt.IntArray([len(joints) - 1 - int(i) for i in indices.Get()]))
+    stage.GetRootLayer().Save()
+    motion, contacts = clips[1]
+    rig = load_rig(path)
+    anim = retarget(motion, rig, map_joints(rig), contacts=contacts)
+    native = write_rig_animation(anim, tmp_path / "native.usda")
+    other = write_rig_animation(anim, tmp_path / "other.glb")
+    for k in range(0, motion.num_frames, 13):
+        np.testing.assert_allclose(gltf_skinned_points(other, k), usd_skinned_points(native, float(k)), atol=1e-4)
