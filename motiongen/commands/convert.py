@@ -85,11 +85,13 @@ def command(source, dest, fps, source_fps, start, end, scale, asf, fmt, bvh_scal
         motion = _canonical(motion)
     if target_rig is not None:
         from motiongen.retarget import retarget, write_rig_animation
+        from motiongen.retarget.write import what_is_written
 
         anim = retarget(motion, target_rig, mapping)
         path = write_rig_animation(anim, dest, metadata={"source_file": str(source), "source_frames": f"{start}:{stop}"},
                                    overwrite=overwrite)
-        click.echo(f"wrote {path}: {anim.num_frames} frames at {anim.fps:g} fps on {target_rig.num_joints} joints of {rig.name}")
+        click.echo(f"wrote {path}: {anim.num_frames} frames at {anim.fps:g} fps on {target_rig.num_joints} joints of {rig.name}, "
+                   f"{what_is_written(target_rig, path)}")
         return
 
     options = {}

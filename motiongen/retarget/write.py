@@ -75,6 +75,21 @@ def _rig_meta(anim: RigAnimation) -> dict:
     return meta
 
 
+def what_is_written(rig, path: str | Path) -> str:
+    """A few words on what an asset of ``rig`` at ``path`` carries besides the animated skeleton (for messages)."""
+    ext = Path(path).suffix.lower()
+    native = (rig.format == "gltf" and ext in (".glb", ".gltf")) or (rig.format == "usd" and ext in (".usd", ".usda", ".usdc", ".usdz"))
+    if native:
+        return "with the rig's own meshes, skin and materials"
+    if ext == ".bvh" or rig.format == "bvh":
+        return "skeleton only (BVH has no mesh)" if ext == ".bvh" else "skeleton only (a BVH rig has no mesh)"
+    from motiongen.retarget.mesh import rig_body_mesh
+
+    body = rig_body_mesh(rig)
+    return "skeleton only (the rig has no skinned mesh)" if body is None else \
+        f"with the rig's body ({body.num_vertices} vertices; its materials stay in its own format)"
+
+
 class _MetaOnly:
     """What :func:`motiongen.exporters._io.asset_metadata` reads of a Motion, for a RigAnimation."""
 
