@@ -477,7 +477,7 @@ def _plant_feet(anim: RigAnimation, Qw: np.ndarray, scales: np.ndarray, jm, cont
     target[..., 1] = ankle[..., 1]
     if ankle_heights is not None:
         target[..., 1], wh = floor_ramp(ankle_heights, ankle[..., 1], blend, bounds)
-        w = np.maximum(w, wh)
+        w = np.where(wh > 0, 1.0, w)   # the fade is in the target already: solve those frames fully (a linear fade)
     l1 = np.linalg.norm(P_rest[legs] - P_rest[ups], axis=-1)                   # (2,)
     l2 = np.linalg.norm(P_rest[feet] - P_rest[legs], axis=-1)
     drop = _reach_drop(target - hip, (l1 + l2) * (1 - 1e-4), w > 0, blend, bounds)
