@@ -4,7 +4,8 @@ Each clip is imported with Blender's own importer (glTF/glb, USD or BVH), a floo
 camera are added, and frames every ``--step`` seconds are rendered side by side into one PNG per clip
 (with a close-up row of the feet, where skating and sinking show first).
 
-Needs the ``bpy`` wheel (Python 3.11): ``python3.11 -m venv /tmp/bpy && /tmp/bpy/bin/pip install bpy==5.0.1``;
+Needs the ``bpy`` wheel (Python 3.11): ``python3.11 -m venv /tmp/bpy && /tmp/bpy/bin/pip install bpy==5.0.1 pillow``
+(pillow joins the frames into the sheet);
 then ``/tmp/bpy/bin/python examples/render_blender.py clips/*.glb --out docs/renders``.
 """
 
