@@ -2,8 +2,7 @@
 
 Prints, for each format and --workers 1 / 2:
 * clips/s with the process start included (`motiongen export ...` run as a subprocess, timed whole);
-* steady-state clips/s (the same command with twice the clips: the second half of its files, by their
-  modification times, so the start-up and the first chunks are left out);
+* steady-state clips/s (the same command with twice the clips; the difference cancels start-up);
 * peak RSS (of the whole process tree) for a large batch (default 2,000 clips), to show memory stays
   bounded by the chunk size.
 
@@ -40,17 +39,6 @@ def run(args: list[str]) -> tuple[float, float]:
     return wall, max(peak, before) / 1024
 
 
-def steady_rate(folder: Path, fmt: str) -> float:
-    """Clips per second over the second half of a run's files, from their modification times (the
-    start-up and the first chunks left out)."""
-    import numpy as np
-
-    ext = {"glb": ".glb", "usd": ".usd", "gltf": ".gltf", "bvh": ".bvh"}[fmt]
-    stamps = np.sort([p.stat().st_mtime for p in folder.rglob(f"*{ext}")])
-    half = stamps[len(stamps) // 2:]
-    return (len(half) - 1) / max(float(half[-1] - half[0]), 1e-9)
-
-
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--model", default="default")
@@ -66,8 +54,8 @@ def main():
             for workers in (1, 2):
                 common = ["--format", fmt, "--model", args.model, "--seconds", "4", "--workers", str(workers)]
                 w1, _ = run(common + ["--count", str(args.count), "--out", str(tmp / f"{fmt}{workers}a")])
-                run(common + ["--count", str(2 * args.count), "--out", str(tmp / f"{fmt}{workers}b")])
-                steady = steady_rate(tmp / f"{fmt}{workers}b", fmt)
+                w2, _ = run(common + ["--count", str(2 * args.count), "--out", str(tmp / f"{fmt}{workers}b")])
+                steady = args.count / max(w2 - w1, 1e-9)
                 print(f"{fmt:6s} {workers:7d} {args.count:6d} {w1:8.2f} {args.count / w1:21.1f} {steady:15.1f} {steady / workers:9.1f}")
                 shutil.rmtree(tmp / f"{fmt}{workers}a")
                 shutil.rmtree(tmp / f"{fmt}{workers}b")

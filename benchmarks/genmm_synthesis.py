@@ -48,6 +48,30 @@ def subset_bank(gen, share: float):
     return sub, int(new_offs[-1]), len(keep)
 
 
+def coarse_product(gen, queries: int = 512, repeats: int = 10) -> None:
+    """The coarse search's score product, (queries, 33) x (33, bank patches) of integer codes, through
+    numpy's BLAS (what the synthesis uses) and through torch, one thread each: milliseconds per product."""
+    from threadpoolctl import threadpool_limits
+
+    A = gen.synthesizer.index.augmented
+    q = np.random.default_rng(0).integers(-255, 256, (queries, A.shape[1])).astype(np.float32)
+    threads = torch.get_num_threads()
+    torch.set_num_threads(1)
+    try:
+        with threadpool_limits(limits=1, user_api="blas"):
+            times = {}
+            for name, f in (("numpy", lambda: q @ A.T), ("torch", lambda: torch.from_numpy(q) @ torch.from_numpy(A).T)):
+                f()
+                t0 = time.perf_counter()
+                for _ in range(repeats):
+                    f()
+                times[name] = (time.perf_counter() - t0) / repeats * 1000
+    finally:
+        torch.set_num_threads(threads)
+    print(f"coarse search product ({queries} x {A.shape[1]}) x ({A.shape[1]} x {A.shape[0]:,}), one thread: numpy "
+          f"{times['numpy']:.1f} ms, torch {times['torch']:.1f} ms (ratio {times['torch'] / times['numpy']:.1f})")
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--clips", type=int, default=32, help="clips per measurement (4-s); fewer for the long ones")
@@ -63,6 +87,7 @@ def main():
     t2 = time.perf_counter()
     print(f"first use: synthesizer {t1 - t0:.2f} s, novelty index {t2 - t1:.2f} s "
           f"({gen.net.features.shape[0]:,} bank frames, {gen.net.offsets.shape[0] - 1} trials)")
+    coarse_product(gen)
     print(f"{'clip length':>12s} {'clips':>6s} {'s per clip':>11s} {'s per clip-second':>18s}")
     for seconds, n in ((4.0, args.clips), (16.0, max(4, args.clips // 4)), (64.0, max(2, args.clips // 16))):
         s = per_clip(gen, n, seconds)

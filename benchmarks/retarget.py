@@ -7,8 +7,7 @@
 2. The acceptance figures per rig over 12 clips (walk, run, jump, dance), worst clip per column.
 3. ``motiongen export --format glb --rig <Mixamo test rig> --count N --seconds 4 --workers W`` (W = one
    worker per core) against the same export without ``--rig``, in the same run: clips per second and per
-   core, the process start included (and the steady rate: the last N/2 clips, from the timestamps of the
-   files written).
+   core, the process start included (and the steady rate after the first chunk, from the files' times).
 
     python benchmarks/retarget.py --clips 64 --count 1000
 """
@@ -24,9 +23,8 @@ import time
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
-import numpy as np
-
 ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "tests" / "retarget"))
 
 
@@ -51,9 +49,9 @@ def make_clips(n: int, seed: int = 0):
 def _retarget_all(args) -> tuple[int, float]:
     """(frames, seconds) retargeting ``clips`` one by one (batch 1) or ``batch`` at a time (retarget_many)."""
     rig_path, clips, batch = args
-    import torch
+    from motiongen.core.threads import one_thread_per_process
 
-    torch.set_num_threads(1)
+    one_thread_per_process()   # as an export worker runs
     from motiongen.retarget import load_rig, map_joints
     from motiongen.retarget.solve import retarget_many
 
@@ -93,17 +91,15 @@ def fidelity_table(rigs: dict[str, Path]) -> None:
 
 
 def export_rate(args: list[str], count: int, workers: int) -> tuple[float, float]:
-    """(clips/s over the whole command, process start included; steady clips/s over the last half of the
-    clips, from the files' modification times)."""
+    """(clips/s over the whole command, process start included; steady clips/s after the first chunk,
+    :func:`benchmarks._common.steady_rate`)."""
+    from benchmarks._common import steady_rate
+
     with tempfile.TemporaryDirectory() as d:
         t0 = time.perf_counter()
         subprocess.run([sys.executable, "-m", "motiongen.cli", "export", "--format", "glb", "--count", str(count), "--seconds", "4",
                         "--out", d, "--quiet", "--workers", str(workers), *args], cwd=ROOT, check=True, capture_output=True)
-        whole = count / (time.perf_counter() - t0)
-        stamps = np.sort([p.stat().st_mtime for p in Path(d).rglob("*.glb")])
-        half = stamps[len(stamps) // 2:]
-        steady = (len(half) - 1) / max(half[-1] - half[0], 1e-9)
-        return whole, steady
+        return count / (time.perf_counter() - t0), steady_rate(Path(d), "*.glb")
 
 
 def main():

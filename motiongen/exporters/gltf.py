@@ -30,6 +30,7 @@ and no warnings (tests/exporters).
 from __future__ import annotations
 
 import base64
+import functools
 from pathlib import Path
 from typing import Any
 
@@ -211,6 +212,23 @@ def gather_weights(weights: np.ndarray) -> np.ndarray:
     return w
 
 
+def key_times(keys: int, fps: float) -> np.ndarray:
+    """(keys,) float32 key times in seconds, ``arange(keys) / fps`` (computed in float64)."""
+    return (np.arange(keys, dtype=np.float64) / fps).astype(np.float32)
+
+
+def with_closing_key(q: np.ndarray, translations: np.ndarray, root: int, travel) -> tuple[np.ndarray, np.ndarray]:
+    """``(q, translations)`` — local rotations (K, J, 4) xyzw and translations (K, J, 3) — with a loop's
+    closing key appended: the first pose, its quaternions sign-continuous with the last key's (in
+    ``q``'s dtype), and joint ``root``'s translation moved by ``travel`` (x, y, z: the travel per cycle,
+    in the translations' units and frame). Used for motiongen's skeletons (:func:`animation_keys`) and
+    glTF rigs (:mod:`motiongen.retarget.write`)."""
+    closing = translations[:1].copy()
+    closing[0, root] += np.asarray(travel)
+    first = q[:1] * np.where(np.sum(q[:1] * q[-1:], axis=-1, keepdims=True) < 0, -1.0, 1.0).astype(q.dtype)
+    return np.concatenate([q, first]), np.concatenate([translations, closing])
+
+
 def animation_keys(motion: Motion) -> tuple[np.ndarray, list[tuple[int, str, np.ndarray]]]:
     """The animation's keys: input times (K,) float32 seconds ``arange(K) / fps`` and the channels in
     file order, ``(node, "translation" | "rotation", values (K, 3 | 4) float32)`` — per joint, its
@@ -224,16 +242,10 @@ def animation_keys(motion: Motion) -> tuple[np.ndarray, list[tuple[int, str, np.
     q = motion.rotations.astype(np.float32)
     q /= np.linalg.norm(q, axis=-1, keepdims=True)
     loop = motion.meta.get("loop")
-    keys = motion.num_frames
     if isinstance(loop, dict) and loop.get("cyclic"):
         t = loop["root_travel_m"]
-        closing = translations[:1].copy()
-        closing[0, 0] += np.array([t["x"], t["y"], t["z"]])
-        translations = np.concatenate([translations, closing])
-        first = q[:1] * np.where(np.sum(q[:1] * q[-1:], axis=-1, keepdims=True) < 0, -1.0, 1.0).astype(np.float32)
-        q = np.concatenate([q, first])
-        keys += 1
-    times = (np.arange(keys, dtype=np.float64) / motion.fps).astype(np.float32)
+        q, translations = with_closing_key(q, translations, 0, [t["x"], t["y"], t["z"]])
+    times = key_times(len(q), motion.fps)
     moving = translated_joints(motion)
     moving[0] = True
     channels = []
@@ -396,37 +408,43 @@ def glb_container(data: dict, buffer_blob: bytes, alignment: int) -> bytes:
                      struct.pack("<I", len(buffer_blob)), b"BIN\0", buffer_blob])
 
 
-_STATIC_CACHE: dict = {}
-_STATIC_CACHE_SIZE = 16
+def assemble_glb(doc: dict, static: tuple, asset: "pygltflib.Asset", name: str, times: np.ndarray, keyed,
+                 scenes: list | None = None) -> bytes:
+    """The .glb bytes of a document template ``doc`` (:func:`document_template`) after its packed
+    ``static`` part (:func:`pack_static`), with ``asset``, one animation ``name`` of the ``keyed`` channels
+    ``(node, path, values)`` at ``times`` (:meth:`GlbPacker.animation`) and, when given, ``scenes``
+    (pygltflib Scenes) in place of the template's — byte for byte what ``GLTF2.save_to_bytes`` writes for
+    the whole document. Used by :func:`fast_bytes` and for glTF rigs (:mod:`motiongen.retarget.write`)."""
+    from pygltflib import delete_empty_keys, gltf_asdict
+
+    packer = GlbPacker(*static)
+    data = dict(doc)   # the template's keys, so pygltflib's key order
+    data["animations"] = [packer.animation(name, times, keyed)]
+    data["asset"] = delete_empty_keys(gltf_asdict(asset))
+    data["accessors"], data["bufferViews"] = packer.accessors, packer.views
+    if scenes is not None:
+        data["scenes"] = [delete_empty_keys(gltf_asdict(scene)) for scene in scenes]
+    return glb_container(data, packer.blob(), packer.alignment)
 
 
 def fast_bytes(motion: Motion, path: Path, *, mesh: Any = "default", metadata: dict | None = None) -> bytes | None:
     """The bytes :func:`write` gives ``gather(motion, mesh, metadata)`` for a ``.glb``, assembled from the
     joint nodes, body mesh and skin serialised once per (skeleton, mesh) (:func:`_static_part`) and this
-    clip's asset block, animation and scene; None for a ``.gltf`` (the caller then takes the document
-    path, as it does for exports with ``on_document`` hooks: the hook needs the document)."""
-    from pygltflib import delete_empty_keys, gltf_asdict
-
+    clip's asset block, animation and scene (:func:`assemble_glb`); None for a ``.gltf`` (the caller then
+    takes the document path, as it does for exports with ``on_document`` hooks: the hook needs the document)."""
     if path.suffix.lower() != ".glb":
         return None
     doc, static, roots = _static_part(motion.skeleton, body_for(motion, mesh))
-    packer = GlbPacker(*static)
     times, keyed = animation_keys(motion)
-    data = dict(doc)
-    data["animations"] = [packer.animation(motion.name, times, keyed)]
-    data["asset"] = delete_empty_keys(gltf_asdict(gather_asset(motion, metadata)))
-    data["accessors"], data["bufferViews"] = packer.accessors, packer.views
-    data["scenes"] = [delete_empty_keys(gltf_asdict(pygltflib.Scene(name=motion.name, nodes=list(roots))))]
-    return glb_container(data, packer.blob(), packer.alignment)
+    return assemble_glb(doc, static, gather_asset(motion, metadata), motion.name, times, keyed,
+                        scenes=[pygltflib.Scene(name=motion.name, nodes=list(roots))])
 
 
+@functools.lru_cache(maxsize=16)
 def _static_part(skeleton: Skeleton, body):
     """(document template, :func:`pack_static` of the joint nodes + body mesh + skin, scene roots) of
-    (skeleton, body mesh), cached by the skeleton's content and the mesh object."""
-    key = (skeleton.names, tuple(int(p) for p in skeleton.parents), np.asarray(skeleton.offsets).tobytes(), id(body))
-    hit = _STATIC_CACHE.get(key)
-    if hit is not None and hit[0] is body:
-        return hit[1]
+    (skeleton, body mesh), cached by the skeleton's content (``Skeleton.__eq__``/``__hash__``) and the
+    mesh object (a BodyMesh hashes by identity; the cache keeps it alive). Callers copy what they change."""
     gltf = GLTF2()
     builder = BufferBuilder(gltf)
     gather_joint_nodes(gltf, skeleton)
@@ -440,8 +458,4 @@ def _static_part(skeleton: Skeleton, body):
     static = pack_static(gltf)
     gltf.scenes = [pygltflib.Scene(nodes=[0])]
     gltf.scene = 0
-    part = (document_template(gltf), static, tuple(roots))
-    if len(_STATIC_CACHE) >= _STATIC_CACHE_SIZE:
-        _STATIC_CACHE.pop(next(iter(_STATIC_CACHE)))
-    _STATIC_CACHE[key] = (body, part)   # the mesh object is kept alive, so its id stays its own
-    return part
+    return document_template(gltf), static, tuple(roots)

@@ -27,7 +27,6 @@ from __future__ import annotations
 import base64
 import hashlib
 import json
-import os
 import time
 from dataclasses import dataclass, field
 from importlib import resources
@@ -37,7 +36,7 @@ import numpy as np
 
 from motiongen import __version__
 from motiongen.errors import ValidationError
-from motiongen.fileio import TEMP_PREFIX, atomic_write_bytes, atomic_write_text
+from motiongen.fileio import atomic_output, atomic_write_bytes, atomic_write_text, sha256_file
 
 PAGE_NAME = "index.html"
 GALLERY_FOLDER = "gallery"
@@ -171,11 +170,13 @@ def read_data(out_dir: str | Path) -> dict:
 
 
 def _job_sha256(out_dir: Path) -> str | None:
+    """The job_sha256 of the folder's manifest.json; None without one (or with one that does not validate)."""
     from motiongen.pipeline.manifest import MANIFEST_NAME
+    from motiongen.schemas.job import Manifest
 
     try:
-        return json.loads((out_dir / MANIFEST_NAME).read_text()).get("job_sha256")
-    except (OSError, ValueError):
+        return Manifest.model_validate_json((out_dir / MANIFEST_NAME).read_text()).job_sha256
+    except (OSError, ValueError):   # pydantic's ValidationError is a ValueError
         return None
 
 
@@ -226,13 +227,8 @@ def _write_cache(path: Path, text: str) -> None:
     """Write a payload script: temp file, then rename (no half-written script ever has the name), but
     without fsync — payloads are a cache named by their content; one lost to a power cut is empty and
     gets remade by the next write (fsync per file was most of the time for 2,000 clips)."""
-    tmp = path.with_name(f"{TEMP_PREFIX}{os.getpid()}-{path.name}")
-    try:
+    with atomic_output(path) as tmp:
         tmp.write_text(text, encoding="ascii")
-        os.replace(tmp, path)
-    except BaseException:
-        tmp.unlink(missing_ok=True)
-        raise
 
 
 def _payload_key(record) -> str:
@@ -241,8 +237,10 @@ def _payload_key(record) -> str:
 
 def _payload(path: Path, record) -> dict:
     """The playable data of one asset file (module docstring); checks the file against its record."""
-    blob = path.read_bytes()
-    if hashlib.sha256(blob).hexdigest() != record.sha256:
+    # glb and gltf carry the file's own bytes; the other formats are read back through their API below
+    blob = path.read_bytes() if record.format in ("glb", "gltf") else None
+    digest = hashlib.sha256(blob).hexdigest() if blob is not None else sha256_file(path)
+    if digest != record.sha256:
         raise ValueError("the file differs from its manifest record (changed after it was written); rerun the job to remake it")
     if record.format == "glb":
         return {"type": "glb", "data": base64.b64encode(blob).decode("ascii")}

@@ -54,17 +54,24 @@ def load_records(out_dir: Path) -> dict[str, AssetRecord]:
         for r in m.assets:
             records[r.path] = r
     for journal in sorted(out_dir.glob(JOURNAL_PREFIX + "*.jsonl")):
-        try:
-            lines = journal.read_text().splitlines()
-        except OSError:
-            continue
-        for line in lines:
-            try:
-                r = AssetRecord.model_validate_json(line)
-            except Exception:
-                continue  # the line a kill cut short
+        for r in read_journal(journal):
             records[r.path] = r
     return records
+
+
+def read_journal(journal: Path) -> list[AssetRecord]:
+    """The records of one journal file ([] if unreadable); a line a kill cut short is skipped."""
+    try:
+        lines = journal.read_text().splitlines()
+    except OSError:
+        return []
+    out = []
+    for line in lines:
+        try:
+            out.append(AssetRecord.model_validate_json(line))
+        except Exception:
+            continue  # the line a kill cut short: that asset was not finished
+    return out
 
 
 def journal_path(out_dir: Path) -> Path:
@@ -84,15 +91,8 @@ def remove_journals(out_dir: Path, still_needed=None) -> None:
     stays for that shard's next run."""
     for journal in Path(out_dir).glob(JOURNAL_PREFIX + "*.jsonl"):
         try:
-            if still_needed is not None:
-                records = []
-                for line in journal.read_text().splitlines():
-                    try:
-                        records.append(AssetRecord.model_validate_json(line))
-                    except Exception:
-                        continue   # the line a kill cut short: that asset was not finished
-                if any(still_needed(r) for r in records):
-                    continue
+            if still_needed is not None and any(still_needed(r) for r in read_journal(journal)):
+                continue
             journal.unlink()
         except OSError:
             pass

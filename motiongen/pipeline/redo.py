@@ -11,18 +11,19 @@ kept as it is.
 from __future__ import annotations
 
 import json
+from collections import Counter
 from pathlib import Path
 
 from motiongen.errors import JobError
 from motiongen.fileio import atomic_write_text
-from motiongen.schemas.job import Job
+from motiongen.schemas.job import MAX_COUNT, AssetGroup, Job
 from motiongen.schemas.review import Review
 
 REDO_SEEDS_NAME = "redo-seeds.json"
 # A rejected clip's new seed is its old one plus a multiple of this step: readable in file names
 # (seed 11 -> 1000011 -> 2000011 when rejected again), and past the consecutive seeds of any group
 # (a group holds at most MAX_COUNT = 1,000,000 clips).
-REDO_SEED_STEP = 1_000_000
+REDO_SEED_STEP = MAX_COUNT
 
 
 def redo_seed(seed: int, used: set[int]) -> int:
@@ -83,6 +84,9 @@ def redo_replacements(job: Job, out_dir: Path, review: Review | None) -> dict[st
     if review is None:
         return seeds
     groups = {g.group: g for g in job.assets}
+    # per group, computed once: its current seeds (replacements overlaid) and how many clips use each
+    # seed; both follow the replacements made below, so `used` is always set(current)
+    state: dict[str, tuple[list[int], Counter, set[int]]] = {}
     for n, clip in enumerate(review.rejected):
         group = groups.get(clip.group)
         if group is None:
@@ -91,11 +95,29 @@ def redo_replacements(job: Job, out_dir: Path, review: Review | None) -> dict[st
         if clip.index >= group.count:
             raise JobError(f"review: rejected[{n}]: clip {clip.index} is past the end of group {clip.group!r} "
                            f"(count {group.count})")
-        current = group.clip_seeds()
-        for i, s in seeds.get(clip.group, {}).items():
-            if i < len(current):
-                current[i] = s
-        seeds.setdefault(clip.group, {})[clip.index] = redo_seed(clip.seed, set(current))
+        if clip.group not in state:
+            current = current_seeds(group, seeds.get(clip.group, {}))
+            state[clip.group] = (current, Counter(current), set(current))
+        current, counts, used = state[clip.group]
+        new = redo_seed(clip.seed, used)
+        seeds.setdefault(clip.group, {})[clip.index] = new
+        old = current[clip.index]
+        current[clip.index] = new
+        counts[old] -= 1
+        if not counts[old]:
+            used.discard(old)
+        counts[new] += 1
+        used.add(new)
+    return seeds
+
+
+def current_seeds(group: AssetGroup, replaced: dict[int, int]) -> list[int]:
+    """The group's clip seeds with the replacements ``{clip index: seed}`` overlaid (indices the group
+    does not have are ignored)."""
+    seeds = group.clip_seeds()
+    for i, s in replaced.items():
+        if 0 <= i < len(seeds):
+            seeds[i] = s
     return seeds
 
 
@@ -111,9 +133,5 @@ def apply_replacements(job: Job, seeds: dict[str, dict[int, int]]) -> Job:
         if not replaced:
             groups.append(g)
             continue
-        clip_seeds = g.clip_seeds()
-        for i, s in replaced.items():
-            if 0 <= i < len(clip_seeds):
-                clip_seeds[i] = s
-        groups.append(g.model_copy(update={"seeds": clip_seeds}))
+        groups.append(g.model_copy(update={"seeds": current_seeds(g, replaced)}))
     return job.model_copy(update={"assets": groups})

@@ -657,10 +657,10 @@ def _run_job_in(job: Job, out_dir: Path, chunks: list[Chunk], hooks, t0: float, 
         signal.signal(signal.SIGTERM, _request_stop)
         _STOP["requested"] = False
 
-        last_manifest = [float("-inf")]
+        last_manifest = float("-inf")
 
         def absorb(records, failures):
-            nonlocal done_assets
+            nonlocal done_assets, last_manifest
             for r in records:
                 kept[r.path] = r
             summary.written.extend(records)
@@ -669,9 +669,9 @@ def _run_job_in(job: Job, out_dir: Path, chunks: list[Chunk], hooks, t0: float, 
             # manifest, which grows with the batch, is rewritten at most every MANIFEST_INTERVAL_S and at the end:
             # rewriting it after every chunk made a 2,000-clip batch quadratic (0.13 s per write at 1,200 records).
             now = time.perf_counter()
-            if now - last_manifest[0] >= MANIFEST_INTERVAL_S:
+            if now - last_manifest >= MANIFEST_INTERVAL_S:
                 summary.manifest = mf.write_manifest(out_dir, list(kept.values()), jsha, shard, order)
-                last_manifest[0] = now
+                last_manifest = now
             done_assets += len(records) + len(failures)
             if bar is not None:
                 bar.update(len(records) + len(failures))
@@ -696,13 +696,15 @@ def _run_job_in(job: Job, out_dir: Path, chunks: list[Chunk], hooks, t0: float, 
                         and (p not in planned or r.recipe_sha256 == planned[p].recipe):
                     kept[p] = r
             summary.manifest = mf.write_manifest(out_dir, list(kept.values()), jsha, shard, order)
-            # a journal is done with once its assets are in this manifest; another shard's finished ones are not
-            mf.remove_journals(out_dir, lambda r: r.path not in kept and r.path not in planned and mf.file_verifies(out_dir, r))
+            # a journal is done with once its assets are in this manifest; another shard's finished ones (verified
+            # when the run started) are not
+            mf.remove_journals(out_dir, lambda r: r.path not in kept and r.path not in planned and r.path in on_disk)
         except BaseException:
-            try:   # best effort: the manifest lists what finished (the journals stay, so nothing is lost either way)
-                summary.manifest = mf.write_manifest(out_dir, list(kept.values()), jsha, shard, order)
-            except Exception:
-                pass
+            if summary.written:   # best effort: the manifest lists what finished (the journals keep it either way)
+                try:
+                    summary.manifest = mf.write_manifest(out_dir, list(kept.values()), jsha, shard, order)
+                except Exception:
+                    pass
             raise
         finally:
             if bar is not None:

@@ -89,12 +89,10 @@ def _merge(rig, parts):
         joints.append(j)
         weights.append(w)
         base += len(p)
-    n = np.concatenate(normals)
+    n = np.concatenate(normals)    # unit already (turned and normalised, or trimesh's)
     bad = ~np.isfinite(n).all(axis=1) | (np.linalg.norm(n, axis=1) < 0.5)
     n[bad] = [0.0, 1.0, 0.0]   # a degenerate vertex (no area around it) gets an arbitrary unit normal
-    w = np.concatenate(weights)
-    return BodyMesh(np.concatenate(verts), n / np.linalg.norm(n, axis=1, keepdims=True), np.concatenate(faces),
-                    np.concatenate(joints), w / w.sum(axis=1, keepdims=True))
+    return BodyMesh(np.concatenate(verts), n, np.concatenate(faces), np.concatenate(joints), np.concatenate(weights))
 
 
 # ---- glTF ----------------------------------------------------------------------------------------

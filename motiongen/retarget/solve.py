@@ -46,6 +46,8 @@ from motiongen.retarget.rig import Rig, decompose, trs_matrix
 #: seconds over which an ankle pin ramps in and out, inside the contact (2 frames at 30 fps: longer ramps let
 #: the rig's foot slide at the ends of contacts where its proportions differ from the source's)
 PIN_BLEND_S = 0.067
+#: a source foot joint within this of its planted height, in contact, is on the floor (m)
+FLOOR_TOLERANCE_M = 0.01
 #: (canonical joint, the canonical child it aims at) for the limbs
 LIMB_AIMS = tuple((s + a, s + b) for s in ("Left", "Right")
                   for a, b in (("UpLeg", "Leg"), ("Leg", "Foot"), ("Foot", "ToeBase"), ("Shoulder", "Arm"),
@@ -345,28 +347,37 @@ def retarget_many(items, rig: Rig, mapping: JointMap, *, blend_s: float = PIN_BL
         # (the export's own foot cleanup does the same), so a pin never drags the rig's foot after a sliding source
         per_clip.append(given_contacts(c, feet_src[a:b], IKConfig()))
     contacts_all = np.concatenate(per_clip)
-    # the toe heights where the source has a toe on the floor (in contact, within 1 cm of its planted height)
-    toe_planted = IKConfig().planted_height_m[1]
-    src_toe_y = feet_src[:, [1, 3], 1]
-    on_floor = contacts_all[:, [1, 3]] & (np.abs(src_toe_y - toe_planted) <= 0.01)
-    toe_rest = np.array([P_rest[jm[f"{s}ToeBase"], 1] if f"{s}ToeBase" in jm else np.nan for s in ("Left", "Right")])
-    # (the source's offset from its planted height carried over, scaled down for a smaller rig but never up:
-    # a planted foot's centimetre of noise is no bigger on a bigger character)
+    # Where the source has a heel (ankle) or toe on the floor, the rig's is at its rest height plus the source's
+    # offset from its planted height, scaled down for a smaller rig but never up (a planted foot's centimetre of
+    # noise is no bigger on a bigger character): the transferred leg directions alone leave the rig's foot up
+    # to 2 cm off the floor, its proportions not being the source's. (T, 2) m per joint, NaN off the floor.
+    planted = IKConfig().planted_height_m
     shrink = min(float(scale), 1.0)
-    toe_heights = np.where(on_floor, toe_rest[None] + shrink * (src_toe_y - toe_planted), np.nan)
-    # the same for the ankles: where the source's heel is down, the rig's ankle is at its rest height plus the
-    # source's offset (the transferred leg directions alone leave the rig's ankle up to 2 cm off the floor:
-    # its leg proportions are not the source's)
-    ankle_planted = IKConfig().planted_height_m[0]
-    src_ankle_y = feet_src[:, [0, 2], 1]
-    heel_down = contacts_all[:, [0, 2]] & (np.abs(src_ankle_y - ankle_planted) <= 0.01)
+    toe_rest = np.array([P_rest[jm[f"{s}ToeBase"], 1] if f"{s}ToeBase" in jm else np.nan for s in ("Left", "Right")])
     ankle_rest = P_rest[[jm["LeftFoot"], jm["RightFoot"]], 1]
-    ankle_heights = np.where(heel_down, ankle_rest[None] + shrink * (src_ankle_y - ankle_planted), np.nan)
-    _plant_feet(anim, Qw, scales, jm, contacts_all, max(1, int(round(blend_s * motion.fps))), bounds, toe_heights,
-                ankle_heights)
+    ankle_heights, toe_heights = (
+        np.where(on_floor_frames(feet_src, contacts_all, i), rest[None] + shrink * (feet_src[:, [i, 2 + i], 1] - planted[i]), np.nan)
+        for i, rest in ((0, ankle_rest), (1, toe_rest)))
+    _plant_feet(anim, Qw, scales, jm, contacts_all, pin_blend_frames(blend_s, motion.fps), bounds, toe_heights, ankle_heights)
     meta = {"scale": float(scale), "lift_m": float(lift), "mapping": mapping.names(rig)}
     return [RigAnimation(rig, anim.rotations[a:b], anim.translations[a:b], m.fps, tuple(moving), m.name, dict(meta))
             for (m, _), a, b in zip(items, bounds[:-1], bounds[1:])]
+
+
+def on_floor_frames(feet: np.ndarray, contacts: np.ndarray, joint: int) -> np.ndarray:
+    """(T, 2) bool, left and right: the frames where the source has foot joint ``joint`` (0 ankle, 1 toe) on the
+    floor — in contact and within :data:`FLOOR_TOLERANCE_M` of its planted height. ``feet`` (T, 4, 3) and
+    ``contacts`` (T, 4) in FOOT_JOINTS order (left ankle, left toe, right ankle, right toe)."""
+    from motiongen.ik import IKConfig
+
+    cols = [joint, 2 + joint]
+    planted = IKConfig().planted_height_m[joint]
+    return contacts[:, cols] & (np.abs(feet[:, cols, 1] - planted) <= FLOOR_TOLERANCE_M)
+
+
+def pin_blend_frames(blend_s: float, fps: float) -> int:
+    """Frames over which pins and floor corrections blend in and out (at least one)."""
+    return max(1, int(round(blend_s * fps)))
 
 
 def _affine(M: np.ndarray, p: np.ndarray) -> np.ndarray:
@@ -444,7 +455,7 @@ def _affine_vector(M: np.ndarray, v: np.ndarray) -> np.ndarray:
 
 
 def _plant_feet(anim: RigAnimation, Qw: np.ndarray, scales: np.ndarray, jm, contacts: np.ndarray, blend: int,
-                bounds: np.ndarray, toe_heights: np.ndarray | None = None, ankle_heights: np.ndarray | None = None) -> None:
+                bounds: np.ndarray, toe_heights: np.ndarray, ankle_heights: np.ndarray) -> None:
     """Pin each planted ankle at its mean floor position (x, z) over the contact (two-bone IK of thigh and shin, the
     knee in the transferred bend plane; the foot keeps its world turn), ramped in and out over ``blend``
     frames inside the contact: the legs' directions change only as much as stopping the slide needs.
@@ -474,20 +485,18 @@ def _plant_feet(anim: RigAnimation, Qw: np.ndarray, scales: np.ndarray, jm, cont
         target[a:b], w[a:b] = pinned_targets(ankle[a:b], ankle_contact[a:b], blend)
     # pinned over the floor; the height stays the transferred one (a heel that rises, rises) except where the
     # source's heel is down: there it is ``ankle_heights`` (T, 2) m, faded in and out around those frames
-    target[..., 1] = ankle[..., 1]
-    if ankle_heights is not None:
-        target[..., 1], wh = floor_ramp(ankle_heights, ankle[..., 1], blend, bounds)
-        w = np.where(wh > 0, 1.0, w)   # the fade is in the target already: solve those frames fully (a linear fade)
+    target[..., 1], wh = floor_ramp(ankle_heights, ankle[..., 1], blend, bounds)
+    w = np.where(wh > 0, 1.0, w)   # the fade is in the target already: solve those frames fully (a linear fade)
     l1 = np.linalg.norm(P_rest[legs] - P_rest[ups], axis=-1)                   # (2,)
     l2 = np.linalg.norm(P_rest[feet] - P_rest[legs], axis=-1)
     drop = _reach_drop(target - hip, (l1 + l2) * (1 - 1e-4), w > 0, blend, bounds)
     if drop.any():
-        # a leg too short for its planted foot (a heel strike on a straight leg, other proportions): the whole
-        # body comes down by the few millimetres it needs, instead of the foot floating
-        # the hips come down (under a separate root, the root stays on the floor), only on the frames that need it
-        # (+0.0 elsewhere could turn a -0.0 and break the bit-identity of retarget_many with retarget)
+        # a leg too short for its planted foot (a heel strike on a straight leg, other proportions): the body
+        # comes down by the few millimetres it needs instead of the foot floating — at the hips (a separate root
+        # above them stays on the floor), only on the frames that need it (+0.0 elsewhere could turn a -0.0 and
+        # break the bit-identity of retarget_many with retarget)
         rows = np.nonzero(drop > 0)[0]
-        hips = anim.moving[-1]
+        hips = jm["Hips"]
         parent = int(rig.parents[hips])
         fall = drop[rows, None] * np.array([0.0, -1.0, 0.0])
         if parent < 0:
@@ -520,7 +529,7 @@ def _plant_feet(anim: RigAnimation, Qw: np.ndarray, scales: np.ndarray, jm, cont
     Qw[:, ups] = R.multiply(parent_w, anim.rotations[:, ups])
     Qw[:, legs] = R.multiply(Qw[:, ups], anim.rotations[:, legs])
     Qw[:, feet] = R.multiply(Qw[:, legs], anim.rotations[:, feet])
-    if toe_heights is not None and "LeftToeBase" in jm and "RightToeBase" in jm:
+    if "LeftToeBase" in jm and "RightToeBase" in jm:
         _pitch_feet(anim, Qw, scales, jm, ups, feet, legs, toe_heights, blend, bounds, hip)
     rot = R.normalize(anim.rotations)
     for a, b in zip(bounds[:-1], bounds[1:]):
@@ -535,8 +544,7 @@ def _pitch_feet(anim, Qw, scales, jm, ups, feet, legs, toe_heights, blend: int, 
     planted one, and the toe would ride above or below the floor."""
     rig = anim.rig
     toes = np.array([jm["LeftToeBase"], jm["RightToeBase"]])
-    on = np.isfinite(toe_heights)
-    if not on.any():
+    if not np.isfinite(toe_heights).any():
         return
     par = rig.parents
     if np.all(par[toes] == feet) and np.all(par[feet] == legs) and np.all(par[legs] == ups):
@@ -606,24 +614,22 @@ def fidelity(motion: Motion, anim: RigAnimation, mapping: JointMap, contacts: np
     jm = mapping.joints
     ang = np.concatenate(list(bone_angles_deg(motion, anim, mapping).values()))
     skate_src, skate_rig, floor = [], [], []
+    on_floor = [on_floor_frames(feet_src, contacts, i) for i in range(2)]    # ankles, toes: (T, 2) each
     for k, side in enumerate(("Left", "Right")):
         c = contacts[:-1, 2 * k] & contacts[1:, 2 * k]
         a_src = X[:, si[side + "Foot"]][:, [0, 2]]
         a_rig = P[:, jm[side + "Foot"]][:, [0, 2]]
         skate_src.append(np.linalg.norm(np.diff(a_src, axis=0), axis=-1)[c] * motion.fps)
         skate_rig.append(np.linalg.norm(np.diff(a_rig, axis=0), axis=-1)[c] * motion.fps / anim.meta["scale"])
-        # frames where the source has this foot joint on the floor (in contact, at its real planted height
-        # within 1 cm): the rig's lowest such joint, against its own rest height
-        planted = IKConfig().planted_height_m
-        on_floor = [contacts[:, 2 * k + i] & (np.abs(feet_src[:, 2 * k + i, 1] - planted[i]) <= 0.01) for i in range(2)]
-        rises = [np.where(on_floor[i], P[:, jm[side + n], 1] - P_rest[jm[side + n], 1], np.inf)
+        # frames where the source has this foot joint on the floor: the rig's lowest such joint, against its
+        # own rest height
+        rises = [np.where(on_floor[i][:, k], P[:, jm[side + n], 1] - P_rest[jm[side + n], 1], np.inf)
                  for i, n in enumerate(("Foot", "ToeBase")) if side + n in jm]
         rise = np.min(rises, axis=0)
         floor.append(rise[np.isfinite(rise)])
     floor = np.concatenate(floor)
     planted = IKConfig().planted_height_m
-    own = np.concatenate([feet_src[contacts[:, i] & (np.abs(feet_src[:, i, 1] - planted[i % 2]) <= 0.01), i, 1] - planted[i % 2]
-                          for i in range(4)])
+    own = np.concatenate([feet_src[on_floor[i % 2][:, i // 2], i, 1] - planted[i % 2] for i in range(4)])
     return {"angle_median_deg": float(np.median(ang)), "angle_max_deg": float(ang.max()),
             "contact_floor_p95_m": float(np.percentile(np.abs(floor), 95)) if floor.size else 0.0,
             "source_floor_p95_m": float(np.percentile(np.abs(own), 95)) if own.size else 0.0,
@@ -640,13 +646,13 @@ def retarget_loop(motion: Motion, rig: Rig, mapping: JointMap, travel, *, contac
     contact that crosses the seam is pinned as one — and cut back to its T frames. The result's
     ``meta["loop_travel_local"]`` is the travel in the frame of the root's parent (the rig's units), which
     the glTF writer uses for the closing key."""
-    from motiongen.ik.loop import cycle_extend
+    from motiongen.ik.loop import LOOP_MARGIN, cycle_extend
 
     T = motion.num_frames
     if margin is None:
         # the foot corrections reach 3 x blend frames (floor_ramp's fade, _reach_drop's easing): the ring's
         # margin must cover them at any fps, so the cut-back cycle is periodic at its seam
-        margin = max(15, 3 * max(1, int(round(blend_s * motion.fps))) + 2)
+        margin = max(LOOP_MARGIN, 3 * pin_blend_frames(blend_s, motion.fps) + 2)
     m = min(int(margin), T)
     travel = np.asarray(travel, dtype=np.float64).reshape(3)
     rot = cycle_extend(np.asarray(motion.rotations), m)

@@ -145,22 +145,26 @@ def _embedded_doc(rig):
 
 
 def _animation_keys(anim: RigAnimation):
-    """(times (K,), rotations (K, J, 4), translations (K, J, 3)) of the keys, a loop's closing key included:
-    at T/fps, the first pose, the root moved by the travel per cycle (see motiongen.ik.loop and the
-    README's loop convention), so players looping over the keys' range never pop."""
+    """(times (K,) float32 seconds, keyed channels ``(node, "translation" | "rotation", values)`` in file
+    order) of the rig's joints: per joint, its translation when it moves, then its rotation (xyzw, local,
+    the rig's units). A loop gets the closing key (:func:`motiongen.exporters.gltf.with_closing_key`): at
+    T/fps, the first pose, the root moved by the travel per cycle in the root's parent frame (see
+    motiongen.ik.loop and the README's loop convention), so players looping over the keys' range never pop."""
+    from motiongen.exporters.gltf import key_times, with_closing_key
+
     rig = anim.rig
     q = R.make_continuous(R.normalize(anim.rotations), axis=0)
     translations = anim.translations
     loop = (anim.meta or {}).get("loop_travel_local")
     if loop is not None:
         root = int(np.nonzero(rig.parents < 0)[0][0])
-        closing = translations[:1].copy()
-        closing[0, root] += np.asarray(loop)
-        translations = np.concatenate([translations, closing])
-        first = q[:1] * np.where(np.sum(q[:1] * q[-1:], axis=-1, keepdims=True) < 0, -1.0, 1.0)
-        q = np.concatenate([q, first])
-    times = (np.arange(len(q)) / anim.fps).astype(np.float32)
-    return times, q, translations
+        q, translations = with_closing_key(q, translations, root, loop)
+    keyed = []
+    for j, node in enumerate(rig.joint_nodes):
+        if j in anim.moving:
+            keyed.append((node, "translation", translations[:, j]))
+        keyed.append((node, "rotation", q[:, j]))
+    return key_times(len(q), anim.fps), keyed
 
 
 def _write_gltf(anim: RigAnimation, path: Path, meta: dict, on_document=None) -> Path:
@@ -190,12 +194,10 @@ def _write_gltf(anim: RigAnimation, path: Path, meta: dict, on_document=None) ->
         channels.append(pygltflib.AnimationChannel(sampler=len(samplers) - 1,
                                                    target=pygltflib.AnimationChannelTarget(node=node, path=prop)))
 
-    times, q, translations = _animation_keys(anim)
+    times, keyed = _animation_keys(anim)
     inp = gather_accessor(builder, times, FLOAT, minmax=True)
-    for j, node in enumerate(rig.joint_nodes):
-        if j in anim.moving:
-            channel(node, "translation", translations[:, j])
-        channel(node, "rotation", q[:, j])
+    for node, prop, values in keyed:
+        channel(node, prop, values)
     gltf.animations.append(pygltflib.Animation(name=anim.name, samplers=samplers, channels=channels))
     gltf.set_binary_blob(builder.blob())
     gltf.buffers[0].byteLength = len(builder.blob())
@@ -229,29 +231,16 @@ def _glb_base(rig):
 def _fast_glb_bytes(anim: RigAnimation, meta: dict) -> bytes:
     """The .glb that the pygltflib path of :func:`_write_gltf` writes (byte for byte; a test compares
     them), assembled from :func:`_glb_base` and this clip's animation alone
-    (:class:`motiongen.exporters.gltf.GlbPacker`)."""
-    from pygltflib import delete_empty_keys, gltf_asdict
+    (:func:`motiongen.exporters.gltf.assemble_glb`)."""
+    from motiongen.exporters.gltf import assemble_glb
 
-    from motiongen.exporters.gltf import GlbPacker, glb_container
-
-    rig = anim.rig
-    doc, static, base_asset = _glb_base(rig)
-    packer = GlbPacker(*static)
-    times, q, translations = _animation_keys(anim)
-    keyed = []
-    for j, node in enumerate(rig.joint_nodes):
-        if j in anim.moving:
-            keyed.append((node, "translation", translations[:, j]))
-        keyed.append((node, "rotation", q[:, j]))
+    doc, static, base_asset = _glb_base(anim.rig)
+    times, keyed = _animation_keys(anim)
     asset = copy.copy(base_asset)
     extras = dict(asset.extras or {}) if isinstance(asset.extras, dict) else {}
     extras["motiongen"] = meta
     asset.extras = extras
-    data = dict(doc)
-    data["asset"] = delete_empty_keys(gltf_asdict(asset))
-    data["animations"] = [packer.animation(anim.name, times, keyed)]
-    data["accessors"], data["bufferViews"] = packer.accessors, packer.views
-    return glb_container(data, packer.blob(), packer.alignment)
+    return assemble_glb(doc, static, asset, anim.name, times, keyed)
 
 
 # ---- USD -----------------------------------------------------------------------------------------

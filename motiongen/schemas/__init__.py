@@ -5,20 +5,25 @@ Regenerate the checked-in files with ``python -m motiongen.schemas`` (a test fai
 
 from __future__ import annotations
 
+import importlib
 import json
 from importlib import resources
 from pathlib import Path
 
-SCHEMA_FILES = {"job": "job.schema.json", "manifest": "manifest.schema.json", "rig-map": "rig_map.schema.json",
-                "review": "review.schema.json"}
+# The one table of schemas: name (``motiongen schema NAME``) -> checked-in file, and the module and
+# pydantic model it is generated from (imported only when generating).
+SCHEMAS = {
+    "job": ("job.schema.json", "motiongen.schemas.job", "Job"),
+    "manifest": ("manifest.schema.json", "motiongen.schemas.job", "Manifest"),
+    "rig-map": ("rig_map.schema.json", "motiongen.schemas.rig_map", "RigMap"),
+    "review": ("review.schema.json", "motiongen.schemas.review", "Review"),
+}
+SCHEMA_FILES = {which: file for which, (file, _, _) in SCHEMAS.items()}
 
 
 def generate(which: str) -> str:
-    from motiongen.schemas.job import Job, Manifest
-    from motiongen.schemas.review import Review
-    from motiongen.schemas.rig_map import RigMap
-
-    model = {"job": Job, "manifest": Manifest, "rig-map": RigMap, "review": Review}[which]
+    _, module, name = SCHEMAS[which]
+    model = getattr(importlib.import_module(module), name)
     schema = model.model_json_schema()
     schema["$schema"] = "https://json-schema.org/draft/2020-12/schema"
     schema["$id"] = f"https://motiongen.dev/schemas/{SCHEMA_FILES[which]}"

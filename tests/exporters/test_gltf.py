@@ -154,3 +154,26 @@ def test_the_fast_glb_path_writes_pygltflibs_bytes(skeletons, tmp_path, case):
         fast = export(motion, tmp_path / "fast.glb", mesh=mesh, metadata=meta, overwrite=True)
         slow = export(motion, tmp_path / "slow.glb", mesh=mesh, metadata=meta, overwrite=True, on_document=lambda doc: doc)
         assert fast.read_bytes() == slow.read_bytes()
+
+
+def test_a_plain_glb_export_takes_the_fast_path(skeletons, tmp_path, monkeypatch):
+    """The byte comparison above would pass if the fast path were never taken: a plain .glb export
+    must be written from :func:`motiongen.exporters.gltf.fast_bytes` (assembled by ``assemble_glb``),
+    while an on_document hook or a .gltf takes the document path."""
+    from motiongen.exporters import gltf
+
+    calls = []
+
+    def spy(*args, **kwargs):
+        data = real(*args, **kwargs)
+        calls.append(data)
+        return data
+
+    real = gltf.assemble_glb
+    monkeypatch.setattr(gltf, "assemble_glb", spy)
+    motion = random_motion(skeletons["small"], frames=4, seed=3)
+    path = export(motion, tmp_path / "plain.glb")
+    assert len(calls) == 1 and calls[0] == path.read_bytes()
+    export(motion, tmp_path / "hooked.glb", on_document=lambda doc: doc)
+    export(motion, tmp_path / "plain.gltf")
+    assert len(calls) == 1

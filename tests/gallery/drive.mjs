@@ -1,5 +1,5 @@
 // Drives a motiongen gallery page in Debian's headless Chromium (playwright-core, no browser download)
-// and prints what it saw as one JSON object. Used by tests/gallery/test_browser.py, benchmarks/gallery.py
+// and prints what it saw as one JSON object. Used by tests/gallery/test_gallery_browser.py, benchmarks/gallery.py
 // and the docs' screenshots.
 //
 //   node tests/gallery/drive.mjs '{"page": "/abs/out/index.html", "mode": "check", ...}'

@@ -257,11 +257,16 @@ def test_many_clips_at_once_equal_one_at_a_time(rig_files, clips):
 
 
 @pytest.mark.parametrize("name", ["mixamo", "unreal"])
-def test_the_fast_glb_writer_writes_pygltflibs_bytes(name, rig_files, clips, tmp_path):
+def test_the_fast_glb_writer_writes_pygltflibs_bytes(name, rig_files, clips, tmp_path, monkeypatch):
     """Without on_document hooks a glTF rig's .glb is assembled from the rig's document serialised once;
     it must equal, byte for byte, the file pygltflib writes from the whole document (a pass-through hook
     takes that path), for plain clips and a loop (with its closing key)."""
     import motiongen
+    from motiongen.exporters import gltf
+
+    assembled = []
+    real = gltf.assemble_glb
+    monkeypatch.setattr(gltf, "assemble_glb", lambda *a, **k: assembled.append(real(*a, **k)) or assembled[-1])
 
     rig = load_rig(rig_files[name])
     mapping = map_joints(rig)
@@ -270,7 +275,10 @@ def test_the_fast_glb_writer_writes_pygltflibs_bytes(name, rig_files, clips, tmp
     for i, anim in enumerate(anims):
         meta = {"seed": i, "empty": [], "nothing": None, "nested": {"a": [], "b": 1}}
         fast = write_rig_animation(anim, tmp_path / f"fast{i}.glb", metadata=meta)
+        assert assembled and assembled[-1] == fast.read_bytes(), i      # the fast path wrote it
+        count = len(assembled)
         slow = write_rig_animation(anim, tmp_path / f"slow{i}.glb", metadata=meta, on_document=lambda doc: doc)
+        assert len(assembled) == count                                   # the hook took the document path
         assert fast.read_bytes() == slow.read_bytes(), i
 
 

@@ -223,8 +223,9 @@ def code_search(level: Level, index: CodeIndex, queries: np.ndarray, k: int, exc
 
     The score 2 q.b - |b|^2 (= |q|^2 - |q - b|^2) comes from one float32 matmul of integer codes
     augmented by a column: every partial sum is an integer below 2^24, so it is exact whatever the
-    BLAS, its blocking or thread count (numpy's BLAS runs this skinny (M, 33) x (33, B) product about
-    3x faster than torch's on one core; the result is the same integers). The set returned is every patch scoring at least the k-th best
+    BLAS, its blocking or thread count (numpy's BLAS runs this skinny (M, 33) x (33, B) product faster
+    than torch's on one core, ``benchmarks/genmm_synthesis.py`` prints both; the result is the
+    same integers). The set returned is every patch scoring at least the k-th best
     score (so all of a group tied at the k-th place: the set never depends on the order topk happens
     to meet equal scores); a tie group too large for the margin is redone with the bank index as
     tie-breaker. ``exclude_trial`` (M,): a trial whose patches query m must not use (-1: none);
