@@ -75,8 +75,9 @@ def write_gallery(out_dir: str | Path, *, title: str | None = None, progress: bo
 
     ``out_dir``: an output folder of ``motiongen export`` / ``motiongen run`` (its ``manifest.json`` or
     shard manifests). A clip written in several formats is one tile that plays its glb (or its first
-    format in :data:`PLAY_ORDER`). A file that no longer matches its manifest record is left out and
-    named in ``problems``. Raises ValidationError when the folder has no manifest with assets.
+    format in :data:`PLAY_ORDER`). A file that is gone or no longer has its record's size is left out and
+    named in ``problems``, and so is one whose SHA-256 differs when its clip script is written (kept
+    scripts are not rehashed: docs/gallery.md). Raises ValidationError when the folder has no manifest with assets.
     """
     from motiongen.pipeline.manifest import MANIFEST_NAME, load_records
 

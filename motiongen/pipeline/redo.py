@@ -79,7 +79,8 @@ def write_redo_seeds(out_dir: Path, seeds: dict[str, dict[int, int]]) -> Path:
 
 def redo_replacements(job: Job, out_dir: Path, review: Review | None) -> dict[str, dict[int, int]]:
     """The folder's replacements plus a new seed for every clip ``review`` rejects, checked against
-    the job (a group it lacks, or an index past its count, is an error naming the entry)."""
+    the job (a group it lacks, or an index past its count, is an error naming the entry). An entry whose
+    seed is no longer the clip's (it was remade since: the same review given twice) changes nothing."""
     seeds = read_redo_seeds(out_dir)
     if review is None:
         return seeds
@@ -99,6 +100,8 @@ def redo_replacements(job: Job, out_dir: Path, review: Review | None) -> dict[st
             current = current_seeds(group, seeds.get(clip.group, {}))
             state[clip.group] = (current, Counter(current), set(current))
         current, counts, used = state[clip.group]
+        if current[clip.index] != clip.seed:
+            continue   # that clip was remade since the review (the same review applied twice): it stands
         new = redo_seed(clip.seed, used)
         seeds.setdefault(clip.group, {})[clip.index] = new
         old = current[clip.index]

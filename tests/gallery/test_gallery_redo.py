@@ -53,6 +53,18 @@ def test_rejected_clips_get_new_seeds_and_the_rest_stays(tmp_path):
     assert [r.seed for r in back.written] == [11]
 
 
+def test_the_same_review_given_twice_remakes_nothing_the_second_time(tmp_path):
+    out = tmp_path / "out"
+    job = Job.model_validate(JOB)
+    run_job(job, out=out, progress=False)
+    rev = write(tmp_path / "review.json", review(("walks", 1, 11)))
+    first = run_job(job, out=out, progress=False, redo=rev)
+    assert [r.seed for r in first.written] == [1000011]
+    second = run_job(job, out=out, progress=False, redo=rev)
+    assert not second.written and second.rejected_removed == 0 and second.skipped == 3
+    assert files(out) == ["genmm_1000011_0001.glb", "genmm_10_0000.glb", "genmm_12_0002.glb"]
+
+
 def test_a_redone_clip_equals_the_same_seed_made_directly(tmp_path):
     job = Job.model_validate(JOB)
     run_job(job, out=tmp_path / "a", progress=False)
