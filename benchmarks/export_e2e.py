@@ -2,7 +2,9 @@
 
 Prints, for each format and --workers 1 / 2:
 * clips/s with the process start included (`motiongen export ...` run as a subprocess, timed whole);
-* steady-state clips/s (the same command with twice the clips; the difference cancels start-up);
+* steady-state clips/s (the same command with twice the clips, from its files' times after the first
+  chunk: ``benchmarks/_common.py:steady_rate``; the difference of the two wall times was tried and is
+  too noisy with 2 workers, where it can come out negative);
 * peak RSS (of the whole process tree) for a large batch (default 2,000 clips), to show memory stays
   bounded by the chunk size.
 
@@ -23,7 +25,8 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from benchmarks._common import ROOT, machine  # noqa: E402
+from benchmarks._common import ROOT, machine, steady_rate  # noqa: E402
+from motiongen.schemas.job import FORMAT_EXTENSIONS  # noqa: E402
 
 
 def run(args: list[str]) -> tuple[float, float]:
@@ -54,8 +57,8 @@ def main():
             for workers in (1, 2):
                 common = ["--format", fmt, "--model", args.model, "--seconds", "4", "--workers", str(workers)]
                 w1, _ = run(common + ["--count", str(args.count), "--out", str(tmp / f"{fmt}{workers}a")])
-                w2, _ = run(common + ["--count", str(2 * args.count), "--out", str(tmp / f"{fmt}{workers}b")])
-                steady = args.count / max(w2 - w1, 1e-9)
+                run(common + ["--count", str(2 * args.count), "--out", str(tmp / f"{fmt}{workers}b")])
+                steady = steady_rate(tmp / f"{fmt}{workers}b", f"*{FORMAT_EXTENSIONS[fmt]}")
                 print(f"{fmt:6s} {workers:7d} {args.count:6d} {w1:8.2f} {args.count / w1:21.1f} {steady:15.1f} {steady / workers:9.1f}")
                 shutil.rmtree(tmp / f"{fmt}{workers}a")
                 shutil.rmtree(tmp / f"{fmt}{workers}b")
