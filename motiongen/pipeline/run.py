@@ -572,7 +572,7 @@ def run_job(job: Job, *, base_dir: str | Path = ".", out: str | Path | None = No
     out_dir = Path(out) if out is not None else Path(base_dir) / job.output
     job = resolve_rig_paths(job, base_dir)
     review = load_review(redo) if isinstance(redo, (str, Path)) else redo
-    replaced = redo_replacements(job, out_dir, review)   # a review for another job fails before any work
+    replaced = redo_replacements(job, out_dir, review)   # a review naming groups or clips this job lacks fails before any work
     job = apply_replacements(job, replaced)
     hooks = load_hooks(job.hooks)  # import + signature check before any work
     chunks = select_shard(plan(job, out_dir), shard)  # every path checked before the folder exists
