@@ -15,9 +15,6 @@ settings.register_profile("ci", deadline=None, derandomize=True)
 settings.load_profile("ci" if os.environ.get("CI") else "default")
 
 ROOT = Path(__file__).resolve().parents[1]
-# The repo root on sys.path, so tests can name hooks as `examples.hooks:...` however pytest is started.
-if str(ROOT) not in sys.path:
-    sys.path.insert(0, str(ROOT))
 DATA = ROOT / "tests" / "data" / "cmu"
 SHARED_CMU_ZIP = ROOT.parent / "shared" / "data" / "cmu" / "cmu-mocap.zip"
 SHARED_CMU_INDEX = ROOT.parent / "shared" / "data" / "cmu" / "subset.tsv"

@@ -225,6 +225,43 @@ def _write_usdz(stage: "Usd.Stage", path: Path, tmp: Path) -> None:
             raise ExportError(f"could not package {path}: {e}") from None
         if not ok:
             raise ExportError(f"could not package {path}")
+    _fix_zip_times(tmp)
+
+
+#: the DOS date and time every usdz member gets (1980-01-01 00:00, the earliest zip date)
+_ZIP_DATE, _ZIP_TIME = (0 << 9) | (1 << 5) | 1, 0
+
+
+def _fix_zip_times(path: Path) -> None:
+    """Overwrite the modification times in a usdz archive with a fixed date, in place.
+
+    USD's packager stamps each member with the time it was written, so the same clip packaged a
+    minute later had other bytes; the same job must give byte-identical files however and whenever it
+    runs. Patched in place (local and central headers, 4 bytes each) so the members keep the 64-byte
+    data alignment that usdz requires."""
+    import struct
+    import zipfile
+
+    with zipfile.ZipFile(path) as z:
+        locals_ = [info.header_offset for info in z.infolist()]
+        with open(path, "rb") as f:
+            data = bytearray(f.read())
+    stamp = struct.pack("<HH", _ZIP_TIME, _ZIP_DATE)
+    for off in locals_:
+        if data[off:off + 4] != b"PK\x03\x04":
+            raise ExportError(f"{path}: unexpected usdz layout (no local header at {off})")
+        data[off + 10:off + 14] = stamp
+    end = data.rfind(b"PK\x05\x06")
+    count, _, start = struct.unpack("<HII", data[end + 10:end + 20])
+    off = start
+    for _ in range(count):
+        if data[off:off + 4] != b"PK\x01\x02":
+            raise ExportError(f"{path}: unexpected usdz layout (no central header at {off})")
+        data[off + 12:off + 16] = stamp
+        n, m, k = struct.unpack("<HHH", data[off + 28:off + 34])
+        off += 46 + n + m + k
+    with open(path, "wb") as f:
+        f.write(data)
 
 
 # --------------------------------------------------------------------------------------------------

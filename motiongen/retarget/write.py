@@ -255,6 +255,9 @@ def _write_usd(anim: RigAnimation, path: Path, meta: dict, on_document=None) -> 
     rig = anim.rig
     stage = Usd.Stage.CreateInMemory()
     stage.GetRootLayer().TransferContent(rig.doc.Flatten())   # the rig's composed stage as one editable layer
+    # Flatten() documents the layer as "Generated from Composed Stage of root layer <absolute path>": the
+    # rig's folder would change the asset's bytes. Keep the rig's own documentation instead.
+    stage.GetRootLayer().documentation = rig.doc.GetRootLayer().documentation
     skel = UsdSkel.Skeleton(stage.GetPrimAtPath(rig.extra["skeleton_path"]))
     root = skel.GetPrim().GetParent()
     anim_path = root.GetPath().AppendChild("MotiongenAnimation")

@@ -133,11 +133,7 @@ def test_canonical(tmp_path, capsys, request, source):
 
 
 def test_canonical_needs_a_cmu_skeleton(tmp_path, capsys):
-    import sys
-    from pathlib import Path
-
-    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "exporters"))
-    from exporter_fixtures import SMALL, make_skeleton, random_motion
+    from tests.exporters.exporter_fixtures import SMALL, make_skeleton, random_motion
 
     from motiongen.exporters import export
 

@@ -7,9 +7,7 @@ from pathlib import Path
 
 import pytest
 
-sys.path.insert(0, str(Path(__file__).parent))
-
-from exporter_fixtures import CMU_31, EXPORT_23, SMALL, make_skeleton, random_motion  # noqa: E402
+from tests.exporters.exporter_fixtures import CMU_31, EXPORT_23, SMALL, make_skeleton, random_motion
 
 SKELETONS = {"small": SMALL, "export23": EXPORT_23, "cmu31": CMU_31}
 

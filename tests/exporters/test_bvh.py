@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from exporter_fixtures import random_motion
+from tests.exporters.exporter_fixtures import random_motion
 
 from motiongen.core import Motion, positions
 from motiongen.core import rotations as R

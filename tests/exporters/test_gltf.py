@@ -6,7 +6,7 @@ import json
 
 import numpy as np
 import pytest
-from exporter_fixtures import gltf_validator_missing, random_motion, validate_gltf
+from tests.exporters.exporter_fixtures import gltf_validator_missing, random_motion, validate_gltf
 
 import pygltflib  # a required dependency: a missing one fails, never skips
 

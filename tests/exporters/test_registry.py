@@ -10,7 +10,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from exporter_fixtures import random_motion
+from tests.exporters.exporter_fixtures import random_motion
 
 import motiongen.exporters as exporters
 from motiongen.errors import ExportError, MissingDependencyError, MotiongenError

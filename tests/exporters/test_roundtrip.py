@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from exporter_fixtures import random_motion
+from tests.exporters.exporter_fixtures import random_motion
 
 from motiongen.core import positions
 from motiongen.exporters import FORMATS, export, format_for_path

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from exporter_fixtures import validate_usd
-from exporter_fixtures import random_motion
+from tests.exporters.exporter_fixtures import validate_usd
+from tests.exporters.exporter_fixtures import random_motion
 
 import pxr  # a required dependency: a missing one fails, never skips
 from pxr import Gf, Usd, UsdGeom, UsdSkel  # noqa: E402

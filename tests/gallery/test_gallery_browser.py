@@ -14,7 +14,7 @@ import pytest
 from motiongen.gallery import write_gallery
 from motiongen.gallery.build import read_data
 
-from conftest import MARKUP_NAME
+from tests.gallery.conftest import MARKUP_NAME
 
 ROOT = Path(__file__).resolve().parents[2]
 DRIVER = ROOT / "tests" / "gallery" / "drive.mjs"

@@ -16,7 +16,7 @@ from motiongen.exporters.readback import read_asset
 from motiongen.gallery import write_gallery
 from motiongen.gallery.build import GALLERY_FOLDER, STATIC_FILES, read_data
 
-from conftest import MARKUP_NAME, MARKUP_NOTE
+from tests.gallery.conftest import MARKUP_NAME, MARKUP_NOTE
 
 ROOT = Path(__file__).resolve().parents[2]
 

@@ -8,7 +8,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from ik_helpers import CMU_ZIP
+from tests.ik.ik_helpers import CMU_ZIP
 from motiongen.core import rotations as R
 from motiongen.core.kinematics import global_transforms
 from motiongen.ik import solve

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
-from ik_helpers import DATA, excerpt, features, random_motion, subject_skeleton
+from tests.ik.ik_helpers import DATA, excerpt, features, random_motion, subject_skeleton
 from motiongen.core import rotations as R
 from motiongen.core.kinematics import positions
 from motiongen.core.motion import Motion

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from ik_helpers import (EXCERPTS, LEAVES, bend_angles, excerpt, features, global_angles, random_motion, rot_y,
+from tests.ik.ik_helpers import (EXCERPTS, LEAVES, bend_angles, excerpt, features, global_angles, random_motion, rot_y,
                         subject_skeleton)
 from motiongen.core import rotations as R
 from motiongen.core.kinematics import positions

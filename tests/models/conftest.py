@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from _tiny_models import write_dataset
+from tests.models._tiny_models import write_dataset
 
 
 @pytest.fixture(scope="session")

@@ -18,7 +18,7 @@ from motiongen.mocap.canonical import default_feature_skeleton
 from motiongen.models import load, train, weights_path
 from motiongen.models.vrnn import VRNN, VRNNConfig
 from motiongen.models.wgan_gp import WGANGP, WGANGPConfig
-from _tiny_models import VRNN_TINY, WGAN_TINY, overrides
+from tests.models._tiny_models import VRNN_TINY, WGAN_TINY, overrides
 
 MODELS = {"wgan-gp": WGAN_TINY, "vrnn": VRNN_TINY}
 

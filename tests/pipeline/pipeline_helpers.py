@@ -1,5 +1,4 @@
-"""Helpers of the pipeline tests (a module of its own: `from conftest import` would find whichever
-conftest.py pytest imported first)."""
+"""Helpers of the pipeline tests (a module of its own, imported as `tests.pipeline.pipeline_helpers`)."""
 
 from pathlib import Path
 

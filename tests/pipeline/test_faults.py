@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from pipeline_helpers import job_dict
+from tests.pipeline.pipeline_helpers import job_dict
 from motiongen.errors import MotiongenError
 from motiongen.pipeline.manifest import LockError, sha256_file
 from motiongen.pipeline.run import run_job
@@ -86,7 +86,7 @@ def test_sigterm_finishes_the_asset_in_flight_and_exits_cleanly(tiny_model, tmp_
     n = 40
     marker, release = tmp_path / "at5", tmp_path / "go"
     d = job_dict(tiny_model, out, count=n, formats=("usda",))
-    d["hooks"] = {"after_export": [{"hook": "slow_hooks:pause_at", "kwargs": {"n": 5, "marker": str(marker), "release": str(release)}}]}
+    d["hooks"] = {"after_export": [{"hook": "tests.pipeline.slow_hooks:pause_at", "kwargs": {"n": 5, "marker": str(marker), "release": str(release)}}]}
     job.write_text(json.dumps(d))
     env = dict(os.environ, PYTHONPATH=f"{REPO}{os.pathsep}{Path(__file__).parent}")
     proc = subprocess.Popen([sys.executable, "-m", "motiongen.cli", "run", str(job), "--quiet"], env=env,

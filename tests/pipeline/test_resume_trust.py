@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pytest
 
-from pipeline_helpers import job_dict
+from tests.pipeline.pipeline_helpers import job_dict
 from motiongen.errors import JobError
 from motiongen.pipeline.run import run_job
 from motiongen.schemas.job import Job, Manifest
@@ -79,7 +79,7 @@ def test_a_killed_run_redoes_only_the_asset_in_flight_and_matches_an_uninterrupt
         marker, release = tmp_path / f"at{target}", tmp_path / f"go{target}"
         job = tmp_path / f"job{target}.json"
         d = job_dict(tiny_model, out, count=n, formats=("glb",))
-        d["hooks"] = {"after_export": [{"hook": "slow_hooks:pause_at",
+        d["hooks"] = {"after_export": [{"hook": "tests.pipeline.slow_hooks:pause_at",
                                         "kwargs": {"n": target, "marker": str(marker), "release": str(release)}}]}
         job.write_text(json.dumps(d))
         cmd = [sys.executable, "-m", "motiongen.cli", "run", str(job), "--quiet"]

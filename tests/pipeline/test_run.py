@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pytest
 
-from pipeline_helpers import job_dict
+from tests.pipeline.pipeline_helpers import job_dict
 from motiongen.errors import HookError
 from motiongen.pipeline.manifest import sha256_file
 from motiongen.pipeline.run import run_job
@@ -124,7 +124,7 @@ def test_sigkill_mid_batch_then_rerun_completes_exactly(tiny_model, tmp_path):
     target = random.Random(0).randint(3, n - 6)
     marker, release = tmp_path / "at", tmp_path / "go"
     d = job_dict(tiny_model, out, count=n, formats=("glb",))
-    d["hooks"] = {"after_export": [{"hook": "slow_hooks:pause_at", "kwargs": {"n": target, "marker": str(marker), "release": str(release)}}]}
+    d["hooks"] = {"after_export": [{"hook": "tests.pipeline.slow_hooks:pause_at", "kwargs": {"n": target, "marker": str(marker), "release": str(release)}}]}
     job.write_text(json.dumps(d))
     cmd = [sys.executable, "-m", "motiongen.cli", "run", str(job), "--quiet"]
     env = dict(os.environ, PYTHONPATH=f"{REPO}{os.pathsep}{Path(__file__).parent}")
@@ -151,7 +151,6 @@ def test_sigkill_mid_batch_then_rerun_completes_exactly(tiny_model, tmp_path):
 
 
 def test_hooks_from_examples_run_at_their_stages(tiny_model, tmp_path):
-    sys.path.insert(0, str(REPO))
     out = tmp_path / "out"
     d = job_dict(tiny_model, out, count=2, formats=("usda", "glb"))
     d["hooks"] = {
@@ -179,7 +178,6 @@ def test_hooks_from_examples_run_at_their_stages(tiny_model, tmp_path):
 
 
 def test_failing_hook_names_stage_hook_and_asset(tiny_model, tmp_path):
-    sys.path.insert(0, str(REPO))
     d = job_dict(tiny_model, tmp_path / "out", count=2, formats=("glb",))
     d["hooks"] = {"after_ik": [{"hook": "examples.hooks:fail_always", "kwargs": {"message": "boom"}}]}
     with pytest.raises(HookError, match=r"examples.hooks:fail_always.*after_ik.*clips\[0\].*boom"):
@@ -190,11 +188,10 @@ def test_failing_hook_names_stage_hook_and_asset(tiny_model, tmp_path):
 
 
 def test_hook_timeout(tiny_model, tmp_path):
-    sys.path.insert(0, str(REPO))
     d = job_dict(tiny_model, tmp_path / "out", count=1, formats=("glb",))
     d["hooks"] = {"before_export": [{"hook": "time:sleep", "timeout_s": 0.2}]}
     with pytest.raises(HookError):
         _run(d)  # time.sleep(motion) fails fast (TypeError) -> HookError; a real hang is covered below
-    d["hooks"] = {"after_export": [{"hook": "slow_hooks:hang", "timeout_s": 0.3}]}
+    d["hooks"] = {"after_export": [{"hook": "tests.pipeline.slow_hooks:hang", "timeout_s": 0.3}]}
     with pytest.raises(HookError, match="did not return within 0.3 s"):
         _run(d)  # (it returns: a hang of an hour would time the test out, no wall-clock assert needed)

@@ -11,8 +11,7 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
-sys.path.insert(0, str(Path(__file__).parent))
-import rigs  # noqa: E402
+from tests.retarget import rigs
 
 from motiongen.cli import cli  # noqa: E402
 from motiongen.errors import ValidationError  # noqa: E402
