@@ -37,13 +37,14 @@ def make_rigs(folder: Path) -> dict[str, Path]:
     return {name: writer(spec, folder / f"{name}{ext}") for name, (spec, writer, ext) in table.items()}
 
 
-def make_clips(n: int, seed: int = 0):
-    from motiongen.ik import IKConfig
-    from motiongen.pipeline.run import generator_for, solve_clip
+def make_clips(n: int, seed: int = 0, kind: str | None = None):
+    """n default 4-s clips (seeds seed..seed+n-1) from the clip engine, as (motion, contacts) pairs."""
+    from motiongen.clips import build_request
+    from motiongen.clips import make_clips as engine_clips
+    from motiongen.schemas.job import AssetGroup
 
-    gen = generator_for("genmm")
-    batch = gen.sample(n, 4.0, seed)
-    return [(solve_clip(batch, k, k, "bench", IKConfig(clean_feet=True))[0], batch.contacts[k]) for k in range(n)]
+    request = build_request(AssetGroup(seconds=4.0, kind=None if kind is None else [kind]))
+    return [(c.motion, c.contacts) for c in engine_clips(request, list(range(seed, seed + n)))]
 
 
 def _retarget_all(args) -> tuple[int, float]:
@@ -68,16 +69,12 @@ def _retarget_all(args) -> tuple[int, float]:
 def fidelity_table(rigs: dict[str, Path]) -> None:
     """The acceptance figures per rig over 12 clips (walk, run, jump, dance; 3 each, seed 7), as the tests
     measure them (``motiongen.retarget.solve.fidelity``), worst clip per column."""
-    from motiongen.ik import IKConfig
-    from motiongen.pipeline.run import generator_for, solve_clip
     from motiongen.retarget import load_rig, map_joints, retarget
     from motiongen.retarget.solve import fidelity
 
-    gen = generator_for("genmm")
     clips = []
     for kind in ("walk", "run", "jump", "dance"):
-        b = gen.sample(3, 4.0, 7, kinds=[kind])
-        clips += [(solve_clip(b, k, k, kind, IKConfig(clean_feet=True))[0], b.contacts[k]) for k in range(3)]
+        clips += make_clips(3, 7, kind)
     print(f"{'rig':10s} {'angle median/max deg':>21s} {'skating rig/source':>19s} {'on-floor median/p95/max cm':>27s} {'source p95 cm':>14s}")
     for name, path in rigs.items():
         rig = load_rig(path)

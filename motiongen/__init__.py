@@ -4,7 +4,7 @@ The Python API (``generate``, ``export``, ``run``) loads lazily so that ``import
 cheap and does not import torch or pxr.
 """
 
-__version__ = "0.3.0"
+from motiongen._version import __version__  # noqa: E402,F401
 
 from motiongen.errors import (  # noqa: E402
     CheckpointError,

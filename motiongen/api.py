@@ -14,14 +14,16 @@ from typing import Any
 from motiongen.core.motion import Motion
 
 
-def generate(model: str = "default", *, count: int = 8, seconds: float = 4.0, seed: int = 0, clean_feet: bool = True,
+def generate(model: str = "default", *, count: int = 8, seconds: float | None = None, seed: int = 0, clean_feet: bool = True,
              refine: bool = False, project: bool = True, kind=None, sequence=None, prompt: str | None = None,
              loop: bool = False, in_place: bool = False, rig=None, rig_map=None, chunk_size: int = 16) -> list:
     """Sample ``count`` clips and solve IK -> Motions on the 23-joint export skeleton (30 fps).
 
-    ``model``: "genmm" (the default), "wgan-gp", "vrnn" or a checkpoint path; ``project`` re-makes a
-    seed model's clips from real motion patches (ignored for genmm, whose clips are made that way);
-    ``kind``: a kind of motion or a list of them (genmm; ``motiongen.mocap.kinds``); ``sequence``: segments
+    ``model``: a registered generator (``motiongen.registry.MODELS``; "default" is the shipped default) or a
+    checkpoint path; ``project`` re-makes a seed model's clips from real motion patches (ignored for
+    example-based generators, whose clips are made that way); ``seconds``: the clip length (default 4 s,
+    or a sequence's or prompt's total);
+    ``kind``: a kind of motion or a list of them (``motiongen.mocap.kinds``); ``sequence``: segments
     of kinds in one clip ("walk:4,run:6" or a list of ``Segment``; ``seconds`` then comes from it);
     ``prompt``: a text turned into a sequence by keyword matching ("a person walks, then runs");
     ``loop``: seamless cyclic clips (``meta["loop"]`` holds the root travel per cycle), ``in_place``
@@ -31,76 +33,75 @@ def generate(model: str = "default", *, count: int = 8, seconds: float = 4.0, se
     ``motiongen.export`` writes them into the rig's own file.
 
     Clip i uses seed ``seed + i`` and equals the clip ``motiongen export`` writes for the same model,
-    seed and chunk size. IK residuals are in each Motion's ``meta["ik"]``.
+    seed and options. IK residuals are in each Motion's ``meta["ik"]``. The options are checked once,
+    as a job's are (:mod:`motiongen.clips.request`); a bad one raises ValidationError naming it.
     """
+    from motiongen.clips import make_clips
     from motiongen.errors import ValidationError
-    from motiongen.ik import IKConfig
-    from motiongen.pipeline.run import generator_for, model_label, sample_clips, solve_clip
 
-    from motiongen.mocap.kinds import parse_prompt, parse_sequence
-
-    if count < 1:
-        raise ValidationError(f"count must be at least 1, got {count}")
-    if prompt is not None and sequence is not None:
-        raise ValidationError("give a sequence or a prompt, not both")
-    try:
-        segments = parse_prompt(prompt) if prompt is not None else (parse_sequence(sequence) if isinstance(sequence, str) else sequence)
-    except ValueError as e:
-        raise ValidationError(str(e)) from None
-    if in_place and not loop:
-        raise ValidationError("in_place applies to loops: pass loop=True too")
-    if segments is not None:
-        seconds = float(sum(s.seconds for s in segments))
-    target = None
-    if rig is not None:
-        from motiongen.retarget import Rig, load_rig, map_joints
-
-        r = rig if isinstance(rig, Rig) else load_rig(rig)
-        target = (r, map_joints(r, rig_map))
-    gen = generator_for(model)
-    label = model_label(model)
-    cfg = IKConfig(refine=refine, clean_feet=clean_feet)
-    motions = []
+    if not isinstance(chunk_size, int) or isinstance(chunk_size, bool) or chunk_size < 1:
+        raise ValidationError(f"chunk_size must be a positive integer, got {chunk_size!r}")
+    request = _request(model=model, count=count, seconds=seconds, seed=seed, clean_feet=clean_feet, refine=refine,
+                       project=project, kind=kind, sequence=sequence, prompt=prompt, loop=loop, in_place=in_place, rig=rig,
+                       rig_map=rig_map)
+    out = []
     for start in range(0, count, chunk_size):
-        seeds = [seed + i for i in range(start, min(start + chunk_size, count))]
-        batch = sample_clips(gen, seeds, seconds, project=project, kinds=kind, sequence=segments, loop=loop)
-        for k in range(len(seeds)):
-            motion, residuals = solve_clip(batch, k, start + k, label, cfg, in_place=in_place)
-            meta = dict(motion.meta)
-            meta["ik"] = residuals.model_dump()
-            motion = motion.replace(meta=meta)
-            if target is not None:
-                from motiongen.retarget import retarget
-
-                from motiongen.pipeline.run import loop_travel
-                from motiongen.retarget.solve import retarget_loop
-
-                c = None if batch.contacts is None else batch.contacts[k]
-                anim = (retarget_loop(motion, *target, loop_travel(meta["loop"]), contacts=c) if isinstance(meta.get("loop"), dict)
-                        else retarget(motion, *target, contacts=c))
-                anim.meta = {**anim.meta, **meta}
-                motions.append(anim)
+        indices = list(range(start, min(start + chunk_size, count)))
+        for clip in make_clips(request, [seed + i for i in indices], indices):
+            meta = {**clip.motion.meta, "ik": clip.residuals.model_dump()}
+            if clip.anim is not None:
+                clip.anim.meta = {**clip.anim.meta, **meta}
+                out.append(clip.anim)
             else:
-                motions.append(motion)
-    return motions
+                out.append(clip.motion.replace(meta=meta))
+    return out
+
+
+def _request(*, rig, rig_map, sequence, kind, **options):
+    """The :class:`~motiongen.clips.ClipRequest` of :func:`generate`'s options (ValidationError naming the option)."""
+    import dataclasses
+
+    from pydantic import ValidationError as PydanticValidationError
+
+    from motiongen.clips import RequestError, build_request, rig_target
+    from motiongen.errors import ValidationError
+    from motiongen.retarget import Rig
+    from motiongen.schemas.files import format_validation_error
+    from motiongen.schemas.job import AssetGroup
+
+    if sequence is not None and not isinstance(sequence, str):
+        from motiongen.mocap.kinds import sequence_text
+
+        sequence = sequence_text(sequence)
+    loaded = isinstance(rig, Rig)
+    try:
+        group = AssetGroup(kind=[kind] if isinstance(kind, str) else kind, sequence=sequence,
+                           rig=None if (rig is None or loaded) else str(rig), rig_map=None if (rig_map is None or loaded) else str(rig_map),
+                           ik={"refine": options.pop("refine"), "clean_feet": options.pop("clean_feet")}, **options)
+        request = build_request(group)
+        if loaded:
+            request = dataclasses.replace(request, rig=rig_target(rig, rig_map))
+    except PydanticValidationError as e:
+        raise ValidationError("invalid options:\n" + format_validation_error(e)) from None
+    except RequestError as e:
+        raise ValidationError(f"{e.field}: {e.reason}") from None
+    return request
 
 
 def export(motions: Motion | list[Motion], path: str | Path, format: str | None = None, *, mesh: Any = "default",
            overwrite: bool = False, metadata: dict | None = None) -> list[Path]:
-    """Write one Motion to ``path``, or several into the folder ``path`` (``<name>.<ext>`` each).
+    """Write one Motion (or RigAnimation: into the rig's own file) to ``path``, or several into the folder
+    ``path`` (``<name>.<ext>`` each).
 
     ``format`` defaults to the extension of ``path`` (one motion) or ``usda`` (several).
     """
-    from motiongen.exporters import export as export_motion
+    from motiongen.exporters import export as export_one
+    from motiongen.retarget import RigAnimation
     from motiongen.schemas.job import FORMAT_EXTENSIONS
 
-    from motiongen.retarget import RigAnimation, write_rig_animation
-
     path = Path(path)
-    if isinstance(motions, RigAnimation):   # the rig's own file (or its skeleton in another format)
-        return [write_rig_animation(motions, path, metadata=metadata, overwrite=overwrite)]
-    if isinstance(motions, Motion):
-        export_motion(motions, path, format=format, mesh=mesh, overwrite=overwrite, metadata=metadata or {})
+    if isinstance(motions, (Motion, RigAnimation)):
+        export_one(motions, path, format=format, mesh=mesh, overwrite=overwrite, metadata=metadata or {})
         return [path]
     fmt = format or "usda"
     ext = FORMAT_EXTENSIONS.get(fmt, "." + fmt)
@@ -108,7 +109,7 @@ def export(motions: Motion | list[Motion], path: str | Path, format: str | None 
     written = []
     for m in motions:
         p = path / f"{m.name}{ext}"
-        export_motion(m, p, format=fmt, mesh=mesh, overwrite=overwrite, metadata=metadata or {})
+        export_one(m, p, format=fmt, mesh=mesh, overwrite=overwrite, metadata=metadata or {})
         written.append(p)
     return written
 
@@ -119,7 +120,8 @@ def run(job, *, out: str | Path | None = None, shard: str | None = None, workers
 
     ``redo``: the gallery's review.json (a path or a ``Review``): its rejected clips are remade with new
     seeds. ``gallery``: also write the review page, ``<output>/index.html`` (``motiongen.gallery``)."""
-    from motiongen.pipeline.run import load_job, parse_shard, run_job
+    from motiongen.pipeline.plan import parse_shard
+    from motiongen.pipeline.run import load_job, run_job
     from motiongen.schemas.job import Job
 
     base = "."

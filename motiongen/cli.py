@@ -13,7 +13,7 @@ import sys
 
 import click
 
-from motiongen import __version__
+from motiongen._version import __version__
 from motiongen.errors import MotiongenError
 
 # name -> one-line help (shown in `motiongen --help` without importing the command's module).

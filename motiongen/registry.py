@@ -28,6 +28,10 @@ class FormatSpec:
         supports_mesh: whether the format can carry the skinned body mesh.
         description: one line for ``--help`` and listings.
         options: names of the format-specific keyword options its writer takes.
+        rig_format: the rig format (:attr:`motiongen.retarget.Rig.format`) this writer keeps natively: a rig
+            read from such a file is written by the module's ``gather_rig(anim, metadata=)`` (and
+            ``fast_rig_bytes``, when it has one) with the rig's own document; every other rig goes
+            through the Motion writer (:mod:`motiongen.exporters.rig`). None: no native rig path.
     """
 
     name: str
@@ -38,6 +42,7 @@ class FormatSpec:
     description: str
     aliases: dict[str, str] = field(default_factory=dict)
     options: tuple[str, ...] = ()
+    rig_format: str | None = None
 
     def read(self, path):
         """Read a written file back through the format's own library (``ReadBack``)."""
@@ -47,13 +52,16 @@ class FormatSpec:
 
 FORMATS: dict[str, FormatSpec] = {
     "usd": FormatSpec("usd", (".usd", ".usda", ".usdc"), "motiongen.exporters.usd", "motiongen.exporters.readback:read_usd", True, "UsdSkel stage: .usd (binary crate), ASCII .usda, crate .usdc",
-                      aliases={"usda": ".usda", "usdc": ".usdc"}),
-    "usdz": FormatSpec("usdz", (".usdz",), "motiongen.exporters.usd", "motiongen.exporters.readback:read_usd", True, "UsdSkel stage packaged as a .usdz archive (crate inside)"),
-    "gltf": FormatSpec("gltf", (".gltf",), "motiongen.exporters.gltf", "motiongen.exporters.readback:read_gltf", True, "glTF 2.0 JSON with the binary buffer embedded (base64 data URI)"),
-    "glb": FormatSpec("glb", (".glb",), "motiongen.exporters.gltf", "motiongen.exporters.readback:read_gltf", True, "glTF 2.0 binary container"),
+                      aliases={"usda": ".usda", "usdc": ".usdc"}, rig_format="usd"),
+    "usdz": FormatSpec("usdz", (".usdz",), "motiongen.exporters.usd", "motiongen.exporters.readback:read_usd", True, "UsdSkel stage packaged as a .usdz archive (crate inside)",
+                       rig_format="usd"),
+    "gltf": FormatSpec("gltf", (".gltf",), "motiongen.exporters.gltf", "motiongen.exporters.readback:read_gltf", True, "glTF 2.0 JSON with the binary buffer embedded (base64 data URI)",
+                       rig_format="gltf"),
+    "glb": FormatSpec("glb", (".glb",), "motiongen.exporters.gltf", "motiongen.exporters.readback:read_gltf", True, "glTF 2.0 binary container",
+                      rig_format="gltf"),
     "bvh": FormatSpec("bvh", (".bvh",), "motiongen.exporters.bvh", "motiongen.exporters.readback:read_bvh", False,
                       "Biovision hierarchy; centimeters by default, CMU units for CMU skeletons (scale= meters per unit)",
-                      options=("scale",)),
+                      options=("scale",), rig_format="bvh"),
 }
 
 #: Every name a user may give as a format (registry names and aliases) -> (format name, extension written).

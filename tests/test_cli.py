@@ -51,7 +51,7 @@ def _main(args, capsys):
     (["export", "--formatt", "glb"], "did you mean '--format'?"),
     (["export", "--count", "-1"], "'--count'"),
     (["convert"], "Missing argument 'IN'"),
-    (["sample", "genmm", "--seconds", "700"], "'--seconds'"),
+    (["sample", "genmm", "--seconds", "700"], "--seconds: seconds must be at most 600"),
     (["export", "--model", "nosuchmodel", "--count", "1"], "nosuchmodel"),
 ])
 def test_bad_values_are_one_line_exit_1_with_suggestions(capsys, tmp_path, args, expect):

@@ -80,3 +80,50 @@ def test_library_code_never_imports_the_cli():
     offenders = {m: sorted(i for i in _imports(p, top_level_only=False) if i.startswith("motiongen.commands") or i == "motiongen.cli")
                  for m, p in MODULES.items() if not (m.startswith("motiongen.commands") or m == "motiongen.cli")}
     assert {m: v for m, v in offenders.items() if v} == {}
+
+
+def _unit(module: str) -> str:
+    """The package (or top-level module) a module belongs to: motiongen.pipeline.run -> pipeline."""
+    parts = module.split(".")
+    return parts[1] if len(parts) > 1 else "motiongen"
+
+
+def _cycles(graph: dict[str, set[str]]) -> list[list[str]]:
+    state: dict[str, int] = {}
+    found = []
+
+    def visit(n, path):
+        state[n] = 1
+        for m in sorted(graph.get(n, ())):
+            if state.get(m) == 1:
+                found.append(path[path.index(m):] + [m])
+            elif m not in state:
+                visit(m, path + [m])
+        state[n] = 2
+
+    for n in sorted(graph):
+        if n not in state:
+            visit(n, [n])
+    return found
+
+
+def _lazy_graph() -> dict[str, set[str]]:
+    """Every module's motiongen imports, those inside functions included (a lazy import is a dependency too)."""
+    return {m: {i for i in _imports(p, top_level_only=False) if i in MODULES and i != m} for m, p in MODULES.items()
+            if m != "motiongen"}   # the package's own __init__: the public facade over the API, at the very top
+
+
+def test_no_import_cycles_between_modules_even_through_lazy_imports():
+    assert _cycles(_lazy_graph()) == []
+
+
+def test_packages_depend_one_way_even_through_lazy_imports():
+    """The stages of docs/architecture.md §1: no package reaches back into one that depends on it."""
+    graph: dict[str, set[str]] = {}
+    for m, deps in _lazy_graph().items():
+        graph.setdefault(_unit(m), set()).update(_unit(d) for d in deps if _unit(d) != _unit(m))
+    assert _cycles(graph) == []
+    # and the layering the architecture note states: a lower stage never imports a higher one
+    order = ["core", "mocap", "represent", "ik", "models", "retarget", "exporters", "clips", "pipeline"]
+    for low, high in ((a, b) for i, a in enumerate(order) for b in order[i + 1:]):
+        assert high not in graph.get(low, set()), f"{low} imports {high}"

@@ -74,24 +74,23 @@ def command(source, dest, fps, source_fps, start, end, scale, asf, fmt, bvh_scal
         motion = _resample(motion, fps)
     if rig_map is not None and rig is None:
         raise click.BadParameter("--rig-map needs --rig", param_hint="--rig-map")
-    target_rig = mapping = None
+    target = None
     if rig is not None:
-        from motiongen.retarget import load_rig, map_joints
+        from motiongen.clips import rig_target
 
-        target_rig = load_rig(rig)
-        mapping = map_joints(target_rig, rig_map)   # an unmappable rig fails before the motion is converted
-        click.echo(mapping.summary(target_rig))
+        target = rig_target(rig, rig_map)   # an unmappable rig fails before the motion is converted
+        click.echo(target.mapping.summary(target.rig))
     if canonical or rig is not None:
         motion = _canonical(motion)
-    if target_rig is not None:
-        from motiongen.retarget import retarget, write_rig_animation
-        from motiongen.retarget.write import what_is_written
+    if target is not None:
+        from motiongen.exporters.rig import what_is_written
+        from motiongen.retarget import retarget
 
-        anim = retarget(motion, target_rig, mapping)
-        path = write_rig_animation(anim, dest, metadata={"source_file": str(source), "source_frames": f"{start}:{stop}"},
-                                   overwrite=overwrite)
-        click.echo(f"wrote {path}: {anim.num_frames} frames at {anim.fps:g} fps on {target_rig.num_joints} joints of {rig.name}, "
-                   f"{what_is_written(target_rig, path)}")
+        anim = retarget(motion, target.rig, target.mapping)
+        path = export(anim, dest, format=spec.name, metadata={"source_file": str(source), "source_frames": f"{start}:{stop}"},
+                      overwrite=overwrite)
+        click.echo(f"wrote {path}: {anim.num_frames} frames at {anim.fps:g} fps on {target.rig.num_joints} joints of {rig.name}, "
+                   f"{what_is_written(target.rig, path)}")
         return
 
     options = {}
@@ -130,7 +129,7 @@ def _resample(motion, fps: float):
 
 
 def _canonical(motion):
-    """The motion on its subject's 23-joint export skeleton (DESIGN §4).
+    """The motion on its subject's 23-joint export skeleton (docs/architecture.md §4).
 
     Uses ``motiongen.ik.reference.export_motion``: each export joint keeps its world rotation from the
     full CMU skeleton (the dropped joints carry no DOF or are leaves), so the export joints' positions

@@ -60,7 +60,7 @@ def skeleton_cmd(source, out):
         raise click.ClickException(f"no .asf files in {source}")
     mean = mean_export_skeleton([read_asf(src.label(a), data=src.read(a)).skeleton for a in asfs])
     doc = {
-        "about": "Mean 23-joint export skeleton (DESIGN §4): rest offsets in meters averaged over the CMU subjects with ASF "
+        "about": "Mean 23-joint export skeleton (docs/architecture.md §4): rest offsets in meters averaged over the CMU subjects with ASF "
                  "skeletons (BVH-only subjects are left out: the BVH conversion zeroes the thorax and clavicle offsets). "
                  "Regenerate with: motiongen data skeleton --source ../shared/data/cmu/cmu-mocap.zip --out motiongen/mocap/mean_skeleton.json",
         "subjects": [Path(a).stem for a in asfs],

@@ -6,18 +6,19 @@ from pathlib import Path
 
 import click
 
+from motiongen.commands._common import KIND_HELP, MODEL_HELP
+from motiongen.core.length import MAX_CLIP_SECONDS  # stdlib only (--help imports neither torch nor pxr)
 from motiongen.registry import CHOICES
 
 
 @click.command(name="export")
 @click.option("--format", "formats", type=click.Choice(list(CHOICES), case_sensitive=False), multiple=True, default=("usd",),
               show_default=True, help="Asset format; repeat for several (usd = binary .usd, usda = ASCII, usdc, usdz, gltf, glb, bvh).")
-@click.option("--model", default="default", show_default=True, help="'genmm', 'wgan-gp', 'vrnn', 'default' (the shipped default, genmm) or a checkpoint path.")
+@click.option("--model", default="default", show_default=True, help=MODEL_HELP)
 @click.option("--project/--no-project", default=True, show_default=True,
               help="wgan-gp/vrnn: re-make each clip from real motion patches (projection onto the genmm bank).")
 @click.option("--kind", "kinds", multiple=True, metavar="KIND",
-              help="Kind of motion (genmm); repeat to mix: walk, run, jump, dance, boxing, martial_arts, sports, "
-                   "acrobatics, everyday, pantomime, playground, other (see `motiongen kinds`).")
+              help=KIND_HELP)
 @click.option("--sequence", default=None, metavar="TEXT",
               help="genmm: one clip of segments, 'KIND:SECONDS' comma-separated, e.g. 'walk:4,run:6,slow walk:2' "
                    "(the clip lasts their total; boundaries are in the asset and the manifest).")
@@ -32,8 +33,8 @@ from motiongen.registry import CHOICES
 @click.option("--rig-map", type=click.Path(exists=True, dir_okay=False), default=None,
               help="Map file for a rig whose joint names are not recognised (schema: motiongen schema rig-map).")
 @click.option("--count", default=8, show_default=True, type=click.IntRange(1, 1_000_000), help="Number of clips.")
-@click.option("--seconds", default=None, type=click.FloatRange(0, 600, min_open=True),
-              help="Length of each clip  [default: 4; a --sequence or --prompt sets it].")
+@click.option("--seconds", default=None, type=float,
+              help=f"Length of each clip, up to {MAX_CLIP_SECONDS:g} s  [default: 4; a --sequence or --prompt sets it].")
 @click.option("--seed", default=0, show_default=True, type=click.IntRange(0), help="Seed of clip 0; clip i uses seed + i.")
 @click.option("--out", default="motiongen-out", show_default=True, type=click.Path(file_okay=False, path_type=Path), help="Output folder.")
 @click.option("--name", default="{model}_{seed}_{index:04d}", show_default=True, help="File name template (fields: model, seed, index, group, format).")
@@ -75,43 +76,23 @@ def command(formats, model, kinds, sequence, prompt, loop, in_place, rig, rig_ma
       motiongen export --format glb --count 2000 --shard 3/8     # one of 8 farm tasks
       motiongen export --format glb --count 24 --gallery         # and a review page, out/index.html
     """
-    from motiongen.pipeline.run import parse_shard, run_job
+    from motiongen.commands._common import option_error
+    from motiongen.pipeline.plan import parse_shard
+    from motiongen.pipeline.run import run_job
     from motiongen.schemas.job import AssetGroup, IKOptions, Job
 
-    from pydantic import ValidationError as PydanticValidationError
-
-    from motiongen.errors import JobError
-
-    try:
-        length = {} if seconds is None else {"seconds": seconds}
-        if rig is not None:
-            rig = str(Path(rig).resolve())
-        if rig_map is not None:
-            rig_map = str(Path(rig_map).resolve())
+    with option_error():   # a bad value names its command-line option
         group = AssetGroup(model=model, kind=list(kinds) or None, sequence=sequence, prompt=prompt, loop=loop, in_place=in_place,
-                           rig=rig, rig_map=rig_map,
-                           project=project, count=count, seed=seed, formats=[f.lower() for f in formats],
-                           name=name, fps=fps, mesh=mesh, ik=IKOptions(refine=refine, clean_feet=clean_feet), **length)
+                           rig=None if rig is None else str(Path(rig).resolve()),
+                           rig_map=None if rig_map is None else str(Path(rig_map).resolve()),
+                           project=project, count=count, seed=seed, formats=[f.lower() for f in formats], seconds=seconds,
+                           name=name, fps=fps, mesh=mesh, ik=IKOptions(refine=refine, clean_feet=clean_feet))
         job = Job(output=str(out), assets=[group])
-    except PydanticValidationError as e:  # name the command-line option, not the job field
-        err = e.errors()[0]
-        option = "--" + str(err["loc"][0]).replace("_", "-") if err["loc"] else "--out"
-        if not err["loc"] and "kind, sequence and prompt" in err["msg"]:
-            option = "--kind/--sequence/--prompt"
-        elif not err["loc"] and "in_place" in err["msg"]:
-            option = "--in-place"
-        elif not err["loc"] and "is not a whole number of frames" in err["msg"]:
-            option = "--fps"
-        elif not err["loc"] and "rig_map" in err["msg"]:
-            option = "--rig-map"
-        elif not err["loc"] and "seconds" in err["msg"]:
-            option = "--seconds"
-        raise JobError(f"{option}: {err['msg'].removeprefix('Value error, ')}") from None
-    if overwrite:
-        for p in Path(out).glob("manifest*.json"):
-            p.unlink()
-    summary = run_job(job, out=out, shard=parse_shard(shard), workers=workers, executor=executor, ray_address=ray_address,
-                      progress=not quiet, on_change=on_change)
+        if overwrite:
+            for p in Path(out).glob("manifest*.json"):
+                p.unlink()
+        summary = run_job(job, out=out, shard=parse_shard(shard), workers=workers, executor=executor, ray_address=ray_address,
+                          progress=not quiet, on_change=on_change)
     click.echo(summary.table())
     if summary.interrupted:
         raise SystemExit(143)  # 128 + SIGTERM: the batch is not finished; rerun to resume

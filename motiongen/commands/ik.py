@@ -71,7 +71,6 @@ def command(inp, out, skeleton_spec, refine, clean_feet, device, fps, rig, rig_m
     import numpy as np
 
     from motiongen.errors import MotionFormatError
-    from motiongen.ik import IKConfig, solve
 
     try:
         data = np.load(inp, allow_pickle=False)
@@ -96,22 +95,29 @@ def command(inp, out, skeleton_spec, refine, clean_feet, device, fps, rig, rig_m
         if contacts.shape != positions.shape[:2] + (4,):
             raise MotionFormatError(f"'contacts' must have shape {positions.shape[:2] + (4,)}, got {data['contacts'].shape}", inp)
     skeleton = _load_skeleton(skeleton_spec, data)
-    config = IKConfig(refine=refine, clean_feet=clean_feet, refine_device=device)
-    results = []
     travel = None
-    if "loop_root_travel_m" in data.files:  # loops from `sample --loop`: solved as rings (motiongen.ik.loop)
+    if "loop_root_travel_m" in data.files:  # loops from `sample --loop`: solved (and retargeted) as rings
         travel = np.asarray(data["loop_root_travel_m"], dtype=np.float64).reshape(-1, 3)
         if travel.shape[0] != positions.shape[0]:
             raise MotionFormatError(f"'loop_root_travel_m' must have one row per clip ({positions.shape[0]}), got {travel.shape[0]}", inp)
-    for n in range(positions.shape[0]):
-        c = None if contacts is None else contacts[n]
-        if travel is not None:
-            from motiongen.ik.loop import solve_loop
+    from motiongen.clips import rig_target, solve_batch
+    from motiongen.clips.request import positions_request
+    from motiongen.core.motion import PositionBatch
+    from motiongen.mocap.canonical import default_feature_skeleton
 
-            res = solve_loop(positions[n], skeleton, fps, config, travel=travel[n], contacts=c)
-        else:
-            res = solve(positions[n], skeleton, fps, config, contacts=c)
-        results.append(res)
+    if rig_map is not None and rig is None:
+        raise click.BadParameter("--rig-map needs --rig", param_hint="--rig-map")
+    target = None if rig is None else rig_target(rig, rig_map)
+    if target is not None:
+        click.echo(target.mapping.summary(target.rig))
+    request = positions_request(positions.shape[1], fps, loop=travel is not None, refine=refine, clean_feet=clean_feet,
+                                refine_device=device, rig=target)
+    meta = {} if travel is None else {"loop": True, "loop_root_travel_m": travel.tolist()}
+    batch = PositionBatch(positions, default_feature_skeleton(), fps, np.zeros(positions.shape[0], dtype=np.int64), "input", meta,
+                          contacts=contacts)
+    clips = solve_batch(request, batch, skeleton=skeleton)
+    results = [c.result for c in clips]
+    for n, res in enumerate(results):
         prefix = f"clip {n}: " if not single else ""
         click.echo(prefix + res.summary())
     if len(results) > 1:
@@ -134,23 +140,17 @@ def command(inp, out, skeleton_spec, refine, clean_feet, device, fps, rig, rig_m
         "offsets": skeleton.offsets,
         "skeleton": np.array(json.dumps(skeleton.to_dict())),
     }
-    if rig is not None:
-        from motiongen.retarget import load_rig, map_joints, retarget
-
-        target = load_rig(rig)
-        mapping = map_joints(target, rig_map)
-        click.echo(mapping.summary(target))
-        anims = [retarget(r.motion, target, mapping, contacts=None if contacts is None else contacts[n])
-                 for n, r in enumerate(results)]
+    if target is not None:
+        anims = [c.anim for c in clips]
         pick = (lambda a: a[0]) if single else np.stack
         arrays.update({"rig_rotations": pick([a.rotations for a in anims]), "rig_translations": pick([a.translations for a in anims]),
-                       "rig_names": np.array(target.names), "rig_parents": target.parents,
-                       "rig_mapping": np.array(json.dumps(mapping.names(target)))})
+                       "rig_names": np.array(target.rig.names), "rig_parents": target.rig.parents,
+                       "rig_mapping": np.array(json.dumps(target.mapping.names(target.rig)))})
     if clean_feet:
         arrays["foot_skating_before"] = stack(lambda r: np.float64(r.stats["foot_skating_before"]))
         arrays["foot_skating_after"] = stack(lambda r: np.float64(r.stats["foot_skating_after"]))
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_name(out.name + ".tmp.npz")
-    np.savez(tmp, **arrays)
-    tmp.replace(out)
+    from motiongen.fileio import atomic_output
+
+    with atomic_output(out, suffix=".npz") as tmp:
+        np.savez(tmp, **arrays)
     click.echo(f"wrote {out}")

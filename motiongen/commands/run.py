@@ -53,7 +53,8 @@ def command(job_file, out, workers, shard, executor, ray_address, on_change, red
       motiongen run job.yaml --redo review.json --gallery   # the rejected clips, new seeds
     """
     from motiongen.pipeline.hooks import load_hooks
-    from motiongen.pipeline.run import load_job, parse_shard, plan, resolve_rig_paths, run_job, select_shard
+    from motiongen.pipeline.plan import parse_shard, plan, resolve_rig_paths, select_shard
+    from motiongen.pipeline.run import load_job, run_job
 
     job = load_job(job_file)
     base = job_file.parent

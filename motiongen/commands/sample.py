@@ -39,7 +39,7 @@ def write_samples_npz(path: Path, batch, **extra) -> Path:
 @click.command(name="sample")
 @click.argument("model_or_ckpt")
 @click.option("--n", "n", type=click.IntRange(min=1), default=64, show_default=True, help="Number of clips.")
-@click.option("--seconds", type=click.FloatRange(0, 600, min_open=True), default=None,
+@click.option("--seconds", type=float, default=None,
               help="Clip length (30 fps); at most 600 s, as for export  [default: 4; a --sequence or --prompt sets it].")
 @click.option("--seed", type=click.IntRange(min=0), default=0, show_default=True, help="Clip i uses seed SEED + i.")
 @click.option("--out", type=click.Path(dir_okay=False, path_type=Path), default=Path("samples.npz"), show_default=True,
@@ -81,40 +81,33 @@ def command(model_or_ckpt, n, seconds, seed, out, preview, interp, steps, kinds,
       motiongen sample vrnn --n 16 --seconds 4 --seed 0 --out samples.npz --preview grid.png
       motiongen sample wgan-gp --interpolate 3 7 --steps 8 --out interp.npz --preview interp.png
     """
-    from motiongen.errors import ValidationError
-    from motiongen.mocap.kinds import parse_prompt
-    from motiongen.models import load
-
-    gen = load(model_or_ckpt, device=device)
     extra = {}
     if interp is not None:
+        from motiongen.models import load
+
+        gen = load(model_or_ckpt, device=device)
         a, b = interp
         batch = gen.interpolate_seeds(a, b, steps, 4.0 if seconds is None else seconds, device=device)
         extra = {"alphas": batch.meta["alphas"], "interpolate": [a, b]}
         labels = [f"{a}->{b} {t:.2f}" for t in batch.meta["alphas"]]
         title = f"{gen.name}: seed {a} -> seed {b}"
+        name, sha = gen.name, gen.sha256
     else:
-        segments = sequence
-        if prompt is not None:
-            if sequence is not None:
-                raise ValidationError("--sequence and --prompt: give one of them")
-            try:
-                segments = parse_prompt(prompt)
-            except ValueError as e:
-                raise ValidationError(f"--prompt: {e}") from None
-        if seconds is None and segments is None:
-            seconds = 4.0
-        batch = gen.sample(n, seconds, seed, device=device, kinds=list(kinds) or None, sequence=segments, loop=loop)
-        labels = [str(s) for s in batch.seeds]
-        title = f"{gen.name}: seeds {seed}..{seed + n - 1}, {batch.num_frames / batch.fps:g} s"
-    if project and not hasattr(gen, "project"):
-        from motiongen.pipeline.run import PROJECTOR_MODEL, generator_for
+        from motiongen.clips import build_request, sample_batch
+        from motiongen.commands._common import option_error
+        from motiongen.schemas.job import AssetGroup
 
-        batch = generator_for(PROJECTOR_MODEL).project(batch)
-        title += " (projected)"
+        with option_error():   # checked once, as a job's group is
+            request = build_request(AssetGroup(model=model_or_ckpt, kind=list(kinds) or None, sequence=sequence, prompt=prompt,
+                                               loop=loop, project=project, count=n, seed=seed, seconds=seconds), device=device)
+        batch = sample_batch(request, [seed + i for i in range(n)])
+        labels = [str(s) for s in batch.seeds]
+        title = f"{request.generator}: seeds {seed}..{seed + n - 1}, {batch.num_frames / batch.fps:g} s" + \
+            (" (projected)" if request.project else "")
+        name, sha = request.generator, request.checkpoint_sha256
     write_samples_npz(out, batch, **extra)
-    click.echo(f"wrote {out}: {len(batch)} clips x {batch.num_frames} frames at {batch.fps:g} fps ({gen.name}, "
-               f"checkpoint {str(gen.sha256)[:12]})")
+    click.echo(f"wrote {out}: {len(batch)} clips x {batch.num_frames} frames at {batch.fps:g} fps ({name}, "
+               f"checkpoint {str(sha)[:12]})")
     if preview is not None:
         from motiongen.eval.preview import filmstrip_grid
 

@@ -1,6 +1,6 @@
 """Core types and math (numpy only; no torch, no pxr).
 
-Conventions (DESIGN §2), stated once here and in :mod:`motiongen.core.rotations`:
+Conventions (docs/architecture.md §2), stated once here and in :mod:`motiongen.core.rotations`:
 
 * axes: right-handed, +Y up, the character faces +Z at rest, +X is its left (glTF's convention);
 * units: meters, seconds, radians; inches/degrees only inside readers and writers;

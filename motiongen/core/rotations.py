@@ -1,6 +1,6 @@
 """Rotations: unit quaternions (xyzw), matrices and Euler angles, for single and batched input.
 
-Glossary — the one place these conventions are stated (DESIGN §2):
+Glossary — the one place these conventions are stated (docs/architecture.md §2):
 
 * **Quaternion** ``q = (x, y, z, w)``: real part last, unit length. ``q`` and ``-q`` are the same
   rotation; sequences are kept *sign-continuous* (``q_t · q_{t-1} >= 0``) by :func:`make_continuous`.

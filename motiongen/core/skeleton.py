@@ -23,7 +23,7 @@ class Skeleton:
         names: unique joint names, parents before children, root at index 0.
         parents: (J,) int; ``parents[0] == -1`` and ``parents[j] < j`` for every other joint.
         offsets: (J, 3) float64 meters; joint j's rest position in its parent's frame. The rest pose has
-            every joint frame aligned with the world axes (DESIGN §2), so offsets carry all the geometry.
+            every joint frame aligned with the world axes (docs/architecture.md §2), so offsets carry all the geometry.
             ``offsets[0]`` is the root's rest position (usually 0; the animated root translation
             replaces it).
     """

@@ -6,7 +6,9 @@ One module per format (:mod:`~motiongen.exporters.usd`, :mod:`~motiongen.exporte
 package imports none of them (nor torch): a format's module and its library are imported when that
 format is used.
 
-:func:`export` is the one entry point; every format goes through the same three steps (DESIGN §7):
+:func:`export` is the one entry point, for a Motion and for motion on a user's rig (a
+:class:`~motiongen.retarget.RigAnimation`, :mod:`~motiongen.exporters.rig`); every format goes through
+the same three steps:
 
 1. **gather** the native document — a ``pxr.Usd.Stage`` in memory, a ``pygltflib.GLTF2``, or a
    :class:`~motiongen.exporters.bvh.BVHDocument` — with one small function per spec object;
@@ -77,17 +79,20 @@ def export(
     on_document: Callable[[Any], Any] | None = None,
     **options,
 ) -> Path:
-    """Write ``motion`` to ``path`` and return the Path written.
+    """Write ``motion`` to ``path`` and return the Path written: the one entry for everything written.
 
     Args:
-        motion: a :class:`motiongen.core.Motion` (any skeleton; optional ``joint_translations``).
+        motion: a :class:`motiongen.core.Motion` (any skeleton; optional ``joint_translations``), or a
+            :class:`motiongen.retarget.RigAnimation` — motion on a user's rig, written into the rig's own
+            document when the format is the rig's (its meshes, skin and materials), else as the rig's
+            skeleton with its skinned body carried across (:mod:`motiongen.exporters.rig`).
         path: destination; its extension picks the format unless ``format`` is given (then the
             extension must be one of that format's).
         format: a registry name (see :func:`formats`).
         mesh: ``"default"`` builds the simple skinned humanoid of
             :func:`motiongen.exporters.mesh.body_mesh`; a :class:`~motiongen.exporters.mesh.BodyMesh`
             is used as given (rest pose, world, meters); ``None`` writes the skeleton alone.
-            Ignored by BVH.
+            Ignored by BVH, and for a RigAnimation (the rig's own body is written).
         overwrite: replace an existing file; without it an existing file raises ExportError before
             anything is written.
         metadata: extra asset metadata (seed, checkpoint hash, source units, ...), merged over
@@ -108,15 +113,17 @@ def export(
             f"{os.fspath(path)!r} has the extension {ext or '(none)'!r}, but the {spec.name} format writes "
             f"{', '.join(spec.extensions)}"
         )
+    from motiongen.exporters._io import check_destination, check_motion
+    from motiongen.retarget.solve import RigAnimation
+
+    if isinstance(motion, RigAnimation):
+        return _export_rig(motion, path, spec, overwrite=overwrite, metadata=metadata, on_document=on_document)
     if isinstance(mesh, str) and mesh != "default":
         raise ExportError(f"mesh must be 'default', None or a BodyMesh, got {mesh!r}")
     unknown = sorted(set(options) - set(spec.options))
     if unknown:
         raise ExportError(f"the {spec.name} writer has no option {', '.join(unknown)}"
                           + (f"; its options: {', '.join(spec.options)}" if spec.options else ""))
-    from motiongen.exporters._io import check_destination, check_motion
-    from motiongen.fileio import atomic_output
-
     # check -> gather -> on_document -> atomic write: the one path every format goes through
     check_motion(motion)
     path = check_destination(path, overwrite)
@@ -126,6 +133,35 @@ def export(
     fast = getattr(module, "fast_bytes", None)
     data = fast(motion, path, mesh=mesh, metadata=metadata, **options) if (fast is not None and on_document is None) else None
     doc = None if data is not None else apply_hook(module.gather(motion, mesh=mesh, metadata=metadata, **options), on_document)
+    return _write(module, doc, data, path, ext, overwrite)
+
+
+def _export_rig(anim, path, spec: FormatSpec, *, overwrite: bool, metadata: dict | None, on_document) -> Path:
+    """A RigAnimation: natively by a format that is the rig's own (``FormatSpec.rig_format``), else the
+    rig's skeleton as a Motion with its body (:mod:`motiongen.exporters.rig`)."""
+    from motiongen.exporters._io import check_destination
+    from motiongen.exporters.rig import rig_asset_metadata, rig_motion, writes_natively
+
+    path = check_destination(path, overwrite)
+    meta = rig_asset_metadata(anim, metadata)
+    if not writes_natively(spec, anim.rig):
+        from motiongen.exporters.rig_body import rig_body_mesh
+
+        motion = rig_motion(anim)
+        # a glTF rig written as USD, or a USD rig as glTF: the rig's own skinned body crosses over
+        return export(motion, path, format=spec.name, mesh=rig_body_mesh(anim.rig) if spec.supports_mesh else None,
+                      overwrite=True, metadata={k: v for k, v in meta.items() if k not in motion.meta}, on_document=on_document)
+    module = importlib.import_module(spec.module)
+    fast = getattr(module, "fast_rig_bytes", None)
+    data = fast(anim, path, metadata=meta) if (fast is not None and on_document is None) else None
+    doc = None if data is not None else apply_hook(module.gather_rig(anim, metadata=meta), on_document)
+    return _write(module, doc, data, path, path.suffix.lower(), True)
+
+
+def _write(module, doc, data: bytes | None, path: Path, ext: str, overwrite: bool) -> Path:
+    """Write a gathered document (or assembled bytes) atomically to ``path``."""
+    from motiongen.fileio import atomic_output
+
     try:
         with atomic_output(path, suffix=ext, replace=overwrite) as tmp:
             if data is not None:

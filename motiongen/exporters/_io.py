@@ -62,7 +62,7 @@ def asset_metadata(motion: Motion, metadata: dict | None) -> dict[str, Any]:
     JSON-safe: numbers, strings and booleans stay; numpy scalars become Python ones; anything else is
     JSON-encoded (lists, None) or converted with ``str``.
     """
-    from motiongen import __version__
+    from motiongen._version import __version__
 
     out: dict[str, Any] = {
         "generator": "motiongen",

@@ -21,7 +21,7 @@ Layout:
 * ``MOTION``: ``Frames: T``, ``Frame Time: 1/fps`` seconds, one line per frame. The root's position
   channels hold its world position (absolute, not added to OFFSET); position channels of other
   joints hold their translation in the parent frame. Rotations are intrinsic ZYX Euler angles,
-  ``R = Rz(rz) Ry(ry) Rx(rx)`` (DESIGN §2), computed from the rotation matrices with
+  ``R = Rz(rz) Ry(ry) Rx(rx)`` (docs/architecture.md §2), computed from the rotation matrices with
   :func:`motiongen.core.rotations.matrix_to_euler` and made continuous over time with
   :func:`~motiongen.core.rotations.unwrap_euler` (no ±180° jumps between frames).
 
@@ -236,6 +236,14 @@ def gather(motion: Motion, *, mesh: Any = "default", metadata: dict | None = Non
     """The BVH document of ``motion`` (``scale`` meters per file unit, None: :func:`default_scale`;
     ``mesh`` and ``metadata`` do not apply to BVH)."""
     return gather_document(motion, scale=scale)
+
+
+def gather_rig(anim, *, metadata: dict) -> "BVHDocument":
+    """A BVH rig's own hierarchy with this animation (a :class:`~motiongen.retarget.RigAnimation`), in the
+    rig file's units (``metadata`` does not apply to BVH)."""
+    from motiongen.exporters.rig import rig_motion
+
+    return gather_document(rig_motion(anim), scale=float(anim.rig.doc.meta.get("scale_m_per_unit", 1.0)))
 
 
 def write(doc: "BVHDocument", tmp: Path, path: Path) -> None:

@@ -8,7 +8,7 @@ The document (:func:`gather_gltf`), one function per spec object:
 
 * nodes ``0 .. J-1`` are the joints in the skeleton's order (node ``j`` = joint ``j``), named after
   them, with ``translation`` = the rest offset (the root's: ``offsets[0]``) and identity rotation:
-  TRS nodes, meters, +Y up, facing +Z (glTF's own convention, DESIGN §2);
+  TRS nodes, meters, +Y up, facing +Z (glTF's own convention, docs/architecture.md §2);
 * node ``J`` (when there is a mesh) is the skinned body, a scene root without a transform;
 * ``skins[0]``: ``joints = [0 .. J-1]``, ``skeleton = 0``, ``inverseBindMatrices`` = the inverses of
   the joints' world rest transforms, float MAT4 stored column-major (the 16 numbers of Mᵀ of our
@@ -152,7 +152,7 @@ def body_for(motion: Motion, mesh: Any):
 
 def gather_asset(motion: Motion, metadata: dict | None) -> "pygltflib.Asset":
     """``asset``: version 2.0, generator, metadata in ``extras``."""
-    from motiongen import __version__
+    from motiongen._version import __version__
 
     return pygltflib.Asset(version="2.0", generator=f"motiongen {__version__}",
                            extras=_io.asset_metadata(motion, metadata))
@@ -222,7 +222,7 @@ def with_closing_key(q: np.ndarray, translations: np.ndarray, root: int, travel)
     closing key appended: the first pose, its quaternions sign-continuous with the last key's (in
     ``q``'s dtype), and joint ``root``'s translation moved by ``travel`` (x, y, z: the travel per cycle,
     in the translations' units and frame). Used for motiongen's skeletons (:func:`animation_keys`) and
-    glTF rigs (:mod:`motiongen.retarget.write`)."""
+    glTF rigs (:func:`fast_rig_bytes`)."""
     closing = translations[:1].copy()
     closing[0, root] += np.asarray(travel)
     first = q[:1] * np.where(np.sum(q[:1] * q[-1:], axis=-1, keepdims=True) < 0, -1.0, 1.0).astype(q.dtype)
@@ -414,7 +414,7 @@ def assemble_glb(doc: dict, static: tuple, asset: "pygltflib.Asset", name: str, 
     ``static`` part (:func:`pack_static`), with ``asset``, one animation ``name`` of the ``keyed`` channels
     ``(node, path, values)`` at ``times`` (:meth:`GlbPacker.animation`) and, when given, ``scenes``
     (pygltflib Scenes) in place of the template's — byte for byte what ``GLTF2.save_to_bytes`` writes for
-    the whole document. Used by :func:`fast_bytes` and for glTF rigs (:mod:`motiongen.retarget.write`)."""
+    the whole document. Used by :func:`fast_bytes` and for glTF rigs (:func:`fast_rig_bytes`)."""
     from pygltflib import delete_empty_keys, gltf_asdict
 
     packer = GlbPacker(*static)
@@ -459,3 +459,108 @@ def _static_part(skeleton: Skeleton, body):
     gltf.scenes = [pygltflib.Scene(nodes=[0])]
     gltf.scene = 0
     return document_template(gltf), static, tuple(roots)
+
+
+# --------------------------------------------------------------------------------------------------
+# a glTF rig's own document, animated (motiongen.exporters.rig)
+#
+# The rig's document as it is — every node, mesh, skin (inverse bind matrices), material and texture —
+# with its animations replaced by one: a rotation channel per joint and a translation channel for the
+# moving joints (the root, and the hips under a separate root), in the rig's own units and frames.
+# Textures in external files are embedded, so the asset stands alone.
+
+
+def _embedded_doc(rig) -> "GLTF2":
+    """A copy of the rig's glTF document with its images and buffers embedded (one binary blob)."""
+    import copy
+
+    gltf = copy.deepcopy(rig.doc)
+    gltf._path = rig.doc._path if hasattr(rig.doc, "_path") else rig.path.parent
+    try:
+        gltf.convert_images(pygltflib.ImageFormat.DATAURI)
+        gltf.convert_buffers(pygltflib.BufferFormat.BINARYBLOB)
+    except Exception as e:
+        raise ExportError(f"{rig.path}: cannot embed the rig's buffers and images ({type(e).__name__}: {e})") from None
+    return gltf
+
+
+def rig_animation_keys(anim) -> tuple[np.ndarray, list[tuple[int, str, np.ndarray]]]:
+    """(times (K,) float32 seconds, keyed channels ``(node, "translation" | "rotation", values)`` in file
+    order) of a rig's joints: per joint, its translation when it moves, then its rotation (xyzw, local,
+    the rig's units). A loop gets the closing key (:func:`with_closing_key`): at T/fps, the first pose,
+    the root moved by the travel per cycle in the root's parent frame (see motiongen.ik.loop and the
+    README's loop convention), so players looping over the keys' range never pop."""
+    from motiongen.core import rotations as R
+
+    rig = anim.rig
+    q = R.make_continuous(R.normalize(anim.rotations), axis=0)
+    translations = anim.translations
+    loop = (anim.meta or {}).get("loop_travel_local")
+    if loop is not None:
+        root = int(np.nonzero(rig.parents < 0)[0][0])
+        q, translations = with_closing_key(q, translations, root, loop)
+    keyed = []
+    for j, node in enumerate(rig.joint_nodes):
+        if j in anim.moving:
+            keyed.append((node, "translation", translations[:, j]))
+        keyed.append((node, "rotation", q[:, j]))
+    return key_times(len(q), anim.fps), keyed
+
+
+def gather_rig(anim, *, metadata: dict) -> "GLTF2":
+    """The rig's document with this animation (see above); ``metadata`` goes into ``asset.extras["motiongen"]``."""
+    gltf = _embedded_doc(anim.rig)
+    blob = gltf.binary_blob() or b""
+    if not gltf.buffers:
+        gltf.buffers = [pygltflib.Buffer(byteLength=0)]
+    builder = BufferBuilder(gltf)
+    builder.chunks, builder.size = [blob], len(blob)
+    gltf.animations = []
+    samplers, channels = [], []
+    times, keyed = rig_animation_keys(anim)
+    inp = gather_accessor(builder, times, FLOAT, minmax=True)
+    for node, prop, values in keyed:
+        out = gather_accessor(builder, values.astype(np.float32), FLOAT)
+        samplers.append(pygltflib.AnimationSampler(input=inp, output=out, interpolation="LINEAR"))
+        channels.append(pygltflib.AnimationChannel(sampler=len(samplers) - 1,
+                                                   target=pygltflib.AnimationChannelTarget(node=node, path=prop)))
+    gltf.animations.append(pygltflib.Animation(name=anim.name, samplers=samplers, channels=channels))
+    gltf.set_binary_blob(builder.blob())
+    gltf.buffers[0].byteLength = len(builder.blob())
+    gltf.buffers[0].uri = None
+    extras = dict(gltf.asset.extras or {}) if isinstance(gltf.asset.extras, dict) else {}
+    extras["motiongen"] = metadata
+    gltf.asset.extras = extras
+    return gltf
+
+
+def _rig_glb_base(rig):
+    """What every clip's glb of a glTF rig shares, worked out once per rig (cached in ``rig.extra``):
+    the document template, the rig's packed bufferViews and accessors (:func:`pack_static`) and its
+    asset block."""
+    import copy
+
+    cache = rig.extra.get("_glb_base")
+    if cache is None:
+        gltf = _embedded_doc(rig)
+        static = pack_static(gltf)
+        asset = copy.deepcopy(gltf.asset)
+        cache = rig.extra["_glb_base"] = (document_template(gltf), static, asset)
+    return cache
+
+
+def fast_rig_bytes(anim, path: Path, *, metadata: dict) -> bytes | None:
+    """The .glb that :func:`write` gives :func:`gather_rig` (byte for byte; a test compares them),
+    assembled from :func:`_rig_glb_base` and this clip's animation alone (:func:`assemble_glb`); None
+    for a ``.gltf``."""
+    import copy
+
+    if path.suffix.lower() != ".glb":
+        return None
+    doc, static, base_asset = _rig_glb_base(anim.rig)
+    times, keyed = rig_animation_keys(anim)
+    asset = copy.copy(base_asset)
+    extras = dict(asset.extras or {}) if isinstance(asset.extras, dict) else {}
+    extras["motiongen"] = metadata
+    asset.extras = extras
+    return assemble_glb(doc, static, asset, anim.name, times, keyed)

@@ -14,7 +14,6 @@ Importing this module imports no optional library; each reader imports its own.
 
 from __future__ import annotations
 
-import base64
 import os
 from dataclasses import dataclass
 from pathlib import Path
@@ -117,42 +116,13 @@ def usd_skinned_points(path: str | os.PathLike, time_code: float) -> np.ndarray:
 # --------------------------------------------------------------------------------------------------
 # glTF
 
-_COMPONENTS = {5120: np.int8, 5121: np.uint8, 5122: np.int16, 5123: np.uint16, 5125: np.uint32, 5126: np.float32}
-_WIDTH = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4, "MAT2": 4, "MAT3": 9, "MAT4": 16}
+from motiongen.mocap.gltf import gltf_accessor  # noqa: E402 - the one accessor reader
 
 
 def _gltf_load(path):
     import pygltflib
 
     return pygltflib.GLTF2.load(str(path))
-
-
-def _buffer_bytes(gltf, index: int, path: Path) -> bytes:
-    buf = gltf.buffers[index]
-    if buf.uri is None:
-        blob = gltf.binary_blob()
-        if blob is None:
-            raise ValueError(f"{path}: buffer {index} has no uri and the file has no binary chunk")
-        return blob
-    if buf.uri.startswith("data:"):
-        return base64.b64decode(buf.uri.split(",", 1)[1])
-    return (path.parent / buf.uri).read_bytes()
-
-
-def gltf_accessor(gltf, index: int, path: str | os.PathLike = ".") -> np.ndarray:
-    """The data of accessor ``index`` as (count, width) (MAT4: (count, 16), column-major as stored)."""
-    acc = gltf.accessors[index]
-    width = _WIDTH[acc.type]
-    dtype = np.dtype(_COMPONENTS[acc.componentType])
-    if acc.bufferView is None:
-        return np.zeros((acc.count, width), dtype)
-    view = gltf.bufferViews[acc.bufferView]
-    data = _buffer_bytes(gltf, view.buffer, Path(path))
-    start = (view.byteOffset or 0) + (acc.byteOffset or 0)
-    stride = view.byteStride or dtype.itemsize * width
-    rows = np.lib.stride_tricks.as_strided(
-        np.frombuffer(data, np.uint8, offset=start), shape=(acc.count, dtype.itemsize * width), strides=(stride, 1))
-    return np.frombuffer(rows.copy().tobytes(), dtype).reshape(acc.count, width)
 
 
 def read_gltf(path: str | os.PathLike) -> ReadBack:
@@ -322,6 +292,10 @@ def bvh_joint_world_positions(path: str | os.PathLike, scale: float | None = Non
 
 def read_asset(path: str | os.PathLike) -> ReadBack:
     """Read any asset the exporters write, by extension, with the reader the registry names for it."""
-    from motiongen.exporters import format_for_path
+    from motiongen.errors import ExportError
+    from motiongen.registry import spec_for_path
 
-    return format_for_path(path).read(path)
+    spec = spec_for_path(path)
+    if spec is None:
+        raise ExportError(f"cannot tell the format of {os.fspath(path)!r} from its extension")
+    return spec.read(path)

@@ -18,7 +18,7 @@ Stage metadata: ``upAxis = "Y"``, ``metersPerUnit = 1``, ``timeCodesPerSecond = 
 fps``, ``startTimeCode = 0``, ``endTimeCode = T - 1``, ``customLayerData["motiongen"]`` = the asset
 metadata (generator, seed, checkpoint hash, motiongen version, source units, ...).
 
-Conventions at the boundary (DESIGN §2): our quaternions are xyzw; ``Gf.Quatf`` is real-first in its
+Conventions at the boundary (docs/architecture.md §2): our quaternions are xyzw; ``Gf.Quatf`` is real-first in its
 constructor but stores ``(imaginary, real)`` in memory, so the xyzw numpy buffer is handed over as is
 (:func:`quatf_array` checks this once and falls back to element-wise construction otherwise). Our
 matrices are column-vector; ``Gf.Matrix4d`` is row-vector, so we hand over the 16 numbers of Mᵀ.
@@ -310,3 +310,42 @@ def _vt_dict(meta: dict) -> dict:
         else:
             out[k] = str(v)
     return out
+
+
+# --------------------------------------------------------------------------------------------------
+# a USD rig's own stage, animated (motiongen.exporters.rig)
+
+
+def gather_rig(anim, *, metadata: dict) -> "Usd.Stage":
+    """The rig's stage flattened into one layer, with a ``SkelAnimation`` (translations, rotations, scales
+    of every joint, in the rig's units) bound to its Skeleton; meshes, skin weights (primvars) and
+    materials stay as they are; time codes 0..T-1. ``metadata`` goes into the default prim's
+    ``customData["motiongen"]``."""
+    from motiongen.core import rotations as R
+
+    rig = anim.rig
+    stage = Usd.Stage.CreateInMemory()
+    stage.GetRootLayer().TransferContent(rig.doc.Flatten())   # the rig's composed stage as one editable layer
+    # Flatten() documents the layer as "Generated from Composed Stage of root layer <absolute path>": the
+    # rig's folder would change the asset's bytes. Keep the rig's own documentation instead.
+    stage.GetRootLayer().documentation = rig.doc.GetRootLayer().documentation
+    skel = UsdSkel.Skeleton(stage.GetPrimAtPath(rig.extra["skeleton_path"]))
+    root = skel.GetPrim().GetParent()
+    anim_path = root.GetPath().AppendChild("MotiongenAnimation")
+    sa = UsdSkel.Animation.Define(stage, anim_path)
+    sa.CreateJointsAttr().Set(Vt.TokenArray(list(rig.joint_nodes)))
+    T = anim.num_frames
+    t_attr, r_attr, s_attr = sa.CreateTranslationsAttr(), sa.CreateRotationsAttr(), sa.CreateScalesAttr()
+    q = R.make_continuous(R.normalize(anim.rotations), axis=0)
+    for f in range(T):
+        t_attr.Set(Vt.Vec3fArray([Gf.Vec3f(*map(float, v)) for v in anim.translations[f]]), f)
+        r_attr.Set(quatf_array(q[f]), f)
+    s_attr.Set(Vt.Vec3hArray([Gf.Vec3h(*map(float, v)) for v in rig.rest_s]))
+    UsdSkel.BindingAPI.Apply(skel.GetPrim()).CreateAnimationSourceRel().SetTargets([anim_path])
+    stage.SetStartTimeCode(0)
+    stage.SetEndTimeCode(T - 1)
+    stage.SetTimeCodesPerSecond(anim.fps)
+    stage.SetFramesPerSecond(anim.fps)
+    root_prim = stage.GetDefaultPrim() or root
+    root_prim.SetCustomDataByKey("motiongen", _vt_dict(metadata))
+    return stage

@@ -34,7 +34,7 @@ from pathlib import Path, PurePosixPath
 
 import numpy as np
 
-from motiongen import __version__
+from motiongen._version import __version__
 from motiongen.errors import ValidationError
 from motiongen.fileio import atomic_output, atomic_write_bytes, atomic_write_text, sha256_file
 

@@ -1,4 +1,4 @@
-"""Inverse kinematics: 19 feature-joint positions -> rotations on the 23-joint export skeleton (DESIGN §6).
+"""Inverse kinematics: 19 feature-joint positions -> rotations on the 23-joint export skeleton (docs/architecture.md §6).
 
 ``solve(targets, skeleton, fps, config) -> IKResult`` is closed form and vectorised over frames; the
 optional refinement (:mod:`motiongen.ik.refine`, torch) and foot-contact cleanup (:mod:`motiongen.ik.feet`)

@@ -6,7 +6,7 @@ a vector batch is ``(3, T)`` (``v[0]`` is the contiguous x of every frame), a ma
 operation is a handful of contiguous elementwise numpy calls instead of many tiny (3, 3) products.
 A constant rest vector is a plain ``(3,)`` array and broadcasts against ``(3, T)`` batches.
 
-Matrices act on column vectors (``x' = R x``, DESIGN §2).
+Matrices act on column vectors (``x' = R x``, docs/architecture.md §2).
 """
 
 from __future__ import annotations

@@ -4,7 +4,7 @@
   slow. It starts when the height is below ``contact_height_m`` (ankle, toe) and the horizontal speed
   below ``contact_speed_mps``, and lasts until height or speed exceed those thresholds times
   ``contact_hysteresis`` (so a contact does not flicker at the threshold); contacts shorter than
-  ``contact_min_frames`` are dropped. The floor is y = 0 (DESIGN §2: +Y up; CMU's floor is at 0).
+  ``contact_min_frames`` are dropped. The floor is y = 0 (docs/architecture.md §2: +Y up; CMU's floor is at 0).
 * **Foot skating** (the figure :func:`foot_skating` reports): the project's one definition,
   :func:`motiongen.represent.feet.skating_ratio` (the share of low foot-joint frame pairs that slide).
 * **Given contacts**: a generator that knows its contacts (the example-based one takes them from the

@@ -1,6 +1,6 @@
 """Ground truth for IK checks: a full CMU motion's rotations mapped onto the 23-joint export skeleton.
 
-Every joint frame is aligned with the world at rest (DESIGN §2), so a joint's *global* rotation means
+Every joint frame is aligned with the world at rest (docs/architecture.md §2), so a joint's *global* rotation means
 the same on the 31-joint CMU skeleton and on the export skeleton; an export joint's local rotation is
 its global rotation seen from its export parent (``inverse(G_parent) * G_joint``). FK of the result on
 :func:`motiongen.mocap.canonical.export_skeleton_from` reproduces the 19 feature positions exactly

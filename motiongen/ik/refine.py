@@ -38,9 +38,9 @@ _DELTA_REF = 0.1
 
 
 def resolve_device(device: str):
-    """The refinement's torch device: :func:`motiongen.models.base.resolve_device` (one definition)."""
+    """The refinement's torch device: :func:`motiongen.core.device.resolve_device` (one definition)."""
+    from motiongen.core.device import resolve_device as resolve
     from motiongen.errors import ValidationError
-    from motiongen.models.base import resolve_device as resolve
 
     try:
         return resolve(device)

@@ -3,7 +3,7 @@
 The ASF gives each bone a ``direction`` (unit, world frame at rest), a ``length`` (file units), an
 ``axis`` (Euler angles and order of the bone's local frame C in the world) and its ``dof``. An AMC
 frame gives each bone's Euler angles ``M`` in its local frame C, so the bone's rotation in a frame
-aligned with the world at rest is ``C M C^-1`` (the axis is *conjugated away*, DESIGN §2).
+aligned with the world at rest is ``C M C^-1`` (the axis is *conjugated away*, docs/architecture.md §2).
 
 Joints of the returned Motion are the *proximal ends* of the ASF bones, named after the bones, with
 the root first: joint ``b`` rotates by bone b's rotation, and its children sit at bone b's far end

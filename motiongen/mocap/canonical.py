@@ -1,4 +1,4 @@
-"""The canonical skeletons of DESIGN §4: 19 feature joints and the 23-joint export skeleton.
+"""The canonical skeletons of docs/architecture.md §4: 19 feature joints and the 23-joint export skeleton.
 
 * CMU's 31 joints are named by ASF bone (``lfemur``) in ASF/AMC files and by the BVH conversion's
   names (``LeftUpLeg``) in BVH files; :data:`ASF_TO_BVH` maps one onto the other. A joint is the
@@ -130,7 +130,7 @@ def feature_skeleton_from(export_skel: Skeleton) -> Skeleton:
 
 
 def mean_export_skeleton(skeletons: list[Skeleton]) -> Skeleton:
-    """Mean rest offsets over several subjects' export skeletons (DESIGN §4's default)."""
+    """Mean rest offsets over several subjects' export skeletons (docs/architecture.md §4's default)."""
     if not skeletons:
         raise ValidationError("need at least one skeleton to average")
     exports = [s if s.names == EXPORT_JOINTS else export_skeleton_from(s) for s in skeletons]

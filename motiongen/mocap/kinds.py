@@ -95,6 +95,13 @@ def segment_bounds(segments) -> list[tuple[float, float]]:
     return out
 
 
+def sequence_text(segments) -> str:
+    """Segments as the text :func:`parse_sequence` reads back to the same segments ("slow walk+run:2.5, jump:1")."""
+    if not segments or not all(isinstance(s, Segment) for s in segments):
+        raise ValueError("sequence must be a text like 'walk:4,run:6' or a list of Segment")
+    return ", ".join(f"{s.pace + ' ' if s.pace else ''}{'+'.join(s.kinds) or 'any'}:{s.seconds!r}" for s in segments)
+
+
 def parse_sequence(text: str) -> tuple[Segment, ...]:
     """``"walk:4, run:6, slow walk:2"`` -> segments. Items are separated by commas; each is
     ``[slow|fast] KIND[+KIND...]:SECONDS`` (ValueError naming the item and what was expected)."""
@@ -119,7 +126,7 @@ def parse_sequence(text: str) -> tuple[Segment, ...]:
         if len(words) != 1:
             raise ValueError(f"sequence item {n} {item!r}: expected [slow|fast] KIND:SECONDS")
         try:
-            kinds = check_kinds(words[0].split("+"))
+            kinds = () if words[0].lower() == "any" else check_kinds(words[0].split("+"))
         except ValueError as e:
             raise ValueError(f"sequence item {n} {item!r}: {e}") from None
         out.append(Segment(kinds, seconds, pace))

@@ -1,4 +1,4 @@
-"""Generators of motion: the registry, shipped weights and checkpoint IO (DESIGN §5).
+"""Generators of motion: the registry, shipped weights and checkpoint IO (docs/architecture.md §5).
 
     >>> from motiongen.models import load
     >>> gen = load("vrnn")                      # shipped weights motiongen/weights/vrnn.pt

@@ -1,4 +1,4 @@
-"""The common Generator interface of the models (DESIGN §5).
+"""The common Generator interface of the models (docs/architecture.md §5).
 
 A Generator wraps trained networks plus what is needed to turn their output into joint positions:
 the z-score normalizer, the feature layout and the skeleton, all read from the checkpoint. Every
@@ -29,21 +29,8 @@ from motiongen.represent.features import NUM_JOINTS, FeatureLayout, decode, enco
 from motiongen.represent.normalize import Normalizer
 
 from motiongen.core import TRAIN_FPS as DEFAULT_FPS  # noqa: E402 - the one 30-fps constant
-
-
-def resolve_device(device: str | torch.device) -> torch.device:
-    """"auto" -> cuda when available else cpu; anything else as torch understands it."""
-    if isinstance(device, torch.device):
-        return device
-    if device == "auto":
-        return torch.device("cuda" if torch.cuda.is_available() else "cpu")
-    try:
-        dev = torch.device(device)
-    except (RuntimeError, TypeError):
-        raise ValidationError(f"device must be 'auto', 'cpu' or 'cuda[:k]', got {device!r}") from None
-    if dev.type == "cuda" and not torch.cuda.is_available():
-        raise ValidationError("device 'cuda' was requested but torch sees no CUDA device; use --device cpu")
-    return dev
+from motiongen.core.device import resolve_device  # noqa: E402,F401 - re-exported: the one definition
+from motiongen.core.length import MAX_CLIP_SECONDS, clip_frames  # noqa: E402
 
 
 @contextlib.contextmanager
@@ -83,6 +70,20 @@ class Generator:
 
     name: ClassVar[str] = "generator"
     config_cls: ClassVar[type] = object
+
+    # ---- capabilities (class attributes: what the clip engine may ask of this generator) ----------
+    #: ``kinds=`` (kinds of motion, :mod:`motiongen.mocap.kinds`) and sequences of kinds steer it
+    supports_kinds: ClassVar[bool] = False
+    #: ``loop=True`` (seamless cyclic clips) is supported
+    supports_loop: ClassVar[bool] = False
+    #: its clips are made from real motion patches already: projection (``--project``) leaves them as they are
+    example_based: ClassVar[bool] = False
+    #: it can project another generator's clips onto real motion (``project(batch)``)
+    projects: ClassVar[bool] = False
+    #: a clip's bytes do not depend on the batch it is sampled in, so seeds may be sampled together; a
+    #: network is sampled one clip at a time on one thread (a batched or multi-threaded convolution may
+    #: round differently with the batch shape or the thread count)
+    batch_independent: ClassVar[bool] = False
 
     def __init__(self, config, net: torch.nn.Module, *, normalizer: Normalizer, layout: FeatureLayout,
                  skeleton: Skeleton, sha256: str | None = None, meta: dict | None = None, fps: float = DEFAULT_FPS):
@@ -146,21 +147,20 @@ class Generator:
         self.net.to(dev).eval()
         return dev
 
-    def frames_for(self, seconds: float) -> int:
-        try:
-            seconds = float(seconds)
-        except (TypeError, ValueError):
-            raise ValidationError(f"seconds must be a number, got {seconds!r}") from None
-        if not np.isfinite(seconds) or seconds <= 0:
-            raise ValidationError(f"seconds must be positive, got {seconds}")
-        from motiongen.schemas.job import MAX_SECONDS
+    #: the longest clip this generator makes (seconds); subclasses may lower it
+    max_seconds: ClassVar[float] = MAX_CLIP_SECONDS
 
-        if seconds > MAX_SECONDS:
-            raise ValidationError(f"seconds must be at most {MAX_SECONDS:g} (the clip length limit), got {seconds:g}")
-        frames = int(round(seconds * self.fps))
-        if frames < 2:
-            raise ValidationError(f"{seconds} s is under 2 frames at {self.fps:g} fps")
-        return frames
+    def frames_for(self, seconds: float) -> int:
+        """Frames of a clip of ``seconds`` at the model's fps (:func:`motiongen.core.length.clip_frames`)."""
+        limit = min(self.max_seconds, self.seconds_limit())
+        try:
+            return clip_frames(seconds, self.fps, max_seconds=limit, who=self.name if limit < MAX_CLIP_SECONDS else "")
+        except ValueError as e:
+            raise ValidationError(str(e)) from None
+
+    def seconds_limit(self) -> float:
+        """The longest clip of this model's config (seconds); the class limit unless a config lowers it."""
+        return self.max_seconds
 
     def normalize(self, raw: torch.Tensor) -> torch.Tensor:
         return (raw - self._mean.to(raw.device)) / self._std.to(raw.device)
@@ -208,9 +208,6 @@ class Generator:
         return [seed + i for i in range(int(n))]
 
     # ---- the interface ------------------------------------------------------------------------
-    #: whether ``kinds=`` (kinds of motion, :mod:`motiongen.mocap.kinds`) can steer this generator
-    supports_kinds: ClassVar[bool] = False
-
     def check_kinds(self, kinds) -> tuple[str, ...]:
         """Validated kinds; a generator that cannot be steered by kind refuses any."""
         from motiongen.mocap.kinds import check_kinds
@@ -223,9 +220,6 @@ class Generator:
             raise ValidationError(f"{self.name} cannot be asked for a kind of motion (it has no class conditioning that "
                                   f"measurably works); use genmm for --kind {' --kind '.join(kinds)}")
         return kinds
-
-    #: whether ``loop=True`` (seamless cyclic clips) is supported
-    supports_loop: ClassVar[bool] = False
 
     def check_request(self, seconds, kinds=None, sequence=None, loop: bool = False):
         """Validated (seconds, kinds, segments, loop) of a request: ``sequence`` is a text like
@@ -256,6 +250,9 @@ class Generator:
         if loop and not self.supports_loop:
             raise ValidationError(f"{self.name} cannot make seamless loops; use genmm for --loop")
         return seconds, kinds, segments, bool(loop)
+
+    def check_loop_frames(self, frames: int) -> None:
+        """Refuse a loop too short for this generator (ValidationError); generators that loop override it."""
 
     def _sample_request(self, seeds, frames, dev, kinds: tuple[str, ...], segments=None, loop: bool = False):
         extra = {"kinds": kinds} if kinds else {}
@@ -298,11 +295,40 @@ class Generator:
             raise ValidationError("sample_seeds needs at least one seed")
         seconds, kinds, segments, loop = self.check_request(seconds, kinds, sequence, loop)
         frames = self.frames_for(seconds)
+        if loop:
+            self.check_loop_frames(frames)
         dev = self._device(device)
         with torch.no_grad():
             with reproducible(dev):
                 z = self._sample_request(seeds, frames, dev, kinds, segments, loop)
         return self.batch(z, seeds, seconds=float(seconds), device=str(dev), **self._request_meta(kinds, segments, loop))
+
+    def sample_frames(self, seeds, frames: int, seconds: float, *, kinds: tuple[str, ...] = (), segments=None,
+                      loop: bool = False, device: str = "cpu") -> PositionBatch:
+        """One clip of ``frames`` per seed, for a request the clip engine has validated already
+        (:mod:`motiongen.clips.request`: seeds, length, kinds, segments and loop are not checked again).
+
+        A batch-independent generator samples the seeds together; a network one at a time on one
+        thread, so a clip's bytes depend only on its seed (see :attr:`batch_independent`)."""
+        dev = self._device(device)
+        meta = dict(seconds=float(seconds), device=str(dev), **self._request_meta(kinds, segments, loop))
+        if self.batch_independent:
+            with torch.no_grad(), reproducible(dev):
+                z = self._sample_request(list(seeds), int(frames), dev, kinds, segments, loop)
+            return self.batch(z, seeds, **meta)
+        threads = torch.get_num_threads()
+        torch.set_num_threads(1)
+        try:
+            parts = []
+            for s in seeds:
+                with torch.no_grad(), reproducible(dev):
+                    z = self._sample_request([int(s)], int(frames), dev, kinds, segments, loop)
+                parts.append(self.batch(z, [s], **meta))
+        finally:
+            torch.set_num_threads(threads)
+        first = parts[0]
+        return PositionBatch(np.concatenate([p.positions for p in parts]), first.skeleton, first.fps, np.asarray(seeds, dtype=np.int64),
+                             first.generator, first.meta)
 
     def encode(self, motion, *, device: str = "cpu") -> np.ndarray:
         """Latents of motions (see subclasses for their shape)."""

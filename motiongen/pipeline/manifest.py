@@ -6,7 +6,7 @@ import json
 import os
 from pathlib import Path
 
-from motiongen import __version__
+from motiongen._version import __version__
 from motiongen.errors import JobError, MotiongenError
 from motiongen.fileio import TEMP_PREFIX, atomic_write_text, sha256_file  # noqa: F401 (re-exported)
 from motiongen.schemas.job import AssetRecord, Manifest

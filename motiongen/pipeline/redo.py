@@ -39,21 +39,9 @@ def redo_seed(seed: int, used: set[int]) -> int:
 
 def load_review(path: str | Path) -> Review:
     """Read and validate a review.json; errors name the file and the field."""
-    from pydantic import ValidationError as PydanticValidationError
+    from motiongen.schemas.files import load_file
 
-    from motiongen.pipeline.run import format_validation_error
-
-    path = Path(path)
-    try:
-        data = json.loads(path.read_text(encoding="utf-8"))
-    except OSError as e:
-        raise JobError(f"{path}: cannot read the review file: {e.strerror}") from None
-    except (UnicodeDecodeError, ValueError) as e:
-        raise JobError(f"{path}: not a JSON review file (the gallery's 'save review.json'): {e}") from None
-    try:
-        return Review.model_validate(data)
-    except PydanticValidationError as e:
-        raise JobError(f"{path}: invalid review file:\n" + format_validation_error(e)) from None
+    return load_file(path, Review, what="review file", error=JobError, formats="json")
 
 
 def read_redo_seeds(out_dir: Path) -> dict[str, dict[int, int]]:

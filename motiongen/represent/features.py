@@ -1,4 +1,4 @@
-"""The seed's 58-number frame (DESIGN §4) with an exact inverse.
+"""The seed's 58-number frame (docs/architecture.md §4) with an exact inverse.
 
 Per frame t, with the root r_t = floor projection of Hips (x, 0, z) and the heading angle θ_t (the
 body's forward direction (sin θ, 0, cos θ), from the hips' and shoulders' across-vector):

@@ -1,6 +1,6 @@
 """Which joint of a user's rig is which joint of ours: automatic by name, checked by geometry, or a map file.
 
-The canonical joints are those of the 23-joint export skeleton (DESIGN §4). A rig maps when every
+The canonical joints are those of the 23-joint export skeleton (docs/architecture.md §4). A rig maps when every
 **required** one is placed — Hips; UpLeg, Leg, Foot and Arm, ForeArm, Hand on both sides; at least
 one spine joint; Head — and may also place ToeBase, Shoulder (clavicle), Neck and more spine joints.
 Anything else on the rig (fingers, twist and roll bones, face, props, a root above the hips) keeps its

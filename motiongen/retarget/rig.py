@@ -6,7 +6,7 @@ transform of whatever sits above the skeleton's root (an armature node with a sc
 90° turn, a SkelRoot's xform) — plus the loaded document, which the writers reuse so that the
 character's own mesh, skin weights and materials go into the asset unchanged.
 
-Conventions (DESIGN §2): meters, +Y up, quaternions xyzw, matrices for column vectors. A rig's own
+Conventions (docs/architecture.md §2): meters, +Y up, quaternions xyzw, matrices for column vectors. A rig's own
 units come in through its transforms (a centimetre rig has a 0.01 scale above its root, or
 centimetre offsets: :attr:`Rig.unit_scale` says which).
 """

@@ -472,12 +472,8 @@ def _plant_feet(anim: RigAnimation, Qw: np.ndarray, scales: np.ndarray, jm, cont
     legs = np.array([jm["LeftLeg"], jm["RightLeg"]])
     feet = np.array([jm["LeftFoot"], jm["RightFoot"]])
     ankle_contact = contacts[:, [0, 2]]    # the ankles' own contacts (heel down); a toe-only contact rolls the ankle
-    if not ankle_contact.any():
-        rot = R.normalize(anim.rotations)
-        for a, b in zip(bounds[:-1], bounds[1:]):
-            rot[a:b] = R.make_continuous(rot[a:b], axis=0)
-        anim.rotations = rot
-        return
+    # No shortcut for a batch without contacts: a clip's bits must not depend on the clips it is solved with
+    # (retarget_many), so every frame takes the same path and frames of weight 0 are left exactly as they are.
     P_all = fk_positions(rig, Qw, anim.translations, scales)
     hip, knee, ankle = P_all[:, ups], P_all[:, legs], P_all[:, feet]            # (T, 2, 3)
     target, w = np.empty_like(ankle), np.empty(ankle_contact.shape)          # (T, 2, 3), (T, 2)
@@ -523,9 +519,10 @@ def _plant_feet(anim: RigAnimation, Qw: np.ndarray, scales: np.ndarray, jm, cont
     par = rig.parents[ups]
     above_q = R.normalize(decompose(rig.above)[1])
     parent_w = np.where((par < 0)[None, :, None], above_q, Qw[:, np.maximum(par, 0)])
+    moved = (w > 0)[..., None]
     for js, q in ((ups, R.multiply(R.inverse(parent_w), new_up)), (legs, R.multiply(R.inverse(new_up), new_leg)),
                   (feet, R.multiply(R.inverse(new_leg), Qw_foot))):
-        anim.rotations[:, js] = R.slerp(anim.rotations[:, js], q, w)
+        anim.rotations[:, js] = np.where(moved, R.slerp(anim.rotations[:, js], q, w), anim.rotations[:, js])
     Qw[:, ups] = R.multiply(parent_w, anim.rotations[:, ups])
     Qw[:, legs] = R.multiply(Qw[:, ups], anim.rotations[:, legs])
     Qw[:, feet] = R.multiply(Qw[:, legs], anim.rotations[:, feet])
@@ -544,8 +541,6 @@ def _pitch_feet(anim, Qw, scales, jm, ups, feet, legs, toe_heights, blend: int, 
     planted one, and the toe would ride above or below the floor."""
     rig = anim.rig
     toes = np.array([jm["LeftToeBase"], jm["RightToeBase"]])
-    if not np.isfinite(toe_heights).any():
-        return
     par = rig.parents
     if np.all(par[toes] == feet) and np.all(par[feet] == legs) and np.all(par[legs] == ups):
         # the leg chain from the (unchanged) hip joints: thigh, shin, foot offsets turned by their parents
@@ -569,7 +564,7 @@ def _pitch_feet(anim, Qw, scales, jm, ups, feet, legs, toe_heights, blend: int, 
     want = np.where(ok[..., None], want, v)
     new_foot = R.multiply(R.between_vectors(v, want), Qw[:, feet])
     q = R.multiply(R.inverse(Qw[:, legs]), new_foot)
-    anim.rotations[:, feet] = R.slerp(anim.rotations[:, feet], q, ok.astype(np.float64))   # the ramp is in the target
+    anim.rotations[:, feet] = np.where(ok[..., None], q, anim.rotations[:, feet])   # the ramp is in the target
     Qw[:, feet] = R.multiply(Qw[:, legs], anim.rotations[:, feet])
 
 

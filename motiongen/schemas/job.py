@@ -1,5 +1,9 @@
 """Job files and manifests: pydantic models (``extra="forbid"``), the source of their JSON Schemas.
 
+The models check each field's type and its own values (a kind's name, a name template); what depends on
+several fields, on the model or on the data (lengths, loops, kinds with too little data, rigs) is checked
+once, when the group's :class:`~motiongen.clips.request.ClipRequest` is built.
+
 The generated schemas are checked in as ``motiongen/schemas/job.schema.json`` and
 ``manifest.schema.json``; ``motiongen schema job`` prints them and a test fails when they drift
 (regenerate with ``python -m motiongen.schemas``).
@@ -22,7 +26,7 @@ FORMAT_EXTENSIONS = dict(CHOICE_EXTENSIONS)
 HOOK_STAGES = ("after_sample", "after_ik", "before_export", "on_document", "after_export")
 NAME_FIELDS = {"model", "seed", "index", "group", "format"}
 MAX_COUNT = 1_000_000
-MAX_SECONDS = 600.0
+from motiongen.core.length import MAX_CLIP_SECONDS as MAX_SECONDS  # noqa: E402 - the one limit
 MAX_TEXT = 512
 
 
@@ -91,7 +95,8 @@ class AssetGroup(_Strict):
                                 "recognised (schema: motiongen schema rig-map)")
     project: bool = Field(default=True, description="seed models (wgan-gp, vrnn): re-make each clip from real motion patches (manifold projection onto the genmm bank); genmm clips are made that way already")
     count: int = Field(default=8, ge=1, le=MAX_COUNT, description="number of clips")
-    seconds: float = Field(default=4.0, gt=0, le=MAX_SECONDS, description="clip length in seconds")
+    seconds: float | None = Field(default=None, description="clip length in seconds, more than 0 and at most "
+                                  f"{MAX_SECONDS:g} (default 4, or a sequence's or prompt's total)")
     seed: int = Field(default=0, ge=0, lt=2**63, description="seed of clip 0; clip i uses seed + i unless 'seeds' is given")
     seeds: list[int] | None = Field(default=None, description="explicit seed per clip (length = count)")
     formats: list[Literal[FORMATS]] = Field(default_factory=lambda: ["usd"], min_length=1)  # type: ignore[valid-type]
@@ -115,103 +120,12 @@ class AssetGroup(_Strict):
         kinds = check_kinds(v)  # ValueError names the known kinds
         return list(kinds) or None
 
-    @field_validator("seconds")
-    @classmethod
-    def _seconds(cls, v: float) -> float:
-        from motiongen.core import TRAIN_FPS
-
-        if round(v * TRAIN_FPS) < 2:
-            raise ValueError(f"{v:g} s is under 2 frames at the models' {TRAIN_FPS:g} fps; use at least {2 / TRAIN_FPS:.3f} s")
-        return v
-
     @field_validator("seeds")
     @classmethod
     def _seeds(cls, v):
         if v is not None and any(s < 0 or s >= 2**63 for s in v):
             raise ValueError("seeds must be in [0, 2**63)")
         return v
-
-    @field_validator("sequence")
-    @classmethod
-    def _sequence(cls, v):
-        from motiongen.mocap.kinds import parse_sequence
-
-        if v is not None:
-            parse_sequence(v)  # ValueError names the item and what was expected
-        return v
-
-    @field_validator("prompt")
-    @classmethod
-    def _prompt(cls, v):
-        from motiongen.mocap.kinds import parse_prompt
-
-        if v is not None:
-            parse_prompt(v)  # ValueError names the word and lists the known kinds
-        return v
-
-    def segments(self):
-        """The requested sequence of :class:`~motiongen.mocap.kinds.Segment` (from ``sequence`` or
-        ``prompt``), or None for one stretch of ``kind``."""
-        from motiongen.mocap.kinds import parse_prompt, parse_sequence
-
-        if self.sequence is not None:
-            return parse_sequence(self.sequence)
-        if self.prompt is not None:
-            return parse_prompt(self.prompt)
-        return None
-
-    def clip_seconds(self) -> float:
-        """The clip length (a sequence's or prompt's total is written into ``seconds`` on validation)."""
-        return float(self.seconds)
-
-    @model_validator(mode="before")
-    @classmethod
-    def _length_of_a_sequence(cls, data):
-        """A sequence or prompt sets ``seconds`` (its total); a different explicit ``seconds`` is an error.
-        Written into the data, so a dumped group validates again as it is."""
-        if not isinstance(data, dict):
-            return data
-        given = [n for n in ("kind", "sequence", "prompt") if data.get(n) is not None]
-        if len(given) > 1:
-            raise ValueError(f"give one of kind, sequence and prompt, not {' and '.join(given)}")
-        if given and given[0] in ("sequence", "prompt") and isinstance(data[given[0]], str):
-            from motiongen.mocap.kinds import parse_prompt, parse_sequence
-
-            try:
-                segments = (parse_sequence if given[0] == "sequence" else parse_prompt)(data[given[0]])
-            except ValueError:
-                return data   # the field validator reports it, naming the field
-            total = float(sum(x.seconds for x in segments))
-            if total > MAX_SECONDS:
-                raise ValueError(f"the {given[0]} lasts {total:g} s, over the {MAX_SECONDS:g}-s limit")
-            seconds = data.get("seconds")
-            if seconds is not None and isinstance(seconds, (int, float)) and abs(float(seconds) - total) > 1e-6:
-                raise ValueError(f"seconds ({seconds:g}) differs from the {given[0]}'s total ({total:g} s); leave seconds out")
-            data = {**data, "seconds": total}
-        return data
-
-    @model_validator(mode="after")
-    def _request(self):
-        if self.in_place and not self.loop:
-            raise ValueError("in_place applies to loops: set loop: true too")
-        if self.rig_map is not None and self.rig is None:
-            raise ValueError("rig_map needs a rig")
-        if self.loop:
-            from motiongen.core import TRAIN_FPS
-
-            frames = round(self.clip_seconds() * TRAIN_FPS)
-            if abs(frames * self.fps / TRAIN_FPS - round(frames * self.fps / TRAIN_FPS)) > 1e-6:
-                raise ValueError(f"a loop of {frames} frames at {TRAIN_FPS:g} fps ({frames / TRAIN_FPS:g} s) is not a whole "
-                                 f"number of frames at {self.fps:g} fps; choose a length that is")
-        return self
-
-    @model_validator(mode="after")
-    def _seeds_match_count(self):
-        if self.seeds is not None and len(self.seeds) != self.count:
-            raise ValueError(f"'seeds' has {len(self.seeds)} entries but count is {self.count}")
-        if len(set(self.formats)) != len(self.formats):
-            raise ValueError("formats must not repeat")
-        return self
 
     def clip_seeds(self) -> list[int]:
         return list(self.seeds) if self.seeds is not None else [self.seed + i for i in range(self.count)]

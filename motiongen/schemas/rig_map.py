@@ -17,7 +17,6 @@ Spine1.. (``Spine`` is taken as ``Spine0``). The JSON Schema: ``motiongen schema
 from __future__ import annotations
 
 import re
-from pathlib import Path
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator
 
@@ -53,24 +52,13 @@ def load_rig_map(source) -> tuple[RigMap, str]:
     """(RigMap, label) from a YAML/JSON path or a dict; ValidationError naming the file and field."""
     from pydantic import ValidationError as PydanticError
 
+    from motiongen.schemas.files import format_validation_error, load_file
+
     if isinstance(source, RigMap):
         return source, "rig map"
     if isinstance(source, dict):
-        data, label = source, "rig map"
-    else:
-        path = Path(source)
-        label = str(path)
         try:
-            import yaml
-
-            data = yaml.safe_load(path.read_text())
-        except OSError as e:
-            raise ValidationError(f"{path}: cannot read the rig map ({e.strerror})") from None
-        except Exception as e:
-            raise ValidationError(f"{path}: not valid YAML ({str(e).splitlines()[0]})") from None
-    try:
-        return RigMap.model_validate(data), label
-    except PydanticError as e:
-        err = e.errors()[0]
-        where = ".".join(str(x) for x in err["loc"]) or "top level"
-        raise ValidationError(f"{label}: {where}: {err['msg'].removeprefix('Value error, ')}") from None
+            return RigMap.model_validate(source), "rig map"
+        except PydanticError as e:
+            raise ValidationError("rig map: invalid rig map:\n" + format_validation_error(e)) from None
+    return load_file(source, RigMap, what="rig map", error=ValidationError), str(source)

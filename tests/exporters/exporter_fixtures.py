@@ -10,7 +10,7 @@ import numpy as np
 from motiongen.core import Motion, Skeleton
 from motiongen.core import rotations as R
 
-# The 23-joint export skeleton (DESIGN §4), rough CMU-subject geometry in meters.
+# The 23-joint export skeleton (docs/architecture.md §4), rough CMU-subject geometry in meters.
 EXPORT_23 = [
     ("Hips", None, (0.0, 0.0, 0.0)),
     ("LeftUpLeg", "Hips", (0.09, -0.06, 0.0)),

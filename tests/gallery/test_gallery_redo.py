@@ -96,7 +96,7 @@ def test_a_bad_review_file_names_the_field(tmp_path):
     with pytest.raises(JobError, match=r"r.json: invalid review file:\n  rejected\[0\].index"):
         run_job(Job.model_validate(JOB), out=tmp_path / "out", progress=False, redo=bad)
     (tmp_path / "t.txt").write_text("not json")
-    with pytest.raises(JobError, match="not a JSON review file"):
+    with pytest.raises(JobError, match="t.txt: not valid JSON"):
         run_job(Job.model_validate(JOB), out=tmp_path / "out", progress=False, redo=tmp_path / "t.txt")
 
 

@@ -247,7 +247,7 @@ def test_kind_requests_that_cannot_be_met_are_refused(genmm):
 
 def test_kinds_command_and_job_field(tmp_path):
     from motiongen.errors import JobError
-    from motiongen.pipeline.run import plan
+    from motiongen.pipeline.plan import plan
     from motiongen.schemas.job import Job
 
     res = CliRunner().invoke(cli, ["kinds"])

@@ -199,24 +199,27 @@ def test_loop_resampling_needs_a_whole_number_of_frames(tmp_path):
 # ---- jobs, the CLI and the API ----------------------------------------------------------------------
 
 def test_job_fields_for_sequences_prompts_and_loops(tmp_path):
-    from pydantic import ValidationError as PydanticError
 
-    from motiongen.pipeline.run import plan
+    from motiongen.pipeline.plan import plan
     from motiongen.schemas.job import Job
+
+    from motiongen.pipeline.plan import build_requests
 
     job = Job.model_validate({"assets": [{"sequence": "walk:2,run:2", "count": 1}, {"group": "p", "prompt": "walks then jumps", "count": 1, "seed": 1},
                                          {"group": "l", "loop": True, "in_place": True, "count": 1, "seed": 2}]})
-    assert job.assets[0].clip_seconds() == 4.0 and job.assets[1].clip_seconds() == 8.0
+    seq, prompt, _ = build_requests(job)
+    assert (seq.seconds, seq.frames) == (4.0, 120) and (prompt.seconds, prompt.frames) == (8.0, 240)
     plain = plan(Job.model_validate({"assets": [{"count": 1}, {"group": "p", "count": 1, "seed": 1}, {"group": "l", "count": 1, "seed": 2}]}), tmp_path)
     for a, b in zip(plan(job, tmp_path), plain):   # the sequence, prompt and loop are part of the recipe
         assert a.assets[0][0].recipe != b.assets[0][0].recipe
-    for bad, msg in (({"kind": "walk", "sequence": "run:2"}, "one of kind, sequence and prompt"),
-                     ({"sequence": "walk:2", "seconds": 3}, "differs from the sequence's total"),
-                     ({"in_place": True}, "in_place applies to loops"),
-                     ({"prompt": "a person swims"}, "'swims' is not a kind"),
-                     ({"sequence": "walk"}, "expected KIND:SECONDS")):
-        with pytest.raises(PydanticError, match=msg):
-            Job.model_validate({"assets": [bad]})
+    # checked once, when the group's request is built: the error names the group's field
+    for bad, msg in (({"kind": "walk", "sequence": "run:2"}, r"assets\[0\].sequence: give one of kind, sequence and prompt"),
+                     ({"sequence": "walk:2", "seconds": 3}, r"assets\[0\].seconds: .*differs from the sequence's total"),
+                     ({"in_place": True}, r"assets\[0\].in_place: in_place applies to loops"),
+                     ({"prompt": "a person swims"}, r"assets\[0\].prompt: .*'swims' is not a kind"),
+                     ({"sequence": "walk"}, r"assets\[0\].sequence: .*expected KIND:SECONDS")):
+        with pytest.raises(JobError, match=msg):
+            plan(Job.model_validate({"assets": [bad]}), tmp_path)
     with pytest.raises(JobError, match=r"assets\[0\].loop: vrnn cannot be asked for a seamless loop"):
         plan(Job.model_validate({"assets": [{"model": "vrnn", "loop": True, "count": 1}]}), tmp_path)
     with pytest.raises(JobError, match=r"assets\[0\].sequence: kind playground"):
@@ -241,7 +244,7 @@ def test_sequence_boundaries_are_in_the_assets_and_the_manifest(tmp_path):
     data = stage.GetDefaultPrim().GetCustomData()["motiongen"]["segments"]
     assert {k: (v["start_frame"], v["end_frame"]) for k, v in data.items()} == want
     res = CliRunner().invoke(cli, ["export", "--kind", "walk", "--sequence", "run:2", "--out", str(tmp_path / "x")])
-    assert res.exit_code != 0 and "--kind/--sequence/--prompt" in str(res.exception)
+    assert res.exit_code != 0 and "--sequence: give one of kind, sequence and prompt" in str(res.exception)
 
 
 def test_api_generate_sequences_and_loops():

@@ -7,7 +7,8 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from motiongen.errors import JobError
-from motiongen.pipeline.run import load_job, plan
+from motiongen.pipeline.plan import plan
+from motiongen.pipeline.run import load_job
 from motiongen.schemas.job import AssetGroup, Job
 
 KEYS = list(AssetGroup.model_fields) + ["colour", "Count", "", "ü", "x" * 300]

@@ -8,7 +8,8 @@ from click.testing import CliRunner
 
 from motiongen.cli import cli
 from motiongen.errors import HookError, JobError
-from motiongen.pipeline.run import load_job, plan, run_job
+from motiongen.pipeline.plan import plan
+from motiongen.pipeline.run import load_job, run_job
 from motiongen.schemas import SCHEMA_FILES, generate, schema_text
 from motiongen.schemas.job import Job
 
@@ -35,18 +36,18 @@ def test_schema_command_prints_it():
         ({"assets": [{"count": 2, "colour": "red"}]}, "assets[0].colour", "unknown key"),
         ({"assets": [{"count": "many"}]}, "assets[0].count", "integer"),
         ({"assets": [{"count": -3}]}, "assets[0].count", "greater than or equal to 1"),
-        ({"assets": [{"seconds": 0}]}, "assets[0].seconds", "greater than 0"),
+        ({"assets": [{"seconds": 0}]}, "assets[0].seconds", "seconds must be positive"),
         ({"assets": [{"formats": ["fbx"]}]}, "assets[0].formats[0]", "usd"),
         ({"assets": []}, "assets", "at least 1"),
         ({"assets": [{"name": "{model}_{colour}"}]}, "assets[0].name", "unknown field {colour}"),
         ({"assets": [{}], "version": 2}, "version", "1"),
-        ({"assets": [{"count": 2, "seeds": [1]}]}, "assets[0]", "seeds"),
+        ({"assets": [{"count": 2, "seeds": [1]}]}, "assets[0].seeds", "has 1 entries but count is 2"),
         ({}, "assets", "Field required"),
     ],
 )
 def test_bad_job_files_name_the_field(tmp_path, data, field, words):
-    with pytest.raises(JobError) as info:
-        load_job(_job(tmp_path, data))
+    with pytest.raises(JobError) as info:   # the file's fields, then the groups' requests (checked once, before any work)
+        plan(load_job(_job(tmp_path, data)), tmp_path / "out")
     msg = str(info.value)
     assert field in msg and words in msg, msg
 

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import json
 import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -15,7 +14,8 @@ from tests.retarget import rigs
 
 from motiongen.cli import cli  # noqa: E402
 from motiongen.errors import ValidationError  # noqa: E402
-from motiongen.retarget import load_rig, map_joints, retarget, write_rig_animation  # noqa: E402
+from motiongen.exporters import export
+from motiongen.retarget import load_rig, map_joints, retarget
 from motiongen.retarget.solve import fidelity  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -39,15 +39,13 @@ CONVENTIONS = {
 @pytest.fixture(scope="module")
 def clips():
     """Three generated clips (walk, jump, dance) on the export skeleton, with the generator's contacts."""
-    from motiongen.ik import IKConfig
-    from motiongen.pipeline.run import generator_for, solve_clip
+    from motiongen.clips import build_request, make_clips
+    from motiongen.schemas.job import AssetGroup
 
-    gen = generator_for("genmm")
     out = []
     for kind in ("walk", "jump", "dance"):
-        b = gen.sample(1, 3.0, 11, kinds=[kind])
-        motion, _ = solve_clip(b, 0, 0, kind, IKConfig(clean_feet=True))
-        out.append((motion, b.contacts[0]))
+        (clip,) = make_clips(build_request(AssetGroup(kind=[kind], seconds=3.0)), [11])
+        out.append((clip.motion, clip.contacts))
     return out
 
 
@@ -80,7 +78,7 @@ def test_retargeted_asset_has_the_rigs_skeleton_and_follows_the_motion(name, rig
         assert fig["skating_rig_mps"] <= 1.1 * fig["skating_source_mps"] + 1e-3, fig
         # on every frame the source has a foot on the floor, the rig's lowest foot joint is within 1 cm of it
         assert fig["contact_floor_max_m"] <= 0.01 + 1e-6, fig
-        out = write_rig_animation(anim, tmp_path / f"{name}_{i}{ext}")
+        out = export(anim, tmp_path / f"{name}_{i}{ext}")
         back = load_rig(out)
         # exactly the rig's skeleton: names, parents, rest transforms, the transform above the root
         assert back.names == rig.names
@@ -119,7 +117,7 @@ def test_the_rigs_mesh_skin_and_materials_come_along(rig_files, clips, tmp_path)
     motion, contacts = clips[0]
     for name in ("mixamo", "unreal"):
         rig = load_rig(rig_files[name])
-        out = write_rig_animation(retarget(motion, rig, map_joints(rig), contacts=contacts), tmp_path / f"{name}.glb")
+        out = export(retarget(motion, rig, map_joints(rig), contacts=contacts), tmp_path / f"{name}.glb")
         src, dst = pygltflib.GLTF2().load(str(rig_files[name])), pygltflib.GLTF2().load(str(out))
         assert [n.name for n in dst.nodes] == [n.name for n in src.nodes]
         assert dst.skins[0].joints == src.skins[0].joints and dst.skins[0].inverseBindMatrices == src.skins[0].inverseBindMatrices
@@ -133,7 +131,7 @@ def test_the_rigs_mesh_skin_and_materials_come_along(rig_files, clips, tmp_path)
         report = validate_gltf([out])[str(out)]
         assert report["errors"] == 0 and report["warnings"] == 0, report
     rig = load_rig(rig_files["cc"])
-    out = write_rig_animation(retarget(motion, rig, map_joints(rig), contacts=contacts), tmp_path / "cc.usda")
+    out = export(retarget(motion, rig, map_joints(rig), contacts=contacts), tmp_path / "cc.usda")
     assert validate_usd(out) == []
     stage = Usd.Stage.Open(str(out))
     mesh = UsdGeom.Mesh(stage.GetPrimAtPath("/Character/Body"))
@@ -249,9 +247,16 @@ def test_many_clips_at_once_equal_one_at_a_time(rig_files, clips):
 
     rig = load_rig(rig_files["unreal"])
     mapping = map_joints(rig)
-    together = retarget_many(clips, rig, mapping)
-    for (motion, contacts), a in zip(clips, together):
+    # the last clip has no planted foot at all: a batch with and without contacts took different paths once
+    # (an early return for the whole batch), and a clip's bits depended on the clips it was solved with
+    airborne = (clips[0][0], np.zeros_like(clips[0][1]))
+    items = [*clips, airborne]
+    together = retarget_many(items, rig, mapping)
+    for (motion, contacts), a in zip(items, together):
         b = retarget(motion, rig, mapping, contacts=contacts)
+        assert np.array_equal(a.rotations, b.rotations) and np.array_equal(a.translations, b.translations)
+    # and any subset of a batch gives the same bits (a resumed chunk retargets only its unfinished clips)
+    for a, b in zip(retarget_many(items[2:], rig, mapping), together[2:]):
         assert np.array_equal(a.rotations, b.rotations) and np.array_equal(a.translations, b.translations)
 
 
@@ -273,10 +278,10 @@ def test_the_fast_glb_writer_writes_pygltflibs_bytes(name, rig_files, clips, tmp
     anims += motiongen.generate(count=1, seconds=2, kind="walk", loop=True, rig=rig_files[name], seed=2)
     for i, anim in enumerate(anims):
         meta = {"seed": i, "empty": [], "nothing": None, "nested": {"a": [], "b": 1}}
-        fast = write_rig_animation(anim, tmp_path / f"fast{i}.glb", metadata=meta)
+        fast = export(anim, tmp_path / f"fast{i}.glb", metadata=meta)
         assert assembled and assembled[-1] == fast.read_bytes(), i      # the fast path wrote it
         count = len(assembled)
-        slow = write_rig_animation(anim, tmp_path / f"slow{i}.glb", metadata=meta, on_document=lambda doc: doc)
+        slow = export(anim, tmp_path / f"slow{i}.glb", metadata=meta, on_document=lambda doc: doc)
         assert len(assembled) == count                                   # the hook took the document path
         assert fast.read_bytes() == slow.read_bytes(), i
 
@@ -311,15 +316,15 @@ def test_a_rigs_body_crosses_formats_skinned_as_in_its_own_file(rig_files, clips
     the rig's own format puts them, frame by frame; validators clean; weights sum to 1."""
     from motiongen.exporters.readback import gltf_skinned_points, usd_skinned_points
     from motiongen.pipeline.validate import validate_gltf, validate_usd
-    from motiongen.retarget.mesh import rig_body_mesh
+    from motiongen.exporters.rig_body import rig_body_mesh
 
     motion, contacts = clips[0]
     keys = range(0, motion.num_frames, 11)
     for name, native_ext, other_ext in (("mixamo", ".glb", ".usda"), ("cc", ".usda", ".glb")):
         rig = load_rig(rig_files[name])
         anim = retarget(motion, rig, map_joints(rig), contacts=contacts)
-        native = write_rig_animation(anim, tmp_path / f"{name}{native_ext}")
-        other = write_rig_animation(anim, tmp_path / f"{name}_other{other_ext}")
+        native = export(anim, tmp_path / f"{name}{native_ext}")
+        other = export(anim, tmp_path / f"{name}_other{other_ext}")
         body = rig_body_mesh(rig)
         assert body is not None and body.num_vertices > 100
         np.testing.assert_allclose(body.joint_weights.sum(axis=1), 1.0, atol=1e-6)
@@ -388,7 +393,7 @@ def test_a_usd_rigs_body_keeps_its_own_joint_order_across_formats(rig_files, cli
     motion, contacts = clips[1]
     rig = load_rig(path)
     anim = retarget(motion, rig, map_joints(rig), contacts=contacts)
-    native = write_rig_animation(anim, tmp_path / "native.usda")
-    other = write_rig_animation(anim, tmp_path / "other.glb")
+    native = export(anim, tmp_path / "native.usda")
+    other = export(anim, tmp_path / "other.glb")
     for k in range(0, motion.num_frames, 13):
         np.testing.assert_allclose(gltf_skinned_points(other, k), usd_skinned_points(native, float(k)), atol=1e-4)

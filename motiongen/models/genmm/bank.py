@@ -7,13 +7,13 @@ Built once from a prepared dataset (``motiongen train genmm --data data/cmu30.np
    stride and floor contact match that skeleton, then closed-form IK onto it and forward kinematics
    back to the 19 feature joints. Every bank frame then has rigid, identical bones, and a generated
    clip needs no proportion change at export (its IK residual is the blending's alone).
-2. **Encode** the 58-D frame (DESIGN §4) and **label foot contacts** (LeftFoot, LeftToeBase,
+2. **Encode** the 58-D frame (docs/architecture.md §4) and **label foot contacts** (LeftFoot, LeftToeBase,
    RightFoot, RightToeBase: low and slow, with hysteresis; :func:`motiongen.ik.feet.detect_contacts`)
    as four 0/1 channels appended as the layout block ``foot_contacts``.
 3. Fit the z-score normalizer on the bank frames (62 features) and the PCA basis of the coarsest
    level's patches (for the full search).
 
-The bank is stored as tensors in the usual checkpoint format (DESIGN §5): raw features (float32),
+The bank is stored as tensors in the usual checkpoint format (docs/architecture.md §5): raw features (float32),
 contacts and trial offsets; trial ids, subjects, tags and descriptions go in ``meta``.
 """
 

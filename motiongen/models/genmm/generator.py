@@ -73,6 +73,9 @@ class GenMMGenerator(Generator):
     config_cls = GenMMConfig
     supports_kinds = True
     supports_loop = True
+    example_based = True
+    projects = True
+    batch_independent = True
 
     @classmethod
     def net_from_state(cls, config: GenMMConfig, state_dict: dict) -> BankModule:
@@ -111,11 +114,19 @@ class GenMMGenerator(Generator):
                 guide_choices=cfg.guide_choices)
         return self._synth
 
-    def frames_for(self, seconds: float) -> int:
-        frames = super().frames_for(seconds)
-        if float(seconds) > self.config.max_seconds:
-            raise ValidationError(f"seconds must be at most {self.config.max_seconds:g} for {self.name}, got {seconds}")
-        return frames
+    def seconds_limit(self) -> float:
+        return float(self.config.max_seconds)
+
+    def check_loop_frames(self, frames: int) -> None:
+        if frames < self.min_loop_frames():
+            raise ValidationError(f"a loop must be at least {self.min_loop_frames()} frames ({self.min_loop_frames() / self.fps:.2f} s) "
+                                  f"long, got {frames}")
+
+    def min_loop_frames(self) -> int:
+        """The shortest loop (frames): its coarsest level must be longer than a patch (from the config, without
+        building the synthesizer)."""
+        factors = level_factors(self.config.coarse_ratio, self.config.pyramid_factor)
+        return int(np.ceil((self.config.patch_size + 1) / factors[0]))
 
     @property
     def novelty_threshold_m(self) -> float | None:
@@ -192,9 +203,6 @@ class GenMMGenerator(Generator):
 
     def _sample(self, seeds, frames, dev, kinds: tuple[str, ...] = (), segments=None, loop: bool = False):
         syn = self.synthesizer
-        if loop and frames < syn.min_loop_frames():
-            raise ValidationError(f"a loop must be at least {syn.min_loop_frames()} frames ({syn.min_loop_frames() / self.fps:.2f} s) "
-                                  f"long, got {frames}")
         if segments is None:
             trials = self.kind_trials(kinds) if kinds else None
             schedule = Schedule((1.0,), (trials,))

@@ -10,7 +10,7 @@ from motiongen.models.config import ConfigMixin
 
 @dataclass(frozen=True)
 class VRNNConfig(ConfigMixin):
-    # data: windows of 128 frames hop 64 (DESIGN §4)
+    # data: windows of 128 frames hop 64 (docs/architecture.md §4)
     data_setting: str = "w128"
     window: int = 128
     features: int = 58                  # x_t

@@ -10,7 +10,7 @@ from motiongen.models.config import ConfigMixin
 
 @dataclass(frozen=True)
 class WGANGPConfig(ConfigMixin):
-    # data: windows of `window` frames x `features` z-scored features (DESIGN §4: 120 hop 60)
+    # data: windows of `window` frames x `features` z-scored features (docs/architecture.md §4: 120 hop 60)
     data_setting: str = "w120"
     window: int = 120
     features: int = 58

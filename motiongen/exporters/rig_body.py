@@ -6,7 +6,7 @@ Every skinned mesh bound to the rig's skeleton is posed at the rig's rest pose w
 ``p = sum_k w_k * RestWorld[j_k] * Bind_k * p_mesh``, where ``Bind`` is the glTF skin's inverse bind
 matrix, or UsdSkel's ``inverse(bindTransform) * geomBindTransform`` — which puts it in the world, in
 meters, +Y up, exactly where the rig's viewer shows it at rest: the bind pose of the skeleton
-:func:`motiongen.retarget.write.rig_motion` gives motiongen's writers (its root at the rig's rest
+:func:`motiongen.exporters.rig.rig_motion` gives motiongen's writers (its root at the rig's rest
 position). The meshes are merged into one.
 
 What crosses: vertices, triangles (polygons fanned), vertex normals (the file's, turned with the
@@ -98,7 +98,7 @@ def _merge(rig, parts):
 # ---- glTF ----------------------------------------------------------------------------------------
 
 def _gltf_parts(rig) -> list:
-    from motiongen.exporters.readback import gltf_accessor
+    from motiongen.mocap.gltf import gltf_accessor
 
     gltf = rig.doc
     where = rig.path
@@ -146,7 +146,7 @@ def _gltf_parts(rig) -> list:
 
 def _weights(gltf, index: int, where) -> np.ndarray:
     """A WEIGHTS_n accessor as floats (normalized unsigned byte/short weights scaled to 0..1)."""
-    from motiongen.exporters.readback import gltf_accessor
+    from motiongen.mocap.gltf import gltf_accessor
 
     raw = gltf_accessor(gltf, index, where)
     if raw.dtype == np.uint8:

@@ -1,0 +1,313 @@
+"""The clip request: what a group of clips is to be, typed, frozen and validated once.
+
+A :class:`ClipRequest` is built by :func:`build_request` from a job's asset group (the CLI and the
+Python API build an :class:`~motiongen.schemas.job.AssetGroup` from their options first, so all three
+meet the same checks). Everything downstream — planning, the clip engine, the writers, the recipe
+hash — takes the request and never checks a value again.
+
+What :func:`build_request` checks, once, naming the group's field (``RequestError.field``):
+
+* the model: a registered generator or a checkpoint (its SHA-256 read, not the generator built, unless
+  the data behind a kind must be counted), and what it can be asked (kinds, sequences, prompts, loops);
+* the length: one of ``kind``/``sequence``/``prompt``; a sequence or prompt sets the length (its total);
+  ``seconds`` → frames at the models' rate through :func:`motiongen.core.length.clip_frames`, within the
+  generator's limit; a loop at least the generator's shortest and a whole number of frames at ``fps``;
+* the data: a kind (or a sequence's paces and kinds) with too little motion in the bank is refused;
+* the rig: loaded, hashed and mapped once per process (:func:`rig_target`); an unmappable rig fails here;
+* ``in_place`` needs ``loop``, ``rig_map`` needs ``rig``, ``seeds`` one per clip, formats unrepeated.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from motiongen.core import TRAIN_FPS
+from motiongen.errors import JobError, MotiongenError
+from motiongen.mocap.kinds import Segment
+
+#: the generator whose bank projects a seed model's clips onto real motion (``project``)
+PROJECTOR_MODEL = "genmm"
+#: a clip's length when the group gives none (and no sequence or prompt sets it)
+DEFAULT_SECONDS = 4.0
+
+
+class RequestError(JobError):
+    """A request that cannot be made: ``field`` names the asset group's field (``seconds``, ``rig``, ...),
+    ``reason`` says what was expected. Callers prefix where the group came from (``assets[0].``, ``--``)."""
+
+    def __init__(self, field: str, reason: str, group_index: int | None = None):
+        self.field, self.reason, self.group_index = field, reason, group_index
+        where = f"assets[{group_index}].{field}" if group_index is not None else field
+        super().__init__(f"{where}: {reason}")
+
+    def at(self, group_index: int) -> "RequestError":
+        """The same error located in a job's group ``group_index``."""
+        return RequestError(self.field, self.reason, group_index)
+
+
+@dataclass(frozen=True)
+class RigTarget:
+    """A user's character, loaded, hashed and mapped once: ``rig`` (:class:`~motiongen.retarget.Rig`),
+    ``mapping`` (:class:`~motiongen.retarget.JointMap`), the files' paths and SHA-256s."""
+
+    path: str
+    map_path: str | None
+    sha256: str
+    map_sha256: str | None
+    rig: Any = field(compare=False, repr=False)
+    mapping: Any = field(compare=False, repr=False)
+
+    @property
+    def name(self) -> str:
+        return Path(self.path).name
+
+
+@dataclass(frozen=True)
+class ClipRequest:
+    """One group's clips: every value the engine, the writers and the recipe need, checked.
+
+    ``model`` is the reference as given ("default", "genmm", a checkpoint path), ``generator`` the
+    registered generator it is; ``label`` names files. ``frames`` is the length at the models' rate
+    (:data:`~motiongen.core.TRAIN_FPS`), ``fps`` the rate of the written assets. ``project``: the clips
+    are re-made from real patches by :data:`PROJECTOR_MODEL` (only for generators that are not
+    example-based). ``segments``: a sequence's or prompt's segments (None for one stretch of
+    ``kinds``). ``rig``: the character to put the motion on, or None for the export skeleton. ``device``
+    samples, ``refine_device`` runs the IK refinement (neither changes what is made)."""
+
+    model: str
+    generator: str
+    checkpoint_sha256: str
+    label: str
+    seconds: float
+    frames: int
+    fps: float = TRAIN_FPS
+    project: bool = False
+    projection_sha256: str | None = None
+    kinds: tuple[str, ...] = ()
+    segments: tuple[Segment, ...] | None = None
+    sequence: str | None = None
+    prompt: str | None = None
+    loop: bool = False
+    in_place: bool = False
+    refine: bool = False
+    clean_feet: bool = True
+    mesh: bool = True
+    rig: RigTarget | None = None
+    device: str = "cpu"
+    refine_device: str = "auto"
+
+    def ik_config(self):
+        """The :class:`~motiongen.ik.IKConfig` of the request."""
+        from motiongen.ik import IKConfig
+
+        return IKConfig(refine=self.refine, clean_feet=self.clean_feet, refine_device=self.refine_device)
+
+    def recipe(self) -> dict:
+        """What determines the bytes of every asset of the request, but the seed, the format and the job's
+        hooks (see :func:`recipe_sha256`)."""
+        from motiongen._version import __version__
+
+        return {
+            "motiongen": __version__, "generator": self.generator, "checkpoint_sha256": self.checkpoint_sha256,
+            "projection_sha256": self.projection_sha256 if self.project else None,
+            "seconds": self.seconds, "fps": self.fps, "mesh": self.mesh, "kind": list(self.kinds) or None,
+            "segments": None if self.segments is None else [x.to_dict() for x in self.segments],
+            "loop": self.loop, "in_place": self.in_place,
+            "rig_sha256": self.rig.sha256 if self.rig else None,
+            "rig_map_sha256": self.rig.map_sha256 if self.rig else None,
+            "ik": {"refine": self.refine, "clean_feet": self.clean_feet},
+        }
+
+
+def positions_request(frames: int, fps: float, *, loop: bool = False, refine: bool = False, clean_feet: bool = True,
+                      refine_device: str = "auto", rig: RigTarget | None = None, generator: str = "input") -> ClipRequest:
+    """The request of clips whose joint positions are given (``motiongen ik``): solved at their own ``fps``,
+    as loops when they are, onto ``rig`` when given; nothing is sampled."""
+    return ClipRequest(model="input", generator=generator, checkpoint_sha256="", label="ik", seconds=frames / fps, frames=frames,
+                       fps=fps, loop=loop, refine=refine, clean_feet=clean_feet, refine_device=refine_device, rig=rig)
+
+
+def recipe_sha256(recipe: dict, seed: int, fmt: str, hooks: dict) -> str:
+    """SHA-256 of everything that determines an asset's bytes: the request's :meth:`ClipRequest.recipe`, the
+    clip's seed, the format and the job's hooks."""
+    full = {**recipe, "seed": int(seed), "format": fmt, "hooks": hooks}
+    return hashlib.sha256(json.dumps(full, sort_keys=True).encode()).hexdigest()
+
+
+# ---- the models behind requests (one of each per process) -------------------------------------------
+
+_GENERATORS: dict[str, Any] = {}
+_FACTS: dict[str, tuple[str, str]] = {}
+_RIGS: dict[tuple[str, str | None], RigTarget] = {}
+
+
+def model_key(model: str) -> str:
+    """The registered name or checkpoint path of a model reference ("default" is the shipped default)."""
+    from motiongen.registry import DEFAULT_MODEL
+
+    return DEFAULT_MODEL if model == "default" else model
+
+
+def generator_for(model: str):
+    """The generator of a model reference, built once per process."""
+    from motiongen.models import load as load_model
+
+    key = model_key(model)
+    if key not in _GENERATORS:
+        _GENERATORS[key] = load_model(key)
+    return _GENERATORS[key]
+
+
+def checkpoint_facts(model: str) -> tuple[str, str]:
+    """(generator name, checkpoint SHA-256) of a model reference, without building the generator."""
+    from motiongen.models import load_checkpoint, weights_path
+    from motiongen.fileio import sha256_file
+    from motiongen.registry import MODELS
+
+    key = model_key(model)
+    if key not in _FACTS:
+        if key in MODELS:
+            _FACTS[key] = (key, sha256_file(weights_path(key)))
+        else:
+            ckpt = load_checkpoint(key)
+            _FACTS[key] = (str(ckpt["generator"]), str(ckpt["sha256"]))
+    return _FACTS[key]
+
+
+def model_label(model: str) -> str:
+    """A file-name-safe label for a model reference (a checkpoint path becomes its stem)."""
+    name = model_key(model)
+    if "/" in name or name.endswith(".pt"):
+        p = Path(name)
+        # runs/vrnn/model.pt -> "vrnn": the run folder names a trained model better than "model".
+        name = p.parent.name if p.stem in ("model", "checkpoint") and p.parent.name else p.stem
+    return "".join(c if c.isalnum() or c in "-_." else "_" for c in name)
+
+
+def rig_target(rig, rig_map=None) -> RigTarget:
+    """A rig file (or a loaded :class:`~motiongen.retarget.Rig`) and its map file, loaded, hashed and mapped
+    once per process; a missing, unreadable or unmappable rig raises MotiongenError."""
+    from motiongen.fileio import sha256_file
+    from motiongen.retarget import Rig, load_rig, map_joints
+
+    if isinstance(rig, Rig):
+        return RigTarget(str(rig.path), None if rig_map is None else str(rig_map), sha256_file(rig.path),
+                         None if rig_map is None or isinstance(rig_map, dict) else sha256_file(Path(rig_map)),
+                         rig, map_joints(rig, rig_map))
+    key = (str(rig), None if rig_map is None else str(rig_map))
+    if key not in _RIGS:
+        loaded = load_rig(rig)
+        mapping = map_joints(loaded, rig_map)
+        _RIGS[key] = RigTarget(key[0], key[1], sha256_file(Path(rig)),
+                               None if rig_map is None else sha256_file(Path(rig_map)), loaded, mapping)
+    return _RIGS[key]
+
+
+# ---- building a request ------------------------------------------------------------------------------
+
+_ASKS = {"kind": "a kind of motion", "sequence": "a sequence of kinds", "prompt": "a prompt", "loop": "a seamless loop"}
+
+
+def build_request(group, *, device: str = "cpu") -> ClipRequest:
+    """The validated request of an :class:`~motiongen.schemas.job.AssetGroup` (its rig and rig map as
+    absolute paths, or relative to the current folder). Raises :class:`RequestError` naming the field."""
+    from motiongen.core.length import MAX_CLIP_SECONDS, clip_frames
+    from motiongen.mocap.kinds import parse_prompt, parse_sequence
+    from motiongen.models import generator_class
+
+    given = [n for n in ("kind", "sequence", "prompt") if getattr(group, n)]
+    if len(given) > 1:
+        raise RequestError(given[1], f"give one of kind, sequence and prompt, not {' and '.join(given)}")
+    if group.in_place and not group.loop:
+        raise RequestError("in_place", "in_place applies to loops: set loop too")
+    if group.rig_map is not None and group.rig is None:
+        raise RequestError("rig_map", "rig_map needs a rig")
+    if group.seeds is not None and len(group.seeds) != group.count:
+        raise RequestError("seeds", f"'seeds' has {len(group.seeds)} entries but count is {group.count}")
+    if len(set(group.formats)) != len(group.formats):
+        raise RequestError("formats", "formats must not repeat")
+
+    generator, ckpt = checkpoint_facts(group.model)
+    cls = generator_class(generator)
+    for name in ("kind", "sequence", "prompt", "loop"):
+        if getattr(group, name) and not (cls.supports_loop if name == "loop" else cls.supports_kinds):
+            raise RequestError(name, f"{generator} cannot be asked for {_ASKS[name]}; use model "
+                               f"{_capable_model('supports_loop' if name == 'loop' else 'supports_kinds')}")
+
+    segments = None
+    if group.sequence is not None or group.prompt is not None:
+        name = "sequence" if group.sequence is not None else "prompt"
+        try:
+            segments = parse_sequence(group.sequence) if name == "sequence" else parse_prompt(group.prompt)
+        except ValueError as e:
+            raise RequestError(name, str(e)) from None
+        total = float(sum(x.seconds for x in segments))
+        if total > MAX_CLIP_SECONDS:
+            raise RequestError(name, f"the {name} lasts {total:g} s, over the {MAX_CLIP_SECONDS:g}-s limit")
+        if group.seconds is not None and abs(float(group.seconds) - total) > 1e-6:
+            raise RequestError("seconds", f"seconds ({group.seconds:g}) differs from the {name}'s total ({total:g} s); "
+                               "leave seconds out")
+        seconds = total
+    else:
+        seconds = DEFAULT_SECONDS if group.seconds is None else float(group.seconds)
+    limit = min(cls.max_seconds, _config_limit(group.model, generator))
+    try:
+        frames = clip_frames(seconds, TRAIN_FPS, max_seconds=limit, who=generator if limit < MAX_CLIP_SECONDS else "")
+    except ValueError as e:
+        raise RequestError("seconds" if segments is None or group.seconds is not None else given[0], str(e)) from None
+
+    kinds = tuple(group.kind or ())
+    if group.loop:
+        out_frames = frames * group.fps / TRAIN_FPS
+        if abs(out_frames - round(out_frames)) > 1e-6:
+            raise RequestError("fps", f"a loop of {frames} frames at {TRAIN_FPS:g} fps ({frames / TRAIN_FPS:g} s) is not a whole "
+                               f"number of frames at {group.fps:g} fps; choose a length that is")
+    if group.loop or kinds or segments is not None:
+        gen = generator_for(group.model)   # the bank's data decides: its kinds' minutes, its shortest loop
+        try:
+            if group.loop:
+                gen.check_loop_frames(frames)
+            if kinds:
+                gen.kind_trials(kinds)
+            if segments is not None:
+                gen.schedule_for(segments)
+        except MotiongenError as e:
+            raise RequestError("seconds" if "loop must be" in str(e) else (given[0] if given else "loop"), str(e)) from None
+
+    project = bool(group.project) and not cls.example_based
+    projection = checkpoint_facts(PROJECTOR_MODEL)[1] if project else None
+    target = None
+    if group.rig is not None:
+        try:
+            target = rig_target(group.rig, group.rig_map)
+        except MotiongenError as e:
+            raise RequestError("rig", str(e)) from None
+    return ClipRequest(
+        model=group.model, generator=generator, checkpoint_sha256=ckpt, label=model_label(group.model),
+        seconds=seconds, frames=frames, fps=float(group.fps), project=project, projection_sha256=projection,
+        kinds=kinds, segments=segments, sequence=group.sequence, prompt=group.prompt, loop=bool(group.loop),
+        in_place=bool(group.in_place), refine=group.ik.refine, clean_feet=group.ik.clean_feet, mesh=bool(group.mesh),
+        rig=target, device=device)
+
+
+def _config_limit(model: str, generator: str) -> float:
+    """A generator's own length limit: its class's, or its config's where the class reads one (genmm's
+    ``max_seconds``; the generator is built for that, once per process)."""
+    from motiongen.models import Generator, generator_class
+
+    cls = generator_class(generator)
+    if cls.seconds_limit is Generator.seconds_limit:
+        return cls.max_seconds
+    return generator_for(model).seconds_limit()
+
+
+def _capable_model(capability: str) -> str:
+    """The registered generators that have a capability, for messages ("use model genmm")."""
+    from motiongen.models import generator_class
+    from motiongen.registry import MODELS
+
+    return " or ".join(n for n in MODELS if getattr(generator_class(n), capability))
