@@ -9,7 +9,9 @@ shows the traceback instead.
 from __future__ import annotations
 
 import importlib
+import signal
 import sys
+import threading
 
 import click
 
@@ -105,24 +107,58 @@ def usage_message(e: click.ClickException) -> str:
 
 
 def main(argv=None):
-    """Console entry point: runs the group and turns MotiongenError into a one-line message."""
+    """Console entry point: runs the group and turns MotiongenError into a one-line message.
+
+    Every interrupt ends the same way, wherever it lands — in a third-party import, in a library that
+    catches KeyboardInterrupt, in a batch (which finishes the asset in flight): the one-line resume hint
+    and exit code 130."""
     args = sys.argv[1:] if argv is None else list(argv)
     debug = "--debug" in args
+    interrupts: list[int] = []
+
+    def on_interrupt(signum, frame):
+        interrupts.append(signum)
+        raise KeyboardInterrupt
+
+    if threading.current_thread() is threading.main_thread():
+        signal.signal(signal.SIGINT, on_interrupt)
     try:
         cli.main(args=args, prog_name="motiongen", standalone_mode=False)
+    except SystemExit as e:
+        if interrupts or e.code == 130:
+            _aborted()
+        raise
     except (click.exceptions.Abort, KeyboardInterrupt):
-        click.echo("Aborted. Complete assets are kept: rerun the same command to resume.", err=True)
-        sys.exit(130)
+        _aborted()
     except click.ClickException as e:
         # every bad value is one line and exit 1, like motiongen's own errors (click's usage block: --help)
         click.echo(f"error: {usage_message(e)}", err=True)
         sys.exit(1)
     except MotiongenError as e:
+        if interrupts:
+            _aborted()
         if debug:
             raise
         click.echo(f"error: {e}", err=True)
         sys.exit(1)
+    except BaseException:
+        if interrupts and not debug:   # an interrupt that surfaced as another error inside someone else's code
+            _aborted()
+        raise
+    if interrupts:   # an interrupt a library swallowed: the command may have cut its work short
+        _aborted()
     sys.exit(0)
+
+
+def _aborted():
+    """The one end of an interrupted command: the resume hint and exit code 130 (a further Ctrl-C while it
+    exits, or one a library re-raises, is ignored, so nothing replaces this exit by a traceback)."""
+    if threading.current_thread() is threading.main_thread():
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
+    from motiongen.commands._common import ABORT_MESSAGE
+
+    click.echo(ABORT_MESSAGE, err=True)
+    sys.exit(130)
 
 
 if __name__ == "__main__":

@@ -105,5 +105,5 @@ MODELS: dict[str, tuple[str, str]] = {
     "vrnn": ("motiongen.models.vrnn.generator:VRNNGenerator", "motiongen.models.vrnn.train"),
 }
 DEFAULT_MODEL = "genmm"
-#: generators that can be asked for kinds of motion (``--kind``); the others refuse a kind
-KIND_MODELS = frozenset({"genmm"})
+# What a generator can be asked (kinds, loops, projection) is said by its class's attributes
+# (motiongen.models.base.Generator), not here.

@@ -175,7 +175,8 @@ def _solve_clip(request: ClipRequest, batch: PositionBatch, k: int, index: int, 
     ckpt = str(batch.meta.get("checkpoint_sha256", ""))
     metadata = {"generator": batch.generator, "seed": seed, "checkpoint_sha256": ckpt, "model": request.label,
                 "clip_index": int(index)}
-    provenance = {**({"kind": list(request.kinds)} if request.kinds else {}), **_provenance(batch, k)}
+    provenance = {**({"kind": list(request.kinds)} if request.kinds else {}),
+                  **({"prompt": request.prompt} if request.prompt is not None else {}), **_provenance(batch, k)}
     return Clip(int(index), seed, motion, residuals, result, clip_contacts, metadata, provenance)
 
 

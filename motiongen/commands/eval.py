@@ -7,12 +7,14 @@ from pathlib import Path
 
 import click
 
+from motiongen.registry import MODELS
+
 
 @click.group(name="eval", invoke_without_command=True)
-@click.option("--models", "models", multiple=True, default=("genmm", "wgan-gp", "vrnn"), show_default=True,
+@click.option("--models", "models", multiple=True, default=tuple(MODELS), show_default=True,
               help="Models to evaluate (names or checkpoint paths); repeat the option.")
 @click.option("--projection", type=click.Choice(["both", "on", "off"]), default="both", show_default=True,
-              help="Seed models (wgan-gp, vrnn): rows without and/or with projection onto the genmm bank.")
+              help="Generators that are not example-based: rows without and/or with projection onto real motion.")
 @click.option("--data", type=click.Path(dir_okay=False, path_type=Path), default=Path("data/cmu30.npz"), show_default=True,
               help="Prepared dataset (motiongen data prepare) with the real train/test windows.")
 @click.option("--n", default=1000, show_default=True, type=click.IntRange(10), help="Clips per model per repeat.")

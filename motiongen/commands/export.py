@@ -6,26 +6,26 @@ from pathlib import Path
 
 import click
 
-from motiongen.commands._common import KIND_HELP, MODEL_HELP
+from motiongen.commands._common import FORMAT_HELP, KIND_HELP, MODEL_HELP, PROJECT_HELP
 from motiongen.core.length import MAX_CLIP_SECONDS  # stdlib only (--help imports neither torch nor pxr)
 from motiongen.registry import CHOICES
 
 
 @click.command(name="export")
 @click.option("--format", "formats", type=click.Choice(list(CHOICES), case_sensitive=False), multiple=True, default=("usd",),
-              show_default=True, help="Asset format; repeat for several (usd = binary .usd, usda = ASCII, usdc, usdz, gltf, glb, bvh).")
+              show_default=True, help=FORMAT_HELP)
 @click.option("--model", default="default", show_default=True, help=MODEL_HELP)
 @click.option("--project/--no-project", default=True, show_default=True,
-              help="wgan-gp/vrnn: re-make each clip from real motion patches (projection onto the genmm bank).")
+              help=PROJECT_HELP)
 @click.option("--kind", "kinds", multiple=True, metavar="KIND",
               help=KIND_HELP)
 @click.option("--sequence", default=None, metavar="TEXT",
-              help="genmm: one clip of segments, 'KIND:SECONDS' comma-separated, e.g. 'walk:4,run:6,slow walk:2' "
+              help="one clip of segments, 'KIND:SECONDS' comma-separated, e.g. 'walk:4,run:6,slow walk:2' "
                    "(the clip lasts their total; boundaries are in the asset and the manifest).")
 @click.option("--prompt", default=None, metavar="TEXT",
-              help="genmm: e.g. 'a person walks slowly, then runs and jumps' -> a sequence, by keyword matching on the "
+              help="e.g. 'a person walks slowly, then runs and jumps' -> a sequence, by keyword matching on the "
                    "dataset's kinds (not a language model); 4 s per segment unless it says 'for N seconds'.")
-@click.option("--loop", is_flag=True, help="genmm: seamless cyclic clips (the last frame leads into the first).")
+@click.option("--loop", is_flag=True, help="seamless cyclic clips (the last frame leads into the first).")
 @click.option("--in-place", is_flag=True, help="With --loop: remove the root's travel (a treadmill cycle).")
 @click.option("--rig", type=click.Path(exists=True, dir_okay=False), default=None,
               help="Put the motion on this character: a skinned glTF/glb, a UsdSkel USD file or a BVH. The assets get exactly "
@@ -76,7 +76,7 @@ def command(formats, model, kinds, sequence, prompt, loop, in_place, rig, rig_ma
       motiongen export --format glb --count 2000 --shard 3/8     # one of 8 farm tasks
       motiongen export --format glb --count 24 --gallery         # and a review page, out/index.html
     """
-    from motiongen.commands._common import option_error
+    from motiongen.commands._common import interrupted_exit_code, option_error
     from motiongen.pipeline.plan import parse_shard
     from motiongen.pipeline.run import run_job
     from motiongen.schemas.job import AssetGroup, IKOptions, Job
@@ -95,7 +95,7 @@ def command(formats, model, kinds, sequence, prompt, loop, in_place, rig, rig_ma
                           progress=not quiet, on_change=on_change)
     click.echo(summary.table())
     if summary.interrupted:
-        raise SystemExit(143)  # 128 + SIGTERM: the batch is not finished; rerun to resume
+        raise SystemExit(interrupted_exit_code(summary.stop_signal))   # 130 for Ctrl-C, 143 for SIGTERM: rerun to resume
     if preview is not None:
         _preview(summary, preview)
     if gallery:

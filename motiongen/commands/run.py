@@ -52,6 +52,7 @@ def command(job_file, out, workers, shard, executor, ray_address, on_change, red
       motiongen run job.yaml --gallery                      # then open out/index.html
       motiongen run job.yaml --redo review.json --gallery   # the rejected clips, new seeds
     """
+    from motiongen.commands._common import interrupted_exit_code
     from motiongen.pipeline.hooks import load_hooks
     from motiongen.pipeline.plan import parse_shard, plan, resolve_rig_paths, select_shard
     from motiongen.pipeline.run import load_job, run_job
@@ -70,7 +71,7 @@ def command(job_file, out, workers, shard, executor, ray_address, on_change, red
                       ray_address=ray_address, progress=not quiet, on_change=on_change, redo=redo)
     click.echo(summary.table())
     if summary.interrupted:
-        raise SystemExit(143)  # 128 + SIGTERM: the batch is not finished; rerun to resume
+        raise SystemExit(interrupted_exit_code(summary.stop_signal))   # 130 for Ctrl-C, 143 for SIGTERM: rerun to resume
     if gallery:
         from motiongen.gallery import write_gallery
 

@@ -6,6 +6,8 @@ from pathlib import Path
 
 import click
 
+from motiongen.commands._common import KIND_HELP, PROJECT_HELP
+
 
 def write_samples_npz(path: Path, batch, **extra) -> Path:
     """positions (N, T, J, 3) m, fps, seeds, parents, joint_names, generator, checkpoint_sha256, contacts
@@ -49,13 +51,12 @@ def write_samples_npz(path: Path, batch, **extra) -> Path:
               help="Latent interpolation between the clips of seeds A and B (replaces --n/--seed).")
 @click.option("--steps", type=click.IntRange(min=2), default=8, show_default=True, help="Clips of the interpolation (ends included).")
 @click.option("--kind", "kinds", multiple=True, metavar="KIND",
-              help="Kind of motion (genmm); repeat to mix: walk, run, jump, dance, boxing, martial_arts, sports, "
-                   "acrobatics, everyday, pantomime, playground, other (see `motiongen kinds`).")
-@click.option("--sequence", default=None, metavar="TEXT", help="genmm: segments 'KIND:SECONDS', e.g. 'walk:4,run:6' (sets the length).")
-@click.option("--prompt", default=None, metavar="TEXT", help="genmm: 'a person walks, then runs' -> a sequence (keyword matching).")
-@click.option("--loop", is_flag=True, help="genmm: seamless cyclic clips (root travel per cycle in loop_root_travel_m).")
+              help=KIND_HELP)
+@click.option("--sequence", default=None, metavar="TEXT", help="segments 'KIND:SECONDS', e.g. 'walk:4,run:6' (sets the length).")
+@click.option("--prompt", default=None, metavar="TEXT", help="'a person walks, then runs' -> a sequence (keyword matching).")
+@click.option("--loop", is_flag=True, help="seamless cyclic clips (root travel per cycle in loop_root_travel_m).")
 @click.option("--project/--no-project", default=True, show_default=True,
-              help="wgan-gp/vrnn: re-make the clips from real motion patches (projection onto the genmm bank).")
+              help=PROJECT_HELP)
 @click.option("--device", default="cpu", show_default=True, help="cpu, cuda[:k] or auto.")
 def command(model_or_ckpt, n, seconds, seed, out, preview, interp, steps, kinds, sequence, prompt, loop, project, device):
     """Sample clips from MODEL_OR_CKPT ("genmm", "wgan-gp", "vrnn" or a checkpoint path) into an .npz.

@@ -281,14 +281,16 @@ def evaluate(models: list[str], data: str | Path, *, n: int = 1000, repeats: int
             "extractor_sha256": scorer.extractor.sha256, "n": n, "repeats": repeats,
             "copy_threshold_m": ref.threshold_m, "copy_windows": len(ref.window_vectors)}
     rows = scorer.real_rows(n, repeats, progress)
+    from motiongen.clips.request import PROJECTOR_MODEL
+
     projector = None
     for name in models:
         gen = load_model(name)
-        settings = (False,) if hasattr(gen, "project") else projection
+        settings = (False,) if gen.example_based else projection
         for project in settings:
             if project and projector is None:
-                projector = load_model("genmm")
-            row = RowResult(f"{name} → genmm" if project else name)
+                projector = load_model(PROJECTOR_MODEL)
+            row = RowResult(f"{name} → {PROJECTOR_MODEL}" if project else name)
             t0 = time.perf_counter()
             for r in tqdm(range(repeats), desc=row.name, disable=not progress):
                 batch = gen.sample(n, WINDOW / FPS, seed=seed + r * n)

@@ -23,7 +23,7 @@ from motiongen.pipeline import manifest as mf
 from motiongen.schemas.job import FORMAT_EXTENSIONS, Job
 
 #: the hook stages whose hooks change files (the recipe covers them); after_export only changes records
-FILE_HOOK_STAGES = ("after_sample", "after_ik", "before_export", "on_document", "after_export")
+FILE_HOOK_STAGES = ("after_sample", "after_ik", "before_export", "on_document")
 
 
 @dataclass(frozen=True)
@@ -31,6 +31,7 @@ class PlannedAsset:
     path: str  # relative, '/'-separated
     format: str
     recipe: str = ""  # recipe_sha256 (see the module doc)
+    group_index: int = 0
 
 
 @dataclass(frozen=True)
@@ -52,6 +53,39 @@ def file_hooks(job: Job) -> dict:
     """The job's hooks that change files (see :data:`FILE_HOOK_STAGES`), as the recipe hashes them."""
     dump = job.hooks.model_dump(mode="json")
     return {stage: dump[stage] for stage in FILE_HOOK_STAGES}
+
+
+def recipe_fields(request: ClipRequest, job: Job) -> dict:
+    """What an asset's recipe hashes besides its seed and format (stored in its record, so a rerun with other
+    options can name the fields that changed)."""
+    return {**request.recipe(), "hooks": file_hooks(job)}
+
+
+def after_export_sha256(job: Job) -> str:
+    """SHA-256 of the job's after_export hooks: they make the records, not the files."""
+    return hashlib.sha256(json.dumps(job.hooks.model_dump(mode="json")["after_export"], sort_keys=True).encode()).hexdigest()
+
+
+def changed_fields(old: dict | None, new: dict) -> list[str]:
+    """``field old -> new`` for every recipe field that differs (nested ones dotted), or a note when the
+    old record has no recipe (made by motiongen 0.3 or earlier)."""
+    if old is None:
+        return ["the recipe (not recorded by the motiongen that made them)"]
+    out = []
+    for key in sorted(set(old) | set(new)):
+        a, b = old.get(key), new.get(key)
+        if a == b:
+            continue
+        if isinstance(a, dict) and isinstance(b, dict):
+            out += [f"{key}.{x}" for x in changed_fields(a, b)]
+        else:
+            out.append(f"{key} {_short(a)} -> {_short(b)}")
+    return out
+
+
+def _short(value) -> str:
+    text = json.dumps(value, sort_keys=True)
+    return text if len(text) <= 40 else text[:16] + "..." + text[-8:]
 
 
 def build_requests(job: Job) -> list[ClipRequest]:
@@ -104,7 +138,7 @@ def plan(job: Job, out_dir: Path, requests: list[ClipRequest] | None = None) -> 
                         raise JobError(f"{field_name}: two assets would both be written to {rel!r} "
                                        f"({seen_paths[rel]} and group {group.group} clip {i}); put {{index}} or {{seed}} in the name")
                     seen_paths[rel] = f"group {group.group} clip {i}"
-                    files.append(PlannedAsset(rel, fmt, recipe_sha256(recipe, seeds[i], fmt, hooks)))
+                    files.append(PlannedAsset(rel, fmt, recipe_sha256(recipe, seeds[i], fmt, hooks), gi))
                 per_clip.append(tuple(files))
             chunks.append(Chunk(ordinal, gi, start, idx, tuple(seeds[i] for i in idx), tuple(per_clip)))
             ordinal += 1

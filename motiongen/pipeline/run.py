@@ -27,8 +27,9 @@ from motiongen.errors import JobError
 from motiongen.pipeline import manifest as mf
 from motiongen.pipeline.executors import run_local, run_processes, run_ray
 from motiongen.pipeline.hooks import load_hooks
-from motiongen.pipeline.plan import build_requests, job_sha256, plan, resolve_rig_paths, select_shard
-from motiongen.pipeline.work import STOP, request_stop
+from motiongen.pipeline.plan import (after_export_sha256, build_requests, changed_fields, job_sha256, plan, recipe_fields,
+                                     resolve_rig_paths, select_shard)
+from motiongen.pipeline.work import STOP, interrupt_once, refresh_record, request_stop
 from motiongen.schemas.job import FORMAT_EXTENSIONS, AssetRecord, Job
 
 MANIFEST_INTERVAL_S = 5.0   # a running batch rewrites its manifest at most this often (journals hold the rest)
@@ -45,6 +46,8 @@ class RunSummary:
     interrupted: bool = False
     changed: int = 0  # assets the folder held from other options (redone)
     rejected_removed: int = 0  # files of clips rejected in a review (--redo), removed
+    records_refreshed: int = 0  # complete assets whose records other after_export hooks made: records rewritten, files kept
+    stop_signal: int | None = None  # the signal that interrupted the run (SIGINT, SIGTERM), when one did
     gallery: Path | None = None  # the review page, when one was written after the run
 
     def table(self) -> str:
@@ -69,6 +72,8 @@ class RunSummary:
             lines.append(f"{self.rejected_removed} rejected files removed; their clips were remade with new seeds (redo-seeds.json)")
         if self.changed:
             lines.append(f"{self.changed} of them replaced assets made with other options (--on-change refuse stops instead)")
+        if self.records_refreshed:
+            lines.append(f"{self.records_refreshed} records rewritten by this job's after_export hooks (their files kept)")
         if self.interrupted:
             lines.append("interrupted by a signal: finished the asset in flight; rerun the same command to resume")
         return "\n".join(lines)
@@ -148,10 +153,14 @@ def _run_job_in(job: Job, out_dir: Path, chunks: list, hooks, requests, t0: floa
         complete = {p for p in planned if p in on_disk and existing[p].recipe_sha256 == planned[p].recipe}
         changed = sorted(p for p in planned if p in on_disk and p not in complete)
         if changed and on_change == "refuse":
-            raise JobError(f"{len(changed)} assets in {out_dir} were made with other options than this run's "
-                           f"(e.g. {changed[0]}: other model, seconds, fps, mesh, IK options, projection, hooks or motiongen "
-                           "version); rerun with --on-change redo to remake them, or write to another --out")
+            raise JobError(_changed_message(changed, existing, planned, [recipe_fields(r, job) for r in requests], out_dir))
         summary.changed = len(changed)
+        # after_export hooks make records, not files: a complete asset whose record other ones made keeps its file
+        records_sha = after_export_sha256(job)
+        for p in sorted(complete):
+            if existing[p].after_export_sha256 != records_sha:
+                existing[p] = refresh_record(existing[p], job, hooks, out_dir)
+                summary.records_refreshed += 1
         # The manifest keeps every verified asset of the folder (earlier runs' too) except those this run
         # redoes; a shard run lists only its own.
         kept = {p: existing[p] for p in (complete if shard is not None else (on_disk - set(changed)))}
@@ -164,9 +173,12 @@ def _run_job_in(job: Job, out_dir: Path, chunks: list, hooks, requests, t0: floa
             from tqdm import tqdm
 
             bar = tqdm(total=total_assets, unit="asset", desc="export", leave=True)
-        previous = {sig: signal.getsignal(sig) for sig in (signal.SIGTERM,)}
+        # SIGTERM and a first Ctrl-C finish the asset in flight (the chunks in flight, with workers), write the
+        # manifest and return; a second Ctrl-C stops at once (journals keep every finished asset)
+        previous = {sig: signal.getsignal(sig) for sig in (signal.SIGTERM, signal.SIGINT)}
         signal.signal(signal.SIGTERM, request_stop)
-        STOP["requested"] = False
+        signal.signal(signal.SIGINT, interrupt_once)
+        STOP["requested"], STOP["signal"] = False, None
 
         last_manifest = float("-inf")
 
@@ -220,8 +232,20 @@ def _run_job_in(job: Job, out_dir: Path, chunks: list, hooks, requests, t0: floa
             for sig, handler in previous.items():
                 signal.signal(sig, handler)
             summary.interrupted = STOP["requested"]
+            summary.stop_signal = STOP["signal"]
     summary.seconds = time.perf_counter() - t0
     return summary
+
+
+def _changed_message(changed: list[str], existing: dict, planned: dict, recipes: list[dict], out_dir: Path) -> str:
+    """Why ``--on-change refuse`` stops: which fields changed, old -> new, for how many assets (an example each)."""
+    by_change: dict[tuple[str, ...], list[str]] = {}
+    for p in changed:
+        key = tuple(changed_fields(existing[p].recipe, recipes[planned[p].group_index])) or ("the seed or format",)
+        by_change.setdefault(key, []).append(p)
+    parts = [f"{', '.join(fields)} ({len(paths)} assets, e.g. {paths[0]})" for fields, paths in by_change.items()]
+    return (f"{len(changed)} assets in {out_dir} were made with other options than this run's: {'; '.join(parts)}; "
+            "rerun with --on-change redo to remake them, or write to another --out")
 
 
 def _remove_rejected(out_dir: Path, existing: dict[str, AssetRecord], planned: dict, replaced: dict[str, dict[int, int]]) -> int:

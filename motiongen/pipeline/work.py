@@ -15,7 +15,7 @@ from motiongen.clips.request import ClipRequest
 from motiongen.errors import HookError
 from motiongen.pipeline import manifest as mf
 from motiongen.pipeline.hooks import document_callback, load_hooks, run_stage
-from motiongen.pipeline.plan import Chunk, build_requests, job_sha256
+from motiongen.pipeline.plan import Chunk, after_export_sha256, build_requests, job_sha256, recipe_fields
 from motiongen.schemas.job import AssetGroup, AssetRecord, Job
 
 #: set by the signal handlers of a run (and of its workers): finish the asset in flight, then stop
@@ -25,6 +25,13 @@ STOP = {"requested": False, "signal": None}
 def request_stop(signum, frame) -> None:
     STOP["requested"] = True
     STOP["signal"] = signum
+
+
+def interrupt_once(signum, frame) -> None:
+    """Ctrl-C during a batch: the first finishes the asset in flight (:func:`request_stop`), a second stops now."""
+    if STOP["requested"] and STOP["signal"] == signum:
+        raise KeyboardInterrupt
+    request_stop(signum, frame)
 
 
 class HookStages(ClipStages):
@@ -80,6 +87,8 @@ def process_chunk(job: Job, chunk: Chunk, out_dir: str, skip: frozenset[str], ho
     failures: list[str] = []
     stages = HookStages(hooks, job.on_error, failures, f"chunk {chunk.ordinal}")
     position = {index: k for k, index in enumerate(chunk.indices)}
+    recipe = recipe_fields(request, job)
+    records_sha = after_export_sha256(job)
     with single_blas_thread():   # clip-sized products: faster on one BLAS thread (motiongen.core.threads)
         clips = make_clips(request, chunk.seeds, chunk.indices, group=group.group, stages=stages,
                            wanted=lambda k: any(a.path not in skip for a in chunk.assets[k]))
@@ -98,17 +107,37 @@ def process_chunk(job: Job, chunk: Chunk, out_dir: str, skip: frozenset[str], ho
                                   model=request.label, checkpoint_sha256=clip.metadata["checkpoint_sha256"],
                                   frames=clip.motion.num_frames, fps=clip.motion.fps, ik=clip.residuals,
                                   sha256=mf.sha256_file(path), bytes=path.stat().st_size, recipe_sha256=asset.recipe or None,
-                                  extra=dict(clip.provenance))
-                rec_dict = stages.guarded("after_export", rec.model_dump(mode="json"), asset.path)
-                if rec_dict is not None:
-                    extra = {k: v for k, v in rec_dict.items() if k not in AssetRecord.model_fields}
-                    extra.update(rec_dict.get("extra", {}))
-                    rec = rec.model_copy(update={"extra": extra})
+                                  extra=dict(clip.provenance), recipe=recipe, after_export_sha256=records_sha)
+                rec = after_export(rec, stages, asset.path)
                 records.append(rec)
                 mf.journal_append(out, rec)
                 if STOP["requested"]:
                     return records, failures
     return records, failures
+
+
+def after_export(record: AssetRecord, stages: HookStages, asset: str) -> AssetRecord:
+    """The record through the job's after_export hooks (their keys go into ``extra``; the extra they were
+    given is kept as ``base_extra``, so a rerun with other after_export hooks rewrites the record only)."""
+    if not stages.hooks.get("after_export"):
+        return record
+    base = dict(record.extra)
+    rec_dict = stages.guarded("after_export", record.model_dump(mode="json"), asset)
+    if rec_dict is None:
+        return record.model_copy(update={"base_extra": base})
+    extra = {k: v for k, v in rec_dict.items() if k not in AssetRecord.model_fields}
+    extra.update(rec_dict.get("extra", {}))
+    return record.model_copy(update={"extra": extra, "base_extra": base})
+
+
+def refresh_record(record: AssetRecord, job: Job, hooks, out_dir: Path) -> AssetRecord:
+    """A complete asset's record made again by this job's after_export hooks, its file untouched."""
+    stages = HookStages(hooks, job.on_error, [], "records")
+    base = record.base_extra if record.base_extra is not None else record.extra
+    rec = record.model_copy(update={"extra": dict(base), "base_extra": None, "after_export_sha256": after_export_sha256(job)})
+    rec = after_export(rec, stages, record.path)
+    mf.journal_append(out_dir, rec)
+    return rec
 
 
 def _guarded(stages: HookStages, write, asset: str):

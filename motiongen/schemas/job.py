@@ -16,7 +16,8 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
-from motiongen.registry import CHOICE_EXTENSIONS
+from motiongen.mocap.kinds import KINDS
+from motiongen.registry import CHOICE_EXTENSIONS, DEFAULT_MODEL, MODELS
 
 JOB_VERSION = 1
 MANIFEST_VERSION = 1
@@ -76,16 +77,16 @@ class AssetGroup(_Strict):
     """``count`` clips from one model, each written in every format of ``formats``."""
 
     group: str = Field(default="clips", min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_.-]+$", description="group label, usable in names as {group}")
-    model: str = Field(default="default", min_length=1, max_length=MAX_TEXT, description="'genmm', 'wgan-gp', 'vrnn', 'default' (genmm) or a checkpoint path")
-    kind: list[str] | None = Field(default=None, description="kinds of motion to make (genmm): one or several of "
-                                   "walk, run, jump, dance, boxing, martial_arts, sports, acrobatics, everyday, pantomime, "
-                                   "playground, other (`motiongen kinds`); a single string is one kind")
-    sequence: str | None = Field(default=None, max_length=MAX_TEXT, description="genmm: one clip of segments of kinds, "
+    model: str = Field(default="default", min_length=1, max_length=MAX_TEXT,
+                       description=f"{', '.join(repr(m) for m in MODELS)}, 'default' ({DEFAULT_MODEL}) or a checkpoint path")
+    kind: list[str] | None = Field(default=None, description="kinds of motion to make (generators steered by kind): one or "
+                                   f"several of {', '.join(KINDS)} (`motiongen kinds`); a single string is one kind")
+    sequence: str | None = Field(default=None, max_length=MAX_TEXT, description="one clip of segments of kinds, "
                                  "'KIND:SECONDS' comma-separated, e.g. 'walk:4, run:6, slow walk:2'; the clip lasts their total")
-    prompt: str | None = Field(default=None, max_length=MAX_TEXT, description="genmm: a text like 'a person walks slowly, then "
+    prompt: str | None = Field(default=None, max_length=MAX_TEXT, description="a text like 'a person walks slowly, then "
                                "runs and jumps', turned into a sequence by keyword matching on the dataset's kinds (not a "
                                "language model); segments last 4 s unless it says 'for N seconds'")
-    loop: bool = Field(default=False, description="genmm: seamless cyclic clips (the last frame leads into the first; the "
+    loop: bool = Field(default=False, description="seamless cyclic clips (the last frame leads into the first; the "
                        "root's travel per cycle is in the asset and the manifest)")
     in_place: bool = Field(default=False, description="with loop: remove the root's horizontal travel (a treadmill cycle)")
     rig: str | None = Field(default=None, max_length=MAX_TEXT, description="a character to put the motion on: a skinned "
@@ -93,7 +94,7 @@ class AssetGroup(_Strict):
                             "skeleton, and in its own format its mesh and materials")
     rig_map: str | None = Field(default=None, max_length=MAX_TEXT, description="map file for a rig whose joint names are not "
                                 "recognised (schema: motiongen schema rig-map)")
-    project: bool = Field(default=True, description="seed models (wgan-gp, vrnn): re-make each clip from real motion patches (manifold projection onto the genmm bank); genmm clips are made that way already")
+    project: bool = Field(default=True, description="generators that are not example-based: re-make each clip from real motion patches (manifold projection onto the example-based bank); example-based clips are made that way already")
     count: int = Field(default=8, ge=1, le=MAX_COUNT, description="number of clips")
     seconds: float | None = Field(default=None, description="clip length in seconds, more than 0 and at most "
                                   f"{MAX_SECONDS:g} (default 4, or a sequence's or prompt's total)")
@@ -174,7 +175,14 @@ class AssetRecord(_Strict):
     recipe_sha256: str | None = Field(default=None, description="SHA-256 of everything that determines the file's bytes "
                                       "(model and checkpoint, projection, seed, length, fps, format, mesh, IK options, hooks, "
                                       "motiongen version): a rerun keeps the asset only if it matches")
-    extra: dict[str, Any] = Field(default_factory=dict, description="what after_export hooks added")
+    extra: dict[str, Any] = Field(default_factory=dict, description="where the clip came from (kind, prompt, segments, loop, "
+                                  "sources, rig) and what after_export hooks added")
+    recipe: dict[str, Any] | None = Field(default=None, description="what recipe_sha256 hashes, but the seed and format: a "
+                                          "rerun with other options names the fields that changed")
+    after_export_sha256: str | None = Field(default=None, description="SHA-256 of the after_export hooks that made this record "
+                                            "(they change records, not files: a rerun with others rewrites the record only)")
+    base_extra: dict[str, Any] | None = Field(default=None, description="extra before the after_export hooks (present when "
+                                              "there are any), so they can be run again on it")
 
 
 class Manifest(_Strict):

@@ -80,6 +80,14 @@ try {
     });
     // the text that tiles show (names with markup must stay text)
     result.tile_names = await page.evaluate(() => [...document.querySelectorAll(".tile-name")].map((e) => e.textContent));
+    // the first info line of each tile, and whether it fits its tile uncut (the seed must always show)
+    result.tile_lines = await page.evaluate(() => [...document.querySelectorAll(".tile")].filter((t) => t.querySelector(".tile-line")).map((t) => {
+      const line = t.querySelector(".tile-line");
+      const seed = line.textContent.split(" · ")[0];
+      const probe = document.createElement("span"); probe.textContent = seed; probe.style.visibility = "hidden";
+      line.prepend(probe); const seedFits = probe.offsetLeft + probe.offsetWidth <= line.clientWidth + line.offsetLeft; probe.remove();
+      return [line.textContent, seedFits];
+    }));
     result.tile_errors = await page.evaluate(() => [...document.querySelectorAll(".tile-error")].map((e) => [Number(e.closest(".tile").dataset.id), e.textContent]));
     result.script_tags = await page.evaluate(() => [...document.querySelectorAll("script")].map((s) => s.getAttribute("src")));
     result.injected = await page.evaluate(() => window.__motiongen_injected === true);

@@ -97,6 +97,8 @@ def test_filters_change_the_visible_tiles(page):
 def test_markup_in_names_and_metadata_is_shown_as_text(page):
     _, r = page
     assert r["tile_names"][6] == MARKUP_NAME.format(index=0)
+    # every tile's info line starts with its seed, and the seed is inside the tile (long kinds are what gets cut)
+    assert r["tile_lines"] and all(text.startswith("seed ") and fits for text, fits in r["tile_lines"]), r["tile_lines"]
     assert r["injected"] is False
     assert r["script_tags"] == ["gallery/three.bundle.js", "gallery/gallery.js", "gallery/data.js"]
     info = dict(r["viewer_info"])

@@ -399,7 +399,9 @@
     const view = el("div", "tile-view");   // transparent: the stage shows through
     const name = el("div", "tile-name", t.name);
     name.title = t.files.map((f) => f.path).join("\n");
-    const line1 = el("div", "tile-line", [t.model, t.kinds.join("+") || "any", t.seconds.toFixed(1) + " s", "seed " + t.seed].join(" · "));
+    // seed and length first: a long model or kind list is what gets cut with an ellipsis, never the seed
+    const line1 = el("div", "tile-line", ["seed " + t.seed, t.seconds.toFixed(1) + " s", t.model, t.kinds.join("+") || "any"].join(" · "));
+    line1.title = line1.textContent;
     const figures = el("div", "tile-line tile-figures",
       "IK " + fmt(t.ik_max_mm, 1) + " mm max · skating " + fmt(t.skating, 3));
     figures.title = "IK residual: the largest distance (mm) of a solved joint from the generated target; mean " +
