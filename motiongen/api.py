@@ -22,12 +22,15 @@ def generate(model: str = "default", *, count: int = 8, seconds: float | None = 
     ``model``: a registered generator (``motiongen.registry.MODELS``; "default" is the shipped default) or a
     checkpoint path; ``project`` re-makes a seed model's clips from real motion patches (ignored for
     example-based generators, whose clips are made that way); ``seconds``: the clip length (default 4 s,
-    or a sequence's or prompt's total);
+    or a sequence's total; a prompt's parts share it);
     ``kind``: a kind of motion or a list of them (``motiongen.mocap.kinds``); ``sequence``: segments
     of kinds in one clip ("walk:4,run:6" or a list of ``Segment``; ``seconds`` then comes from it);
-    ``prompt``: a text turned into a sequence by keyword matching ("a person walks, then runs");
+    ``prompt``: what to make, in words ("a character climbs stairs, then waves for 3 s"), read against
+    the takes of the model's bank (:mod:`motiongen.text`); each part is made from the takes it matched,
+    and every Motion has ``meta["prompt_plan"]`` (how it was read, the takes, why); a motion the data
+    lacks raises ValidationError naming every unmatched word and the nearest motions;
     ``loop``: seamless cyclic clips (``meta["loop"]`` holds the root travel per cycle), ``in_place``
-    without the travel. Every Motion from a sequence has ``meta["segments"]`` (named time ranges).
+    without the travel. Every Motion from a sequence or prompt has ``meta["segments"]`` (named time ranges).
     ``rig``: a character file (skinned glTF/glb, UsdSkel USD, BVH) or a loaded ``Rig``: the clips come back
     as :class:`~motiongen.retarget.RigAnimation` on it (``rig_map``: a map file for names it cannot read);
     ``motiongen.export`` writes them into the rig's own file.

@@ -33,7 +33,9 @@ def shared_zip() -> Path:
 
 # Under CI, a skip is a failure unless it is one of the documented ones (the full shared CMU data is
 # not there): a broken import, a missing validator or a missing tool must not pass as "skipped".
-ALLOWED_CI_SKIPS = ("full shared CMU data not present", "shared CMU archive not found", "needs the prepared dataset")
+ALLOWED_CI_SKIPS = ("full shared CMU data not present", "shared CMU archive not found", "needs the prepared dataset",
+                    # the golden bytes belong to the CPU that recorded them (tests/golden_cases.py)
+                    "golden bytes were recorded on a CPU whose floating-point libraries compute other bits")
 
 
 @pytest.hookimpl(hookwrapper=True)

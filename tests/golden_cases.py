@@ -9,6 +9,11 @@ A change that *means* to change outputs rerecords them (and says so in its commi
 
     .venv/bin/python -m tests.golden_cases --record
 
+The bytes are those of one CPU's floating-point libraries (numpy's SIMD transcendental functions,
+OpenBLAS, torch's kernels pick code paths by CPU): :func:`math_fingerprint` hashes what those
+libraries compute, is recorded with the set, and the test compares bytes only on a machine whose
+fingerprint matches (elsewhere it skips, saying so).
+
 Manifests are compared as JSON without ``job_sha256`` (it hashes the job with its rigs' absolute
 paths, which differ per temporary folder); npz files by their arrays (numpy's zip members carry the
 time they were written).
@@ -27,6 +32,40 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 GOLDEN = ROOT / "tests" / "data" / "golden.json"
 CMU_BVH = ROOT / "tests" / "data" / "cmu" / "bvh" / "02" / "02_03.bvh"
+#: the key of golden.json that holds the recording machine's :func:`math_fingerprint`
+FINGERPRINT_KEY = "__math_fingerprint__"
+
+
+def math_fingerprint() -> str:
+    """SHA-256 of what the floating-point libraries the outputs depend on compute on this machine: numpy's
+    elementwise functions, reductions and linear algebra, OpenBLAS products, torch's CPU kernels."""
+    import torch
+
+    rng = np.random.default_rng(0)
+    x = rng.normal(size=4099)
+    a, b = rng.normal(size=(67, 33)), rng.normal(size=(33, 29))
+    h = hashlib.sha256()
+    for arr in (np.sin(x), np.cos(x), np.arccos(np.tanh(x)), np.arctan2(x, x[::-1]), np.exp(x), np.log1p(np.abs(x)),
+                np.sqrt(np.abs(x)), np.cbrt(x), np.power(np.abs(x), 0.7), np.arcsin(np.tanh(x)), np.sum(x), np.cumsum(x),
+                np.mean(x.reshape(-1, 1), axis=0), a @ b, np.einsum("ij,jk->ik", a, b), np.linalg.svd(a[:9, :9])[1],
+                np.linalg.inv(a[:9, :9]), np.linalg.det(a[:9, :9]), np.linalg.eigh(a[:9, :9] @ a[:9, :9].T)[0],
+                np.linalg.norm(a, axis=1), x.astype(np.float32) * np.float32(1.1)):
+        h.update(np.ascontiguousarray(arr).tobytes())
+    g = torch.Generator().manual_seed(0)
+    t = torch.randn(2, 8, 64, generator=g)
+    w = torch.randn(16, 8, 5, generator=g)
+    with torch.no_grad():
+        torch.backends.mkldnn.enabled, before = False, torch.backends.mkldnn.enabled
+        try:
+            gru = torch.nn.GRU(8, 12, batch_first=True)
+            for p in gru.parameters():
+                p.copy_(torch.randn(p.shape, generator=g))
+            for out in (torch.nn.functional.conv1d(t, w, padding=2), torch.tanh(t), torch.sigmoid(t), torch.exp(t),
+                        t.reshape(16, 64) @ t.reshape(64, 16), gru(t.transpose(1, 2))[0], torch.nn.functional.leaky_relu(t, 0.2)):
+                h.update(out.numpy().tobytes())
+        finally:
+            torch.backends.mkldnn.enabled = before
+    return h.hexdigest()
 
 
 def make_rigs(folder: Path) -> dict[str, Path]:
@@ -166,10 +205,12 @@ def main(argv: list[str]) -> int:
         tmp = os.environ.get("GOLDEN_DIR", tmp)
         digests = run_cases(Path(tmp))
     if "--record" in argv:
+        digests[FINGERPRINT_KEY] = math_fingerprint()
         GOLDEN.write_text(json.dumps(digests, indent=1, sort_keys=True) + "\n")
         print(f"recorded {len(digests)} outputs in {GOLDEN}")
         return 0
     recorded = json.loads(GOLDEN.read_text())
+    digests[FINGERPRINT_KEY] = math_fingerprint()
     diff = sorted(k for k in set(recorded) | set(digests) if recorded.get(k) != digests.get(k))
     print(f"{len(digests)} outputs, {len(diff)} differ from {GOLDEN.name}" + "".join(f"\n  {k}" for k in diff))
     return 1 if diff else 0

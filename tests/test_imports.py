@@ -124,6 +124,6 @@ def test_packages_depend_one_way_even_through_lazy_imports():
         graph.setdefault(_unit(m), set()).update(_unit(d) for d in deps if _unit(d) != _unit(m))
     assert _cycles(graph) == []
     # and the layering the architecture note states: a lower stage never imports a higher one
-    order = ["core", "mocap", "represent", "ik", "models", "retarget", "exporters", "clips", "pipeline"]
+    order = ["core", "mocap", "represent", "ik", "models", "retarget", "exporters", "text", "clips", "pipeline"]
     for low, high in ((a, b) for i, a in enumerate(order) for b in order[i + 1:]):
         assert high not in graph.get(low, set()), f"{low} imports {high}"

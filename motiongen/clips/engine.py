@@ -155,6 +155,8 @@ def _solve_clip(request: ClipRequest, batch: PositionBatch, k: int, index: int, 
         meta["loop"] = loop_record(motion.num_frames, motion.fps, travel, request.in_place)
     if batch.meta.get("segments"):
         meta["segments"] = segment_record(batch.meta["segments"], motion.fps)
+    if request.plan is not None:
+        meta.update(prompt_record(request.plan))
     residuals = IKResiduals(
         max_position_error_m=float(np.max(result.position_error_m)),
         mean_position_error_m=float(np.mean(result.position_error_m)),
@@ -176,7 +178,8 @@ def _solve_clip(request: ClipRequest, batch: PositionBatch, k: int, index: int, 
     metadata = {"generator": batch.generator, "seed": seed, "checkpoint_sha256": ckpt, "model": request.label,
                 "clip_index": int(index)}
     provenance = {**({"kind": list(request.kinds)} if request.kinds else {}),
-                  **({"prompt": request.prompt} if request.prompt is not None else {}), **_provenance(batch, k)}
+                  **({"prompt": request.prompt} if request.prompt is not None else {}),
+                  **(prompt_record(request.plan) if request.plan is not None else {}), **_provenance(batch, k)}
     return Clip(int(index), seed, motion, residuals, result, clip_contacts, metadata, provenance)
 
 
@@ -195,6 +198,9 @@ def _retarget(request: ClipRequest, clips: list[Clip]) -> None:
             clip.anim = retarget_loop(clip.motion, rig, mapping, loop_travel(clip.motion.meta["loop"]), contacts=clip.contacts)
         if clip.motion.meta.get("segments"):
             clip.metadata["segments"] = clip.motion.meta["segments"]
+        for key in ("prompt", "prompt_plan"):
+            if key in clip.motion.meta:
+                clip.metadata[key] = clip.motion.meta[key]
         if isinstance(clip.motion.meta.get("loop"), dict):
             x, y, z = clip.anim.meta["loop_travel_m"]
             clip.metadata["loop"] = {**clip.motion.meta["loop"], "root_travel_m": {"x": x, "y": y, "z": z}}
@@ -230,16 +236,30 @@ def loop_travel(loop: dict) -> list[float]:
 
 def segment_record(segments: list[dict], fps: float) -> dict:
     """A sequence's segments as named time ranges, ``"<n>_<kind>": {kind, start_s, end_s, start_frame,
-    end_frame[, pace]}`` (nested dicts: USD customData and glTF extras keep them as they are)."""
+    end_frame[, pace]}``; a prompt's parts ``"<n>_<what the part said>"`` ("0_climbs stairs"): {name,
+    takes (the ids it was made from), start_s, end_s, start_frame, end_frame[, pace]} (nested dicts: USD
+    customData and glTF extras keep them as they are)."""
     out = {}
     for n, seg in enumerate(segments):
-        kind = "+".join(seg["kind"]) or "any"
-        rec = {"kind": kind, "start_s": float(seg["start_s"]), "end_s": float(seg["end_s"]),
-               "start_frame": int(round(seg["start_s"] * fps)), "end_frame": int(round(seg["end_s"] * fps))}
+        if seg.get("takes") is not None:
+            name = seg.get("name") or "any"
+            rec = {"name": name, "takes": list(seg["takes"])}
+        else:
+            name = "+".join(seg["kind"]) or "any"
+            rec = {"kind": name}
+        rec.update({"start_s": float(seg["start_s"]), "end_s": float(seg["end_s"]),
+                    "start_frame": int(round(seg["start_s"] * fps)), "end_frame": int(round(seg["end_s"] * fps))})
         if seg.get("pace"):
             rec["pace"] = seg["pace"]
-        out[f"{n}_{kind}"] = rec
+        out[f"{n}_{name}"] = rec
     return out
+
+
+def prompt_record(plan) -> dict:
+    """What a prompt's clip records of it (its Motion's meta, the asset's metadata, the manifest's extra):
+    ``prompt`` (the text) and ``prompt_plan`` (:meth:`~motiongen.text.PromptPlan.to_dict`: how each
+    word was read, each part's takes, scores, reasons and length)."""
+    return {"prompt": plan.text, "prompt_plan": plan.to_dict()}
 
 
 def _provenance(batch: PositionBatch, k: int) -> dict:
@@ -260,4 +280,4 @@ def _provenance(batch: PositionBatch, k: int) -> dict:
 
 
 __all__ = ["Clip", "ClipStages", "make_clips", "sample_batch", "solve_batch", "export_skeleton", "loop_record", "loop_travel",
-           "segment_record", "LOOP_CONVENTION"]
+           "segment_record", "prompt_record", "LOOP_CONVENTION"]

@@ -9,10 +9,15 @@ What :func:`build_request` checks, once, naming the group's field (``RequestErro
 
 * the model: a registered generator or a checkpoint (its SHA-256 read, not the generator built, unless
   the data behind a kind must be counted), and what it can be asked (kinds, sequences, prompts, loops);
-* the length: one of ``kind``/``sequence``/``prompt``; a sequence or prompt sets the length (its total);
-  ``seconds`` → frames at the models' rate through :func:`motiongen.core.length.clip_frames`, within the
-  generator's limit; a loop at least the generator's shortest and a whole number of frames at ``fps``;
-* the data: a kind (or a sequence's paces and kinds) with too little motion in the bank is refused;
+* the length: one of ``kind``/``sequence``/``prompt``; a sequence sets the length (its total, and
+  ``seconds`` must agree); a prompt's parts last what they say ("for 3 seconds"), the others 4 s each or,
+  with ``seconds``, share what is left of it; ``seconds`` → frames at the models' rate through
+  :func:`motiongen.core.length.clip_frames`, within the generator's limit; a loop at least the
+  generator's shortest and a whole number of frames at ``fps``;
+* the data: a kind (or a sequence's paces and kinds) with too little motion in the bank is refused; a
+  prompt is parsed once, against the bank's own takes (:mod:`motiongen.text`, :func:`take_index`), into
+  a :class:`~motiongen.text.PromptPlan` whose parts become segments of the takes they matched; a prompt
+  whose motion the bank lacks is refused naming every unmatched word and the nearest motions it has;
 * the rig: loaded, hashed and mapped once per process (:func:`rig_target`); an unmappable rig fails here;
 * ``in_place`` needs ``loop``, ``rig_map`` needs ``rig``, ``seeds`` one per clip, formats unrepeated.
 """
@@ -74,9 +79,11 @@ class ClipRequest:
     registered generator it is; ``label`` names files. ``frames`` is the length at the models' rate
     (:data:`~motiongen.core.TRAIN_FPS`), ``fps`` the rate of the written assets. ``project``: the clips
     are re-made from real patches by :data:`PROJECTOR_MODEL` (only for generators that are not
-    example-based). ``segments``: a sequence's or prompt's segments (None for one stretch of
-    ``kinds``). ``rig``: the character to put the motion on, or None for the export skeleton. ``device``
-    samples, ``refine_device`` runs the IK refinement (neither changes what is made)."""
+    example-based). ``segments``: a sequence's segments of kinds, or a prompt's parts as segments of
+    the takes each matched (None for one stretch of ``kinds``); ``plan``: the prompt's
+    :class:`~motiongen.text.PromptPlan` (how it was read, which takes each part matched and why), None
+    without a prompt. ``rig``: the character to put the motion on, or None for the export skeleton.
+    ``device`` samples, ``refine_device`` runs the IK refinement (neither changes what is made)."""
 
     model: str
     generator: str
@@ -91,6 +98,7 @@ class ClipRequest:
     segments: tuple[Segment, ...] | None = None
     sequence: str | None = None
     prompt: str | None = None
+    plan: Any = None
     loop: bool = False
     in_place: bool = False
     refine: bool = False
@@ -120,7 +128,14 @@ class ClipRequest:
             "rig_sha256": self.rig.sha256 if self.rig else None,
             "rig_map_sha256": self.rig.map_sha256 if self.rig else None,
             "ik": {"refine": self.refine, "clean_feet": self.clean_feet},
+            # a prompt's parse is written into every asset (the segments above hold its takes and lengths)
+            **({"prompt": {"text": self.plan.text, "plan_sha256": plan_sha256(self.plan)}} if self.plan is not None else {}),
         }
+
+
+def plan_sha256(plan) -> str:
+    """SHA-256 of a :class:`~motiongen.text.PromptPlan`'s dict (what the assets record of the parse)."""
+    return hashlib.sha256(json.dumps(plan.to_dict(), sort_keys=True).encode()).hexdigest()
 
 
 def positions_request(frames: int, fps: float, *, loop: bool = False, refine: bool = False, clean_feet: bool = True,
@@ -142,6 +157,7 @@ def recipe_sha256(recipe: dict, seed: int, fmt: str, hooks: dict) -> str:
 
 _GENERATORS: dict[str, Any] = {}
 _FACTS: dict[str, tuple[str, str]] = {}
+_INDEXES: dict[str, Any] = {}
 _RIGS: dict[tuple[str, str | None], RigTarget] = {}
 
 
@@ -160,6 +176,17 @@ def generator_for(model: str):
     if key not in _GENERATORS:
         _GENERATORS[key] = load_model(key)
     return _GENERATORS[key]
+
+
+def take_index(model: str):
+    """The :class:`~motiongen.text.TakeIndex` of a model's bank (its takes in trial order: what a prompt
+    is matched against), built once per process (ValueError for a bank that records no takes)."""
+    from motiongen.text import TakeIndex
+
+    key = model_key(model)
+    if key not in _INDEXES:
+        _INDEXES[key] = TakeIndex.from_generator(generator_for(model))
+    return _INDEXES[key]
 
 
 def checkpoint_facts(model: str) -> tuple[str, str]:
@@ -216,7 +243,7 @@ def build_request(group, *, device: str = "cpu") -> ClipRequest:
     """The validated request of an :class:`~motiongen.schemas.job.AssetGroup` (its rig and rig map as
     absolute paths, or relative to the current folder). Raises :class:`RequestError` naming the field."""
     from motiongen.core.length import MAX_CLIP_SECONDS, clip_frames
-    from motiongen.mocap.kinds import parse_prompt, parse_sequence
+    from motiongen.mocap.kinds import parse_sequence
     from motiongen.models import generator_class
 
     given = [n for n in ("kind", "sequence", "prompt") if getattr(group, n)]
@@ -238,20 +265,28 @@ def build_request(group, *, device: str = "cpu") -> ClipRequest:
             raise RequestError(name, f"{generator} cannot be asked for {_ASKS[name]}; use model "
                                f"{_capable_model('supports_loop' if name == 'loop' else 'supports_kinds')}")
 
-    segments = None
-    if group.sequence is not None or group.prompt is not None:
-        name = "sequence" if group.sequence is not None else "prompt"
+    segments = plan = None
+    if group.sequence is not None:
         try:
-            segments = parse_sequence(group.sequence) if name == "sequence" else parse_prompt(group.prompt)
+            segments = parse_sequence(group.sequence)
         except ValueError as e:
-            raise RequestError(name, str(e)) from None
+            raise RequestError("sequence", str(e)) from None
         total = float(sum(x.seconds for x in segments))
         if total > MAX_CLIP_SECONDS:
-            raise RequestError(name, f"the {name} lasts {total:g} s, over the {MAX_CLIP_SECONDS:g}-s limit")
+            raise RequestError("sequence", f"the sequence lasts {total:g} s, over the {MAX_CLIP_SECONDS:g}-s limit")
         if group.seconds is not None and abs(float(group.seconds) - total) > 1e-6:
-            raise RequestError("seconds", f"seconds ({group.seconds:g}) differs from the {name}'s total ({total:g} s); "
+            raise RequestError("seconds", f"seconds ({group.seconds:g}) differs from the sequence's total ({total:g} s); "
                                "leave seconds out")
         seconds = total
+    elif group.prompt is not None:
+        from motiongen.text.schedule import plan_segments
+
+        plan = prompt_plan(group.model, group.prompt, group.seconds)
+        segments = plan_segments(plan)
+        if plan.seconds > MAX_CLIP_SECONDS + 1e-9:
+            raise RequestError("prompt" if group.seconds is None else "seconds",
+                               f"the prompt's parts last {plan.seconds:g} s, over the {MAX_CLIP_SECONDS:g}-s limit")
+        seconds = plan.seconds if group.seconds is None else float(group.seconds)
     else:
         seconds = DEFAULT_SECONDS if group.seconds is None else float(group.seconds)
     limit = min(cls.max_seconds, _config_limit(group.model, generator))
@@ -289,9 +324,46 @@ def build_request(group, *, device: str = "cpu") -> ClipRequest:
     return ClipRequest(
         model=group.model, generator=generator, checkpoint_sha256=ckpt, label=model_label(group.model),
         seconds=seconds, frames=frames, fps=float(group.fps), project=project, projection_sha256=projection,
-        kinds=kinds, segments=segments, sequence=group.sequence, prompt=group.prompt, loop=bool(group.loop),
+        kinds=kinds, segments=segments, sequence=group.sequence, prompt=group.prompt, plan=plan, loop=bool(group.loop),
         in_place=bool(group.in_place), refine=group.ik.refine, clean_feet=group.ik.clean_feet, mesh=bool(group.mesh),
         rig=target, device=device)
+
+
+def prompt_plan(model: str, text: str, seconds: float | None = None):
+    """The :class:`~motiongen.text.PromptPlan` of a prompt against a model's bank (:func:`take_index`),
+    ``seconds`` shared by its parts. A prompt the bank cannot answer raises :class:`RequestError`
+    ("prompt", one line naming every unmatched word and the nearest motions; "seconds" when only the
+    length cannot be shared)."""
+    from motiongen.text import PromptError, parse_prompt
+
+    try:
+        index = take_index(model)
+    except ValueError as e:
+        raise RequestError("prompt", str(e)) from None
+    try:
+        return parse_prompt(text, index, seconds=seconds)
+    except PromptError as e:
+        field = "prompt"
+        if seconds is not None and not e.problems:
+            try:   # the prompt reads, but its own lengths do not fit the seconds asked for
+                parse_prompt(text, index)
+                field = "seconds"
+            except PromptError:
+                pass
+        raise RequestError(field, refusal_line(e, text)) from None
+
+
+def refusal_line(error, text: str) -> str:
+    """A :class:`~motiongen.text.PromptError` as the one line a RequestError gives: without the prompt
+    (the option or field names it), and without "part 1" when the prompt is one part."""
+    msg = " ".join(str(error).split())
+    head = f"prompt {text!r}: "
+    msg = msg[len(head):] if msg.startswith(head) else msg
+    problems = getattr(error, "problems", None) or []
+    if len(problems) == 1 and problems[0].get("part") == 1 and problems[0].get("text") == text.strip().rstrip(".!?;,").strip():
+        part_head = f"part 1 {problems[0]['text']!r}: "
+        msg = msg[len(part_head):] if msg.startswith(part_head) else msg
+    return msg
 
 
 def _config_limit(model: str, generator: str) -> float:

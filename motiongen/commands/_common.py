@@ -14,6 +14,12 @@ FORMAT_HELP = "Asset format; repeat for several: " + ", ".join(f"{c} ({ext})" fo
 PROJECT_HELP = ("Generators that are not example-based: re-make each clip from real motion patches (projection onto the "
                 f"{DEFAULT_MODEL} bank); example-based clips are made that way already.")
 
+PROMPT_HELP = ("What to make, in words: 'a character climbs stairs, then waves for 3 s'. Read against the takes the "
+               "model's bank holds (their descriptions and tags; not a language model): each part is made only from the "
+               "takes it matched; 4 s per part unless it says 'for N seconds' (with --seconds, the parts share it). A "
+               "motion the data lacks is refused, naming the nearest it has.")
+EXPLAIN_HELP = "With --prompt: print how the prompt was read and, per part, the takes it matched and why (before the work)."
+
 #: what every interrupted command ends with (stderr), with exit code 130
 ABORT_MESSAGE = "Aborted. Complete assets are kept: rerun the same command to resume."
 
@@ -49,3 +55,18 @@ def option_error():
         raise JobError(f"{option_for(str(loc[0])) if loc else '--out'}: {err['msg'].removeprefix('Value error, ')}") from None
     except RequestError as e:
         raise JobError(f"{option_for(e.field)}: {e.reason}") from None
+
+
+def explain_prompt(group) -> None:
+    """Print how a group's prompt was read (``--explain``): the request's :func:`motiongen.text.explain`, or
+    a JobError naming ``--explain`` when there is no prompt. Parsed as the job will (same bank, same
+    seconds), so what it prints is what is made."""
+    import click
+
+    from motiongen.clips.request import build_request
+    from motiongen.errors import JobError
+    from motiongen.text import explain
+
+    if group.prompt is None:
+        raise JobError("--explain: explains how a --prompt was read; give one")
+    click.echo(explain(build_request(group).plan))

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import click
 
-from motiongen.commands._common import FORMAT_HELP, KIND_HELP, MODEL_HELP, PROJECT_HELP
+from motiongen.commands._common import EXPLAIN_HELP, FORMAT_HELP, KIND_HELP, MODEL_HELP, PROJECT_HELP, PROMPT_HELP
 from motiongen.core.length import MAX_CLIP_SECONDS  # stdlib only (--help imports neither torch nor pxr)
 from motiongen.registry import CHOICES
 
@@ -22,9 +22,8 @@ from motiongen.registry import CHOICES
 @click.option("--sequence", default=None, metavar="TEXT",
               help="one clip of segments, 'KIND:SECONDS' comma-separated, e.g. 'walk:4,run:6,slow walk:2' "
                    "(the clip lasts their total; boundaries are in the asset and the manifest).")
-@click.option("--prompt", default=None, metavar="TEXT",
-              help="e.g. 'a person walks slowly, then runs and jumps' -> a sequence, by keyword matching on the "
-                   "dataset's kinds (not a language model); 4 s per segment unless it says 'for N seconds'.")
+@click.option("--prompt", default=None, metavar="TEXT", help=PROMPT_HELP)
+@click.option("--explain", is_flag=True, help=EXPLAIN_HELP)
 @click.option("--loop", is_flag=True, help="seamless cyclic clips (the last frame leads into the first).")
 @click.option("--in-place", is_flag=True, help="With --loop: remove the root's travel (a treadmill cycle).")
 @click.option("--rig", type=click.Path(exists=True, dir_okay=False), default=None,
@@ -34,7 +33,8 @@ from motiongen.registry import CHOICES
               help="Map file for a rig whose joint names are not recognised (schema: motiongen schema rig-map).")
 @click.option("--count", default=8, show_default=True, type=click.IntRange(1, 1_000_000), help="Number of clips.")
 @click.option("--seconds", default=None, type=float,
-              help=f"Length of each clip, up to {MAX_CLIP_SECONDS:g} s  [default: 4; a --sequence or --prompt sets it].")
+              help=f"Length of each clip, up to {MAX_CLIP_SECONDS:g} s  [default: 4; a --sequence sets it; a --prompt's "
+                   "parts share it].")
 @click.option("--seed", default=0, show_default=True, type=click.IntRange(0), help="Seed of clip 0; clip i uses seed + i.")
 @click.option("--out", default="motiongen-out", show_default=True, type=click.Path(file_okay=False, path_type=Path), help="Output folder.")
 @click.option("--name", default="{model}_{seed}_{index:04d}", show_default=True, help="File name template (fields: model, seed, index, group, format).")
@@ -54,7 +54,7 @@ from motiongen.registry import CHOICES
 @click.option("--preview", type=click.Path(dir_okay=False, path_type=Path), default=None, help="Also write a PNG filmstrip grid of the clips.")
 @click.option("--gallery", is_flag=True, help="Also write the review page OUT/index.html (see `motiongen gallery --help`).")
 @click.option("--quiet", is_flag=True, help="No progress bar.")
-def command(formats, model, kinds, sequence, prompt, loop, in_place, rig, rig_map, project, count, seconds, seed, out, name, fps, mesh, clean_feet, refine, on_change, overwrite, workers, shard,
+def command(formats, model, kinds, sequence, prompt, explain, loop, in_place, rig, rig_map, project, count, seconds, seed, out, name, fps, mesh, clean_feet, refine, on_change, overwrite, workers, shard,
             executor, ray_address, preview, gallery, quiet):
     """Generate COUNT clips and write them as USD, glTF or BVH assets, with a manifest.
 
@@ -69,14 +69,14 @@ def command(formats, model, kinds, sequence, prompt, loop, in_place, rig, rig_ma
       motiongen export --format glb --kind walk --kind run --count 40 --seconds 6
       motiongen export --format glb --kind walk --loop --seconds 3 --count 10   # seamless walk cycles
       motiongen export --format usd --sequence "walk:4,run:6,jump:2"
-      motiongen export --format glb --prompt "a person walks slowly, then runs and jumps"
+      motiongen export --format glb --prompt "a person walks slowly, then climbs stairs" --explain
       motiongen export --format glb --kind walk --rig hero.glb --count 20   # on the studio's character
       motiongen export --format glb --format usdz --count 64 --seconds 6 --seed 100 --out clips/
       motiongen export --format bvh --model wgan-gp --no-project   # the network's raw output
       motiongen export --format glb --count 2000 --shard 3/8     # one of 8 farm tasks
       motiongen export --format glb --count 24 --gallery         # and a review page, out/index.html
     """
-    from motiongen.commands._common import interrupted_exit_code, option_error
+    from motiongen.commands._common import explain_prompt, interrupted_exit_code, option_error
     from motiongen.pipeline.plan import parse_shard
     from motiongen.pipeline.run import run_job
     from motiongen.schemas.job import AssetGroup, IKOptions, Job
@@ -88,6 +88,8 @@ def command(formats, model, kinds, sequence, prompt, loop, in_place, rig, rig_ma
                            project=project, count=count, seed=seed, formats=[f.lower() for f in formats], seconds=seconds,
                            name=name, fps=fps, mesh=mesh, ik=IKOptions(refine=refine, clean_feet=clean_feet))
         job = Job(output=str(out), assets=[group])
+        if explain:
+            explain_prompt(group)
         if overwrite:
             for p in Path(out).glob("manifest*.json"):
                 p.unlink()

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import click
 
-from motiongen.commands._common import KIND_HELP, PROJECT_HELP
+from motiongen.commands._common import EXPLAIN_HELP, KIND_HELP, PROJECT_HELP, PROMPT_HELP
 
 
 def write_samples_npz(path: Path, batch, **extra) -> Path:
@@ -42,7 +42,8 @@ def write_samples_npz(path: Path, batch, **extra) -> Path:
 @click.argument("model_or_ckpt")
 @click.option("--n", "n", type=click.IntRange(min=1), default=64, show_default=True, help="Number of clips.")
 @click.option("--seconds", type=float, default=None,
-              help="Clip length (30 fps); at most 600 s, as for export  [default: 4; a --sequence or --prompt sets it].")
+              help="Clip length (30 fps); at most 600 s, as for export  [default: 4; a --sequence sets it; a --prompt's "
+                   "parts share it].")
 @click.option("--seed", type=click.IntRange(min=0), default=0, show_default=True, help="Clip i uses seed SEED + i.")
 @click.option("--out", type=click.Path(dir_okay=False, path_type=Path), default=Path("samples.npz"), show_default=True,
               help="Output .npz (positions, fps, seeds, parents, joint_names, ...).")
@@ -53,12 +54,13 @@ def write_samples_npz(path: Path, batch, **extra) -> Path:
 @click.option("--kind", "kinds", multiple=True, metavar="KIND",
               help=KIND_HELP)
 @click.option("--sequence", default=None, metavar="TEXT", help="segments 'KIND:SECONDS', e.g. 'walk:4,run:6' (sets the length).")
-@click.option("--prompt", default=None, metavar="TEXT", help="'a person walks, then runs' -> a sequence (keyword matching).")
+@click.option("--prompt", default=None, metavar="TEXT", help=PROMPT_HELP)
+@click.option("--explain", is_flag=True, help=EXPLAIN_HELP)
 @click.option("--loop", is_flag=True, help="seamless cyclic clips (root travel per cycle in loop_root_travel_m).")
 @click.option("--project/--no-project", default=True, show_default=True,
               help=PROJECT_HELP)
 @click.option("--device", default="cpu", show_default=True, help="cpu, cuda[:k] or auto.")
-def command(model_or_ckpt, n, seconds, seed, out, preview, interp, steps, kinds, sequence, prompt, loop, project, device):
+def command(model_or_ckpt, n, seconds, seed, out, preview, interp, steps, kinds, sequence, prompt, explain, loop, project, device):
     """Sample clips from MODEL_OR_CKPT ("genmm", "wgan-gp", "vrnn" or a checkpoint path) into an .npz.
 
     \b
@@ -78,11 +80,16 @@ def command(model_or_ckpt, n, seconds, seed, out, preview, interp, steps, kinds,
       motiongen sample genmm --n 16 --seconds 4 --seed 0 --out samples.npz --preview grid.png
       motiongen sample genmm --kind dance --n 8 --out dance.npz
       motiongen sample genmm --sequence "walk:4,run:4" --n 4 --out seq.npz
+      motiongen sample genmm --prompt "a character climbs stairs, then waves" --explain --n 4 --out stairs.npz
       motiongen sample genmm --kind walk --loop --seconds 3 --n 4 --out loops.npz
       motiongen sample vrnn --n 16 --seconds 4 --seed 0 --out samples.npz --preview grid.png
       motiongen sample wgan-gp --interpolate 3 7 --steps 8 --out interp.npz --preview interp.png
     """
     extra = {}
+    if explain and (prompt is None or interp is not None):
+        from motiongen.errors import JobError
+
+        raise JobError("--explain: explains how a --prompt was read; give one (and no --interpolate)")
     if interp is not None:
         from motiongen.models import load
 
@@ -101,6 +108,10 @@ def command(model_or_ckpt, n, seconds, seed, out, preview, interp, steps, kinds,
         with option_error():   # checked once, as a job's group is
             request = build_request(AssetGroup(model=model_or_ckpt, kind=list(kinds) or None, sequence=sequence, prompt=prompt,
                                                loop=loop, project=project, count=n, seed=seed, seconds=seconds), device=device)
+        if explain:
+            from motiongen.text import explain as explain_plan
+
+            click.echo(explain_plan(request.plan))
         batch = sample_batch(request, [seed + i for i in range(n)])
         labels = [str(s) for s in batch.seeds]
         title = f"{request.generator}: seeds {seed}..{seed + n - 1}, {batch.num_frames / batch.fps:g} s" + \

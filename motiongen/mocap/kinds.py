@@ -62,27 +62,38 @@ def check_kinds(kinds) -> tuple[str, ...]:
     return tuple(out)
 
 
-# ---- requests: a sequence of segments, from --kind, --sequence or --prompt --------------------------
+# ---- requests: a sequence of segments, from --sequence or --prompt -----------------------------------
 
 PACES = ("slow", "fast")
-#: default length of a prompt's segment when it names none ("for 3 seconds")
+#: default length of a prompt's part when it names none ("for 3 seconds")
 PROMPT_SEGMENT_SECONDS = 4.0
 
 
 @dataclass(frozen=True)
 class Segment:
     """One stretch of a requested clip: ``kinds`` (() = any motion), ``seconds`` long, ``pace`` "slow" /
-    "fast" (the slower or faster half of the kind's takes, by mean joint speed) or None."""
+    "fast" (the slower or faster half of the kind's takes, by mean joint speed) or None.
+
+    A prompt's part (:mod:`motiongen.text`) is a segment of named ``takes`` instead of kinds: ``takes``
+    holds the take ids it is made from (a bank's ``trial_ids``), ``name`` what the part said ("climbs
+    stairs"); both are None for a sequence's segments."""
 
     kinds: tuple[str, ...]
     seconds: float
     pace: str | None = None
+    takes: tuple[str, ...] | None = None
+    name: str | None = None
 
     def to_dict(self) -> dict:
-        return {"kind": list(self.kinds), "seconds": self.seconds, "pace": self.pace}
+        out = {"kind": list(self.kinds), "seconds": self.seconds, "pace": self.pace}
+        if self.takes is not None:
+            out.update({"name": self.name, "takes": list(self.takes)})
+        return out
 
     @property
     def label(self) -> str:
+        if self.takes is not None:
+            return self.name or "any"
         return "+".join(self.kinds) or "any"
 
 
@@ -130,87 +141,4 @@ def parse_sequence(text: str) -> tuple[Segment, ...]:
         except ValueError as e:
             raise ValueError(f"sequence item {n} {item!r}: {e}") from None
         out.append(Segment(kinds, seconds, pace))
-    return tuple(out)
-
-
-#: prompt words -> kinds (verbs in their usual forms; documented in the README)
-PROMPT_WORDS: dict[str, str] = {
-    **{w: "walk" for w in ("walk", "walks", "walking", "walked", "stroll", "strolls", "strolling", "march", "marches",
-                           "marching", "stride", "strides", "striding")},
-    **{w: "run" for w in ("run", "runs", "running", "ran", "jog", "jogs", "jogging", "sprint", "sprints", "sprinting",
-                          "dash", "dashes")},
-    **{w: "jump" for w in ("jump", "jumps", "jumping", "jumped", "hop", "hops", "hopping", "leap", "leaps", "leaping")},
-    **{w: "dance" for w in ("dance", "dances", "dancing", "danced", "twirl", "twirls", "pirouette", "pirouettes")},
-    **{w: "boxing" for w in ("box", "boxes", "boxing", "punch", "punches", "punching", "spar", "spars", "sparring")},
-    **{w: "martial_arts" for w in ("kick", "kicks", "kicking", "karate", "kungfu", "taichi", "fights", "fighting")},
-    **{w: "sports" for w in ("sport", "sports", "swordplay", "fences", "fencing", "basketball", "golf", "dribbles", "swings")},
-    **{w: "acrobatics" for w in ("cartwheel", "cartwheels", "flip", "flips", "handstand", "handstands", "tumbles", "tumbling")},
-    **{w: "everyday" for w in ("sits", "sit", "sitting", "bends", "lifts", "stretches", "stretching", "exercises",
-                               "exercising", "ducks", "ducking", "crouches", "washes", "sweeps")},
-    **{w: "pantomime" for w in ("mimes", "miming", "pantomime", "pantomimes", "acts")},
-    **{k: k for k in KINDS},
-    "martial": "martial_arts",
-}
-PROMPT_PACE: dict[str, str] = {
-    **{w: "slow" for w in ("slow", "slowly", "gently", "leisurely", "calmly", "lazily")},
-    **{w: "fast" for w in ("fast", "quickly", "quick", "rapidly", "briskly", "energetically", "hard")},
-}
-#: words that only join or decorate (ignored); "then", "and" and commas separate segments
-PROMPT_FILLERS = frozenset((
-    "a", "an", "the", "person", "man", "woman", "someone", "somebody", "character", "he", "she", "they", "it", "actor",
-    "boxer", "dancer", "runner", "walker",
-    "then", "and", "after", "that", "afterwards", "next", "finally", "first", "starts", "start", "to", "begins", "begin",
-    "for", "about", "around", "forward", "forwards", "in", "place", "on", "spot", "of", "with", "while", "again", "some",
-    "seconds", "second", "secs", "sec", "s", "bit", "little", "arts", "goes", "keeps", "on", "is", "does", "do", "few",
-))
-_NUMBER_WORDS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8, "nine": 9, "ten": 10,
-                 "twelve": 12, "fifteen": 15, "twenty": 20, "thirty": 30}
-
-
-def parse_prompt(text: str, segment_seconds: float = PROMPT_SEGMENT_SECONDS) -> tuple[Segment, ...]:
-    """A text like "a person walks slowly, then runs for 3 seconds and jumps" -> segments, by keyword
-    matching on the dataset's kinds (not a language model).
-
-    Every kind word (PROMPT_WORDS) starts a segment, in order; a pace word (PROMPT_PACE) and a number
-    of seconds ("for 3 seconds", "3 s") belong to the segment of the nearest kind word before them in
-    the same clause (clauses end at ",", "then" and "and"), else to the next one. Segments last
-    ``segment_seconds`` unless given. A word that is none of these nor a filler (PROMPT_FILLERS) is a
-    ValueError listing the known kinds.
-    """
-    import re
-
-    if not isinstance(text, str) or not text.strip():
-        raise ValueError("prompt must be a text like 'a person walks, then runs and jumps'")
-    tokens = re.findall(r"[a-z_]+|\d+(?:\.\d+)?|,|;", text.lower().replace("-", "").replace("'", ""))
-    segments: list[dict] = []
-    pending: dict = {}           # pace/seconds seen in this clause before its kind word
-    clause_start = 0             # index in segments of the clause's first segment
-    for tok in tokens:
-        if tok in (",", ";", "then", "and"):
-            if pending and len(segments) > clause_start:
-                segments[-1].update({k: v for k, v in pending.items() if segments[-1].get(k) is None})
-            pending, clause_start = {}, len(segments)
-            continue
-        value = _NUMBER_WORDS.get(tok)
-        if value is None and re.fullmatch(r"\d+(?:\.\d+)?", tok):
-            value = float(tok)
-        if tok in PROMPT_WORDS:
-            segments.append({"kind": PROMPT_WORDS[tok], "pace": pending.pop("pace", None), "seconds": pending.pop("seconds", None)})
-        elif tok in PROMPT_PACE or value is not None:
-            key, v = ("pace", PROMPT_PACE[tok]) if tok in PROMPT_PACE else ("seconds", float(value))
-            if len(segments) > clause_start and segments[-1].get(key) is None:
-                segments[-1][key] = v
-            else:
-                pending[key] = v
-        elif tok not in PROMPT_FILLERS:
-            raise ValueError(f"prompt word {tok!r} is not a kind of motion motiongen knows; known kinds: {', '.join(KINDS)} "
-                             "(and their verbs: walks, runs, jogs, jumps, hops, dances, punches, kicks, ...; see the README)")
-    if not segments:
-        raise ValueError(f"prompt {text!r} names no kind of motion; known kinds: {', '.join(KINDS)}")
-    out = []
-    for s in segments:
-        seconds = float(s["seconds"]) if s["seconds"] is not None else float(segment_seconds)
-        if seconds <= 0:
-            raise ValueError(f"prompt {text!r}: a segment must last more than 0 s")
-        out.append(Segment((s["kind"],), seconds, s["pace"]))
     return tuple(out)

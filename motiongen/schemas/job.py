@@ -83,9 +83,11 @@ class AssetGroup(_Strict):
                                    f"several of {', '.join(KINDS)} (`motiongen kinds`); a single string is one kind")
     sequence: str | None = Field(default=None, max_length=MAX_TEXT, description="one clip of segments of kinds, "
                                  "'KIND:SECONDS' comma-separated, e.g. 'walk:4, run:6, slow walk:2'; the clip lasts their total")
-    prompt: str | None = Field(default=None, max_length=MAX_TEXT, description="a text like 'a person walks slowly, then "
-                               "runs and jumps', turned into a sequence by keyword matching on the dataset's kinds (not a "
-                               "language model); segments last 4 s unless it says 'for N seconds'")
+    prompt: str | None = Field(default=None, max_length=MAX_TEXT, description="what to make, in words: 'a character "
+                               "climbs stairs, then waves for 3 s', read against the takes the model's bank holds (their "
+                               "descriptions and tags; not a language model); each part is made only from the takes it "
+                               "matched; parts last 4 s unless they say 'for N seconds', or share 'seconds'; a motion the "
+                               "data lacks is refused, naming the nearest it has")
     loop: bool = Field(default=False, description="seamless cyclic clips (the last frame leads into the first; the "
                        "root's travel per cycle is in the asset and the manifest)")
     in_place: bool = Field(default=False, description="with loop: remove the root's horizontal travel (a treadmill cycle)")
@@ -97,7 +99,7 @@ class AssetGroup(_Strict):
     project: bool = Field(default=True, description="generators that are not example-based: re-make each clip from real motion patches (manifold projection onto the example-based bank); example-based clips are made that way already")
     count: int = Field(default=8, ge=1, le=MAX_COUNT, description="number of clips")
     seconds: float | None = Field(default=None, description="clip length in seconds, more than 0 and at most "
-                                  f"{MAX_SECONDS:g} (default 4, or a sequence's or prompt's total)")
+                                  f"{MAX_SECONDS:g} (default 4, or a sequence's total; a prompt's parts share it)")
     seed: int = Field(default=0, ge=0, lt=2**63, description="seed of clip 0; clip i uses seed + i unless 'seeds' is given")
     seeds: list[int] | None = Field(default=None, description="explicit seed per clip (length = count)")
     formats: list[Literal[FORMATS]] = Field(default_factory=lambda: ["usd"], min_length=1)  # type: ignore[valid-type]
@@ -175,8 +177,9 @@ class AssetRecord(_Strict):
     recipe_sha256: str | None = Field(default=None, description="SHA-256 of everything that determines the file's bytes "
                                       "(model and checkpoint, projection, seed, length, fps, format, mesh, IK options, hooks, "
                                       "motiongen version): a rerun keeps the asset only if it matches")
-    extra: dict[str, Any] = Field(default_factory=dict, description="where the clip came from (kind, prompt, segments, loop, "
-                                  "sources, rig) and what after_export hooks added")
+    extra: dict[str, Any] = Field(default_factory=dict, description="where the clip came from (kind, prompt and "
+                                  "prompt_plan: how the prompt was read and the takes of each part, segments, loop, sources, "
+                                  "rig) and what after_export hooks added")
     recipe: dict[str, Any] | None = Field(default=None, description="what recipe_sha256 hashes, but the seed and format: a "
                                           "rerun with other options names the fields that changed")
     after_export_sha256: str | None = Field(default=None, description="SHA-256 of the after_export hooks that made this record "

@@ -16,8 +16,8 @@ def test_a_rig_is_loaded_and_hashed_and_a_prompt_parsed_once_per_group(tmp_path,
     """100 clips x 2 formats on one rig, in chunks of 16: the rig file is read, hashed and mapped once, the prompt
     parsed once (they were 2 and 200 and 400 times before the request existed)."""
     import motiongen.fileio
-    import motiongen.mocap.kinds
     import motiongen.retarget
+    import motiongen.text
 
     rig = rigs.write_gltf(rigs.MIXAMO, tmp_path / "hero.glb")
     counts = {"load": 0, "hash": 0, "map": 0, "prompt": 0}
@@ -34,7 +34,7 @@ def test_a_rig_is_loaded_and_hashed_and_a_prompt_parsed_once_per_group(tmp_path,
     monkeypatch.setattr(motiongen.retarget, "map_joints", counted("map", motiongen.retarget.map_joints))
     monkeypatch.setattr(motiongen.fileio, "sha256_file", counted("hash", motiongen.fileio.sha256_file,
                                                                  lambda p, *a: Path(p).name == "hero.glb"))
-    monkeypatch.setattr(motiongen.mocap.kinds, "parse_prompt", counted("prompt", motiongen.mocap.kinds.parse_prompt))
+    monkeypatch.setattr(motiongen.text, "parse_prompt", counted("prompt", motiongen.text.parse_prompt))
     job = Job.model_validate({"output": str(tmp_path / "out"), "chunk_size": 16, "assets": [
         {"group": "hero", "rig": str(rig), "prompt": "walks for 1 second", "count": 100, "formats": ["glb", "bvh"],
          "name": "{group}/{index}"}]})
@@ -49,6 +49,11 @@ def test_a_rig_is_loaded_and_hashed_and_a_prompt_parsed_once_per_group(tmp_path,
     ({"seconds": 0.01}, "seconds", "under 2 frames"),
     ({"kind": ["walk"], "prompt": "runs"}, "prompt", "give one of kind, sequence and prompt"),
     ({"sequence": "walk:2", "seconds": 3}, "seconds", "differs from the sequence's total"),
+    ({"prompt": "a person swims"}, "prompt", "nothing in the data matches 'swims'; nearest: "),
+    ({"prompt": "walks for 2 s then runs for 3 s", "seconds": 6}, "seconds", "add up to 5 s, not the 6 s"),
+    ({"prompt": "walks for 8 s then runs", "seconds": 6}, "seconds", "leaving nothing for the other 1"),
+    ({"prompt": "walks for 700 s"}, "prompt", "over the 600-s limit"),
+    ({"model": "vrnn", "prompt": "walks"}, "prompt", "vrnn cannot be asked for a prompt; use model genmm"),
     ({"loop": True, "seconds": 0.5, "kind": ["walk"]}, "seconds", "a loop must be at least"),
     ({"loop": True, "seconds": 1.5, "fps": 24.5}, "fps", "not a whole number of frames"),
     ({"in_place": True}, "in_place", "applies to loops"),

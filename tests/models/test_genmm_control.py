@@ -12,7 +12,7 @@ from click.testing import CliRunner
 
 from motiongen.cli import cli
 from motiongen.errors import JobError, ValidationError
-from motiongen.mocap.kinds import Segment, kinds_of, parse_prompt, parse_sequence
+from motiongen.mocap.kinds import Segment, kinds_of, parse_sequence
 from motiongen.models import load
 from motiongen.models.genmm import synthesis as S
 
@@ -25,48 +25,7 @@ def genmm():
     return load("genmm")
 
 
-# ---- prompts and sequences ----------------------------------------------------------------------
-
-PROMPTS = [
-    ("a person walks", [("walk", 4.0, None)]),
-    ("walk", [("walk", 4.0, None)]),
-    ("a person walks, then runs and jumps", [("walk", 4.0, None), ("run", 4.0, None), ("jump", 4.0, None)]),
-    ("someone walks slowly then runs fast", [("walk", 4.0, "slow"), ("run", 4.0, "fast")]),
-    ("slowly walk for 2 seconds, sprint", [("walk", 2.0, "slow"), ("run", 4.0, None)]),
-    ("jogs for three seconds and then hops", [("run", 3.0, None), ("jump", 4.0, None)]),
-    ("the character dances", [("dance", 4.0, None)]),
-    ("a boxer punches quickly", [("boxing", 4.0, "fast")]),
-    ("punch, kick, punch", [("boxing", 4.0, None), ("martial_arts", 4.0, None), ("boxing", 4.0, None)]),
-    ("she leaps", [("jump", 4.0, None)]),
-    ("he strolls leisurely for 6 s", [("walk", 6.0, "slow")]),
-    ("a man marches; then he jogs", [("walk", 4.0, None), ("run", 4.0, None)]),
-    ("walking, running, jumping", [("walk", 4.0, None), ("run", 4.0, None), ("jump", 4.0, None)]),
-    ("a person does martial arts", [("martial_arts", 4.0, None)]),
-    ("they do a cartwheel", [("acrobatics", 4.0, None)]),
-    ("someone mimes", [("pantomime", 4.0, None)]),
-    ("a person sits then stands? no: a person sits", None),   # '?' and 'no' are not known words -> error
-    ("dance for 5.5 seconds then walk briskly", [("dance", 5.5, None), ("walk", 4.0, "fast")]),
-    ("Walks, then RUNS", [("walk", 4.0, None), ("run", 4.0, None)]),
-    ("a person swims", None),
-]
-
-
-@pytest.mark.parametrize("prompt,expected", PROMPTS)
-def test_prompt_table(prompt, expected):
-    if expected is None:
-        with pytest.raises(ValueError, match="known kinds: walk, run, jump"):
-            parse_prompt(prompt)
-        return
-    got = [(s.kinds[0], s.seconds, s.pace) for s in parse_prompt(prompt)]
-    assert got == expected
-
-
-def test_unknown_prompt_word_names_it():
-    with pytest.raises(ValueError, match="'swims' is not a kind of motion"):
-        parse_prompt("a person swims")
-    with pytest.raises(ValueError, match="names no kind of motion"):
-        parse_prompt("a person")
-
+# ---- sequences (prompts: tests/clips/test_prompts.py, tests/text) -------------------------------
 
 def test_sequence_text():
     assert parse_sequence("walk:4, run:6,slow walk:2") == (Segment(("walk",), 4.0), Segment(("run",), 6.0),
@@ -216,7 +175,7 @@ def test_job_fields_for_sequences_prompts_and_loops(tmp_path):
     for bad, msg in (({"kind": "walk", "sequence": "run:2"}, r"assets\[0\].sequence: give one of kind, sequence and prompt"),
                      ({"sequence": "walk:2", "seconds": 3}, r"assets\[0\].seconds: .*differs from the sequence's total"),
                      ({"in_place": True}, r"assets\[0\].in_place: in_place applies to loops"),
-                     ({"prompt": "a person swims"}, r"assets\[0\].prompt: .*'swims' is not a kind"),
+                     ({"prompt": "a person swims"}, r"assets\[0\].prompt: nothing in the data matches 'swims'; nearest: "),
                      ({"sequence": "walk"}, r"assets\[0\].sequence: .*expected KIND:SECONDS")):
         with pytest.raises(JobError, match=msg):
             plan(Job.model_validate({"assets": [bad]}), tmp_path)

@@ -59,6 +59,8 @@ def test_the_prompt_is_in_the_manifest(tmp_path):
             progress=False)
     (record,) = Manifest.model_validate_json((tmp_path / "out" / "manifest.json").read_text()).assets
     assert record.extra["prompt"] == prompt and list(record.extra["segments"]) == ["0_walk", "1_jump"]
+    assert record.extra["prompt_plan"]["prompt"] == prompt and len(record.extra["prompt_plan"]["parts"]) == 2
+    assert record.recipe["prompt"]["text"] == prompt   # a changed parse (another bank, vocabulary) is a changed recipe
 
 
 def _export(tmp_path: Path, *extra: str) -> subprocess.Popen:

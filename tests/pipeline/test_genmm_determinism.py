@@ -49,14 +49,17 @@ def test_sequences_prompts_and_loops_are_byte_identical_across_shards_workers_an
             {"group": "seq", "sequence": "walk:1.5,run:1.5", "count": 3, "seed": 1, "formats": ["glb"], "name": "{group}_{index}"},
             {"group": "loop", "kind": "walk", "loop": True, "seconds": 2, "count": 3, "seed": 2, "formats": ["usda"], "name": "{group}_{index}"},
             {"group": "prompt", "prompt": "walks for 1 second then jumps for 1.5 seconds", "loop": True, "in_place": True, "count": 2,
-             "seed": 3, "formats": ["glb"], "name": "{group}_{index}"}]})
+             "seed": 3, "formats": ["glb"], "name": "{group}_{index}"},
+            # a part of one take (climb 3 steps): the per-part guards remake clips, still from the seed alone
+            {"group": "stairs", "prompt": "climbs stairs for 2 s, then waves", "seconds": 3, "count": 3, "seed": 4,
+             "formats": ["glb"], "name": "{group}_{index}"}]})
 
     def assets(folder):
         return {p.name: hashlib.sha256(p.read_bytes()).hexdigest() for p in sorted(folder.iterdir()) if p.suffix in (".glb", ".usda")}
 
     run_job(job(tmp_path / "whole"), progress=False)
     whole = assets(tmp_path / "whole")
-    assert len(whole) == 8
+    assert len(whole) == 11
     for i in range(3):
         run_job(job(tmp_path / "shards"), shard=(i, 3), progress=False)
     assert assets(tmp_path / "shards") == whole

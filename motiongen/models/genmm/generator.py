@@ -34,6 +34,9 @@ from motiongen.represent.features import encode
 
 #: clips synthesised together (memory ~ 30 MB per 4-s clip in flight; results do not depend on it)
 SYNTH_CHUNK = 16
+#: a prompt's clip may be made again this many times as often as the config's ``attempts``: its parts
+#: are often one or two takes, whose clips the novelty filter flags more often (EVALUATION.md, Prompts)
+PROMPT_ATTEMPTS = 2
 
 
 def remove_net_turn(raw: np.ndarray, layout, fps: float) -> np.ndarray:
@@ -194,12 +197,43 @@ class GenMMGenerator(Generator):
                                      for p in self.bank_positions()])
         return self._speeds
 
+    def take_trials(self, take_ids, pace: str | None = None) -> np.ndarray:
+        """(K,) bool: the bank trials whose id is in ``take_ids`` (a prompt part's matched takes), of them
+        the slower or faster half by mean joint speed for ``pace`` (as :meth:`kind_trials` does). No
+        floor on their seconds: a prompt part is as narrow as what it asked for, and the synthesis guards
+        a small set against copying (:class:`~motiongen.models.genmm.synthesis.Schedule` ``per_segment``)."""
+        ids = [str(t) for t in (self.meta.get("trial_ids") or [])]
+        if len(ids) != int(self.net.offsets.shape[0]) - 1:
+            raise ValidationError("this genmm bank records no trial ids, so it cannot select takes; rebuild it from a "
+                                  "dataset prepared with an index (subset.tsv)")
+        wanted = {str(t) for t in take_ids}
+        mask = np.array([t in wanted for t in ids], dtype=bool)
+        if not mask.any():
+            shown = ", ".join(sorted(wanted)[:5]) + (", ..." if len(wanted) > 5 else "")
+            raise ValidationError(f"none of the takes {shown} is in this genmm bank")
+        if pace is not None:
+            if pace not in ("slow", "fast"):
+                raise ValidationError(f"pace must be 'slow' or 'fast', got {pace!r}")
+            speed = self.trial_speeds()
+            median = float(np.median(speed[mask]))
+            mask = mask & ((speed <= median) if pace == "slow" else (speed >= median))
+        return mask
+
     def schedule_for(self, segments) -> Schedule:
-        """The synthesis schedule of a sequence of :class:`~motiongen.mocap.kinds.Segment`."""
+        """The synthesis schedule of a sequence of :class:`~motiongen.mocap.kinds.Segment`: a sequence's
+        segments from their kinds; a prompt's parts (segments with ``takes``) from their takes, with the
+        near-copy guards adapted to sets of one or two takes (``Schedule.per_segment``: the verbatim-run
+        guard measured per part, over the part or the motion its takes hold when that is less, and each
+        part kept to its own takes at the finer levels too; :data:`PROMPT_ATTEMPTS` times the attempts).
+        A part of one take must not be a copy of it even when the whole clip is not (EVALUATION.md,
+        Prompts, has the figures)."""
         total = float(sum(s.seconds for s in segments))
         ends = tuple(float(e) for e in np.cumsum([s.seconds for s in segments]) / total)
-        masks = tuple(None if (not s.kinds and s.pace is None) else self.kind_trials(s.kinds, s.pace) for s in segments)
-        return Schedule(ends, masks)
+        masks = tuple(self.take_trials(s.takes, s.pace) if s.takes is not None
+                      else None if (not s.kinds and s.pace is None) else self.kind_trials(s.kinds, s.pace) for s in segments)
+        if not any(s.takes is not None for s in segments):
+            return Schedule(ends, masks)
+        return Schedule(ends, masks, per_segment=True, attempts=PROMPT_ATTEMPTS * self.config.attempts)
 
     def _sample(self, seeds, frames, dev, kinds: tuple[str, ...] = (), segments=None, loop: bool = False):
         syn = self.synthesizer

@@ -314,10 +314,21 @@ def _tail(pieces: list[np.ndarray], p: int) -> np.ndarray:
 @dataclass
 class Schedule:
     """What each stretch of a clip may be made from: segment ``s`` covers the clip fractions
-    ``[ends[s-1], ends[s])`` and uses the bank trials ``trials[s]`` ((K,) bool, None = all)."""
+    ``[ends[s-1], ends[s])`` and uses the bank trials ``trials[s]`` ((K,) bool, None = all).
+
+    ``per_segment`` (a prompt's parts, made from a few takes each): the verbatim-run guard measures each
+    segment on its own (:meth:`Synthesizer.segment_runs`: its longest run from one trial as a share of
+    the segment, or of the motion its trials hold when that is less; the largest over the segments)
+    instead of the whole clip, where one part copied whole stays under ``max_run`` of a clip of several
+    parts; and the finer levels keep each query to its segment's trials where a candidate is there (the
+    neighbours' sources near a boundary come from the other segment). ``attempts``: how often a clip may
+    be made again (None: the synthesizer's own). Neither changes a schedule that leaves them at their
+    defaults (kinds, sequences)."""
 
     ends: tuple[float, ...] = (1.0,)
     trials: tuple[np.ndarray | None, ...] = (None,)
+    per_segment: bool = False
+    attempts: int | None = None
 
     def bounds(self, length: int) -> np.ndarray:
         """(S,) end frame of each segment in a sequence of ``length`` frames (the last is ``length``)."""
@@ -333,12 +344,14 @@ class Schedule:
 class SynthesisResult:
     """Clips of one :meth:`Synthesizer.run`: ``X`` (N, frames, F) matching space; ``runs`` (N,) each
     clip's longest verbatim run (fraction of its length); ``trials`` (N, Q) the bank trial each
-    finest-level patch came from; ``rejected`` (N,) whether the kept attempt is still a near copy."""
+    finest-level patch came from and ``local`` (N, Q) its start frame in that trial; ``rejected`` (N,)
+    whether the kept attempt is still a near copy."""
 
     X: np.ndarray
     runs: np.ndarray
     trials: np.ndarray
     rejected: np.ndarray
+    local: np.ndarray | None = None
 
 
 class Synthesizer:
@@ -563,15 +576,19 @@ class Synthesizer:
         return (fold_cyclic(patches) if cyclic else fold(patches, X.shape[1])), choice
 
     def _propagate_step(self, level: int, X: np.ndarray, trial: np.ndarray, local: np.ndarray,
-                        cyclic: bool = False) -> tuple[np.ndarray, np.ndarray]:
-        """One pass at a finer level from the current sources (trial, local start) of every query (N, Q)."""
+                        cyclic: bool = False, schedule: Schedule | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """One pass at a finer level from the current sources (trial, local start) of every query (N, Q).
+
+        ``schedule``: keep each query to the trials of its segment (by its centre frame) where one of its
+        candidates is there (a prompt's parts: near a boundary, the neighbours' sources come from the
+        other part's takes); None lets the neighbourhood decide (kinds and sequences)."""
         lev = self.levels[level]
         p = self.patch
         q = unfold_cyclic(X, p) if cyclic else unfold(X, p)
         N, Q = q.shape[:2]
         i = np.arange(Q)
         shifts = np.arange(-self.jitter, self.jitter + 1)
-        cands = []
+        cands, ks = [], []
         for d in range(-self.radius, self.radius + 1):
             src = (i + d) % Q if cyclic else np.clip(i + d, 0, Q - 1)
             k = trial[:, src]                                            # (N, Q)
@@ -580,7 +597,16 @@ class Synthesizer:
                 ff = f + s
                 ok = (ff >= 0) & (ff <= lev.lengths[k] - p)
                 cands.append(np.where(ok, lev.patch_offsets[k] + np.clip(ff, 0, None), -1))
-        cand = np.stack(cands, axis=-1).reshape(N * Q, -1)
+                ks.append(k)
+        cand = np.stack(cands, axis=-1)                                  # (N, Q, C)
+        if schedule is not None:
+            K = len(lev.lengths)
+            ok_trial = np.stack([np.ones(K, dtype=bool) if t is None else np.asarray(t, dtype=bool) for t in schedule.trials])
+            seg = schedule.segment_of((i + p // 2) % X.shape[1], X.shape[1])          # (Q,)
+            inside = ok_trial[seg[None, :, None], np.stack(ks, axis=-1)] & (cand >= 0)
+            keep = inside.any(axis=-1, keepdims=True)
+            cand = np.where(keep & ~inside, -1, cand)
+        cand = cand.reshape(N * Q, -1)
         choice = exact_choice(lev, q.reshape(N * Q, p, -1), cand).reshape(N, Q)
         patches = lev.gather(choice)
         return (fold_cyclic(patches) if cyclic else fold(patches, X.shape[1])), choice
@@ -635,9 +661,9 @@ class Synthesizer:
         flagged = np.ones(N, dtype=bool)
         todo = np.arange(N)
         first = None
-        kept_trials = None
-        for attempt in range(self.attempts if init is None else 1):
-            X, runs, patch_trials, firsts = self._run_once([rngs[i] for i in todo] if rngs else None, frames,
+        kept_trials = kept_local = None
+        for attempt in range((schedule.attempts or self.attempts) if init is None else 1):
+            X, runs, patch_trials, patch_local, firsts = self._run_once([rngs[i] for i in todo] if rngs else None, frames,
                                                            None if init is None else np.asarray(init)[todo], first,
                                                            schedule, allowed, cyclic)
             copy = np.zeros(len(todo), dtype=bool) if (reject is None or init is not None) else np.asarray(reject(X), dtype=bool)
@@ -645,7 +671,9 @@ class Synthesizer:
             out[todo[better]] = X[better]
             if kept_trials is None:
                 kept_trials = np.zeros((N, patch_trials.shape[1]), dtype=np.int64)
+                kept_local = np.zeros((N, patch_trials.shape[1]), dtype=np.int64)
             kept_trials[todo[better]] = patch_trials[better]
+            kept_local[todo[better]] = patch_local[better]
             best[todo[better]] = runs[better]
             flagged[todo[better]] = copy[better]
             again = (runs > self.max_run) | copy
@@ -655,7 +683,7 @@ class Synthesizer:
             if todo.size == 0:
                 break
         rejected = flagged & (best < np.inf) if init is None and reject is not None else np.zeros(N, dtype=bool)
-        return SynthesisResult(out, best, kept_trials, rejected)
+        return SynthesisResult(out, best, kept_trials, rejected, kept_local)
 
     def _allowed_patches(self, trials: np.ndarray) -> np.ndarray:
         """(B,) bool: the coarsest level's patches that lie in the allowed trials (K,)."""
@@ -668,7 +696,8 @@ class Synthesizer:
         return allowed
 
     def _run_once(self, rngs, frames: int, init, first, schedule: Schedule, allowed: list, cyclic: bool):
-        """One attempt: (X (N, frames, F), runs (N,), patch trials (N, Q), first segments (N, 2) or None)."""
+        """One attempt: (X (N, frames, F), runs (N,), patch trials and their local starts (N, Q), first segments
+        (N, 2) or None)."""
         lengths = self.lengths(frames, cyclic)
         firsts = None
         if init is None:
@@ -686,10 +715,50 @@ class Synthesizer:
                 if level == 0:
                     X, choice = self._full_step(X, schedule, allowed, cyclic)
                 else:
-                    X, choice = self._propagate_step(level, X, trial, local, cyclic)
+                    X, choice = self._propagate_step(level, X, trial, local, cyclic,
+                                                     schedule if schedule.per_segment else None)
                 trial, local = self._sources(level, choice)
+        if schedule.per_segment:
+            runs = self.segment_runs(trial, local, schedule, lengths[-1], cyclic, held=self.held_frames(schedule))
+            return X[:, :frames], runs, trial, local, firsts
         runs = self.longest_runs(trial, local, cyclic)
-        return X[:, :frames], np.minimum(runs, lengths[-1]) / lengths[-1], trial, firsts
+        return X[:, :frames], np.minimum(runs, lengths[-1]) / lengths[-1], trial, local, firsts
+
+    def held_frames(self, schedule: Schedule) -> np.ndarray:
+        """(S,) frames of motion (finest level) the trials of each segment hold (the whole bank for None)."""
+        lengths = self.levels[-1].lengths
+        return np.array([int(lengths.sum() if t is None else lengths[np.asarray(t, dtype=bool)].sum())
+                         for t in schedule.trials], dtype=np.int64)
+
+    def segment_runs(self, trial: np.ndarray, local: np.ndarray, schedule: Schedule, length: int,
+                     cyclic: bool = False, held: np.ndarray | None = None) -> np.ndarray:
+        """(N,) the largest share of one segment of ``schedule`` taken verbatim from one trial: per segment,
+        the longest stretch of consecutive patches (those whose centre frame lies in it) from consecutive
+        frames of one trial, the patch length included, over the segment's frames (at least two collage
+        pieces, ``2 * segment_frames``: a short segment may be one piece of one take) or, when its trials
+        hold less motion than that (``held``, frames per segment), over what they hold; at most 1. So a
+        part of one short take may not play that take through."""
+        N, Q = trial.shape
+        centre = (np.arange(Q) + self.patch // 2) % length
+        seg = schedule.segment_of(centre, length)
+        span = np.diff(np.r_[0, schedule.bounds(length)])
+        seg_frames = np.maximum(span, int(round(2 * self.segment_frames)))
+        if held is not None:
+            seg_frames = np.minimum(seg_frames, np.maximum(np.asarray(held), self.patch))
+        out = np.zeros(N)
+        for s in np.unique(seg):
+            cols = np.nonzero(seg == s)[0]
+            t, f = trial[:, cols], local[:, cols]
+            step = f[:, 1:] - f[:, :-1]
+            cont = (t[:, 1:] == t[:, :-1]) & (step >= 0) & (step <= 2) & (np.diff(cols) == 1)[None, :]
+            if cont.shape[1]:
+                pos = np.arange(1, cont.shape[1] + 1)[None, :]
+                last_break = np.maximum.accumulate(np.where(cont, 0, pos), axis=1)
+                run = np.where(cont, pos - last_break, 0).max(axis=1) + self.patch
+            else:
+                run = np.full(N, self.patch)
+            out = np.maximum(out, np.minimum(run, seg_frames[s]) / max(int(seg_frames[s]), 1))
+        return out
 
     def longest_runs(self, trial: np.ndarray, local: np.ndarray, cyclic: bool = False) -> np.ndarray:
         """(N,) frames of the longest stretch of consecutive patches taken from consecutive frames of one
