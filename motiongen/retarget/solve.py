@@ -49,8 +49,10 @@ PIN_BLEND_S = 0.067
 #: a source foot joint within this of its planted height, in contact, is on the floor (m)
 FLOOR_TOLERANCE_M = 0.01
 #: (canonical joint, the canonical child it aims at) for the limbs
+# (the foot is not aimed at the toe: it takes the source foot's turn from its own rest, so a flat foot stays flat on a
+# rig whose rest foot has another pitch; see _plant_feet)
 LIMB_AIMS = tuple((s + a, s + b) for s in ("Left", "Right")
-                  for a, b in (("UpLeg", "Leg"), ("Leg", "Foot"), ("Foot", "ToeBase"), ("Shoulder", "Arm"),
+                  for a, b in (("UpLeg", "Leg"), ("Leg", "Foot"), ("Shoulder", "Arm"),
                                ("Arm", "ForeArm"), ("ForeArm", "Hand")))
 #: the source's spine curve, hips to head, on the export skeleton (Neck is the neck's base at the thorax)
 SOURCE_SPINE = ("Hips", "Spine", "Spine1", "Neck", "Neck1", "Head")
@@ -144,11 +146,14 @@ def body_frame(P: np.ndarray, hips: int, head: int, lhip: int, rhip: int, larm: 
 
 
 def facing_alignment(rig: Rig, joints: dict[str, int], source_rest: np.ndarray, source_index: dict[str, int]) -> np.ndarray:
-    """(4,) rotation taking the rig's rest body frame onto the source's (both by :func:`body_frame`)."""
+    """(4,) the turn about the vertical that faces the rig's rest body frame where the source's faces (both by
+    :func:`body_frame`). Only a turn about +Y: both stand upright on their floors, and a lean of either's rest
+    spine must not tilt the joints that are not aimed at a child (feet, toes, hands, head) off the floor."""
     names = ("Hips", "Head", "LeftUpLeg", "RightUpLeg", "LeftArm", "RightArm")
-    B_rig = body_frame(rig.rest_positions(), *(joints[n] for n in names))
-    B_src = body_frame(source_rest, *(source_index[n] for n in names))
-    return R.normalize(R.from_matrix(B_src @ B_rig.T))
+    f_rig = body_frame(rig.rest_positions(), *(joints[n] for n in names))[:, 2]
+    f_src = body_frame(source_rest, *(source_index[n] for n in names))[:, 2]
+    angle = np.arctan2(f_rig[2] * f_src[0] - f_rig[0] * f_src[2], f_rig[0] * f_src[0] + f_rig[2] * f_src[2])
+    return R.normalize(R.from_axis_angle(np.array([0.0, 1.0, 0.0]), angle))
 
 
 def _polyline_points(P: np.ndarray, fractions: np.ndarray, rest_cum: np.ndarray) -> np.ndarray:
@@ -298,6 +303,33 @@ def retarget_many(items, rig: Rig, mapping: JointMap, *, blend_s: float = PIN_BL
             Qw[:, jm[c]] = R.multiply(G[:, si[c]], Q_aligned[None, jm[c]])
             done[jm[c]] = True
 
+    # the source's foot contacts (given, or detected), cleaned as the export's own foot cleanup does
+    from motiongen.ik import IKConfig
+    from motiongen.ik.feet import given_contacts
+
+    feet_src = X[:, [si[n] for n in FOOT_JOINTS]]
+    per_clip = []
+    for (m, c), a, b in zip(items, bounds[:-1], bounds[1:]):
+        c = _detect_contacts(feet_src[a:b], m.fps) if c is None else np.asarray(c, dtype=bool)
+        if c.shape != (b - a, 4):
+            raise ValidationError(f"contacts must have shape ({b - a}, 4), got {c.shape}")
+        # where the source itself stays put: contacts that wander more than 2 cm are split, short ones dropped
+        # (the export's own foot cleanup does the same), so a pin never drags the rig's foot after a sliding source
+        per_clip.append(given_contacts(c, feet_src[a:b], IKConfig()))
+    contacts_all = np.concatenate(per_clip)
+    # a foot that is down lies level on the floor: its turn keeps the source's direction (pitch and heading) but
+    # not the source's roll about the foot's length, which IK cannot observe and which would dip a sole's edge
+    # into the floor (faded in and out around the contacts)
+    down = np.where(contacts_all[:, [0, 2]] | contacts_all[:, [1, 3]], 0.0, np.nan)
+    _, level_w = floor_ramp(down, np.zeros_like(down), pin_blend_frames(blend_s, motion.fps), bounds)
+    pitch = {side: _flat_relative_pitch(X[:, si[side + "ToeBase"]] - X[:, si[side + "Foot"]], contacts_all[:, [2 * k, 2 * k + 1]],
+                                        _pitch(src_rest[si[side + "ToeBase"]] - src_rest[si[side + "Foot"]]), bounds)
+             for k, side in enumerate(("Left", "Right"))}
+    # flat: heel and toe both on the floor (in contact and at their planted heights: a heel still "in contact"
+    # but rising is a foot rolling onto its ball, not a flat one)
+    flat = on_floor_frames(feet_src, contacts_all, 0) & on_floor_frames(feet_src, contacts_all, 1)
+    _level_feet(rig, jm, Qw, level_w, pitch, flat, pin_blend_frames(blend_s, motion.fps), bounds)
+
     # local rotations; unmapped joints keep their rest rotation relative to their parent
     above_q = decompose(rig.above)[1]
     local = np.zeros((T, J, 4))
@@ -317,11 +349,13 @@ def retarget_many(items, rig: Rig, mapping: JointMap, *, blend_s: float = PIN_BL
     trans = np.broadcast_to(rig.rest_t, (T, J, 3)).copy()
     root = int(np.nonzero(rig.parents < 0)[0][0])
     hips_target = scale * X[:, si["Hips"]] + np.array([0.0, lift, 0.0])
-    moving = [root]
+    moving = [root] if root == h else [root, h]
     scales = world_scales(rig)
-    if root == h:
-        trans[:, root] = _to_parent_frame(rig.above, hips_target)
-    else:
+
+    def place(hips_target):
+        if root == h:
+            trans[:, root] = _to_parent_frame(rig.above, hips_target)
+            return
         # a root above the hips follows them on the floor; the hips' translation (in their parent's frame) does the rest
         root_w = fk_positions(rig, Qw, trans, scales)[:, root]
         target_root = root_w.copy()
@@ -330,23 +364,30 @@ def retarget_many(items, rig: Rig, mapping: JointMap, *, blend_s: float = PIN_BL
         parent = int(rig.parents[h])
         P_parent = fk_positions(rig, Qw, trans, scales)[:, parent]
         trans[:, h] = R.apply(R.inverse(Qw[:, parent]), hips_target - P_parent) / scales[parent]
-        moving.append(h)
+
+    place(hips_target)
+    # Height: the rig's hip joints (thighs) where the scaled source's are above its planted ankle height, put
+    # over the rig's rest ankle height, so that legs with the source's directions put the ankles where the
+    # source's are. (Placing the pelvis joint instead would carry the rest poses' own leg geometry along: CMU's
+    # rest legs are splayed, a game rig's straight, and its hip joints may sit above its pelvis joint.)
+    thighs = [jm["LeftUpLeg"], jm["RightUpLeg"]]
+    P_now = fk_positions(rig, Qw, trans, scales)
+    thigh_offset = P_now[:, thighs, 1].mean(axis=1) - P_now[:, h, 1]                    # (T,) rig hips -> thighs
+    planted_ankle = IKConfig().planted_height_m[0]
+    src_thighs = X[:, [si["LeftUpLeg"], si["RightUpLeg"]], 1].mean(axis=1)
+    rest_ankle = P_rest[[jm["LeftFoot"], jm["RightFoot"]], 1].mean()
+    hips_target = hips_target.copy()
+    hips_target[:, 1] = rest_ankle + scale * (src_thighs - planted_ankle) - thigh_offset
+    place(hips_target)
+    # The body over its planted feet: the scaled source path puts a rig of other proportions (hip width, thigh to
+    # shin) with its stance ankles drifting a few centimetres over a contact; moving the hips by the drift (smoothed)
+    # lets the legs keep the source's directions where pinning the ankles alone would bend them.
+    ankles = fk_positions(rig, Qw, trans, scales)[:, [jm["LeftFoot"], jm["RightFoot"]]]
+    shift = _stance_shift(ankles, contacts_all[:, [0, 2]], bounds, motion.fps)
+    place(hips_target + shift)   # (every clip takes the same steps: its bits must not depend on its batch)
     anim = RigAnimation(rig, local, trans, motion.fps, tuple(moving), motion.name, {})
 
     # planted feet: two-bone IK of the rig's legs onto the scaled source ankles
-    from motiongen.ik import IKConfig
-    from motiongen.ik.feet import given_contacts
-
-    feet_src = X[:, [si[n] for n in FOOT_JOINTS]]
-    per_clip = []
-    for (m, c), a, b in zip(items, bounds[:-1], bounds[1:]):
-        c = _detect_contacts(feet_src[a:b], m.fps) if c is None else np.asarray(c, dtype=bool)
-        if c.shape != (b - a, 4):
-            raise ValidationError(f"contacts must have shape ({b - a}, 4), got {c.shape}")
-        # where the source itself stays put: contacts that wander more than 2 cm are split, short ones dropped
-        # (the export's own foot cleanup does the same), so a pin never drags the rig's foot after a sliding source
-        per_clip.append(given_contacts(c, feet_src[a:b], IKConfig()))
-    contacts_all = np.concatenate(per_clip)
     # Where the source has a heel (ankle) or toe on the floor, the rig's is at its rest height plus the source's
     # offset from its planted height, scaled down for a smaller rig but never up (a planted foot's centimetre of
     # noise is no bigger on a bigger character): the transferred leg directions alone leave the rig's foot up
@@ -356,9 +397,11 @@ def retarget_many(items, rig: Rig, mapping: JointMap, *, blend_s: float = PIN_BL
     toe_rest = np.array([P_rest[jm[f"{s}ToeBase"], 1] if f"{s}ToeBase" in jm else np.nan for s in ("Left", "Right")])
     ankle_rest = P_rest[[jm["LeftFoot"], jm["RightFoot"]], 1]
     ankle_heights, toe_heights = (
-        np.where(on_floor_frames(feet_src, contacts_all, i), rest[None] + shrink * (feet_src[:, [i, 2 + i], 1] - planted[i]), np.nan)
+        np.where(on_floor_frames(feet_src, contacts_all, i),
+                 rest[None] + shrink * np.maximum(feet_src[:, [i, 2 + i], 1] - planted[i], 0.0), np.nan)
         for i, rest in ((0, ankle_rest), (1, toe_rest)))
-    _plant_feet(anim, Qw, scales, jm, contacts_all, pin_blend_frames(blend_s, motion.fps), bounds, toe_heights, ankle_heights)
+    _plant_feet(anim, Qw, scales, jm, contacts_all, pin_blend_frames(blend_s, motion.fps), bounds, toe_heights, ankle_heights,
+                scale * feet_src[:, [1, 3]])
     meta = {"scale": float(scale), "lift_m": float(lift), "mapping": mapping.names(rig)}
     return [RigAnimation(rig, anim.rotations[a:b], anim.translations[a:b], m.fps, tuple(moving), m.name, dict(meta))
             for (m, _), a, b in zip(items, bounds[:-1], bounds[1:])]
@@ -455,7 +498,7 @@ def _affine_vector(M: np.ndarray, v: np.ndarray) -> np.ndarray:
 
 
 def _plant_feet(anim: RigAnimation, Qw: np.ndarray, scales: np.ndarray, jm, contacts: np.ndarray, blend: int,
-                bounds: np.ndarray, toe_heights: np.ndarray, ankle_heights: np.ndarray) -> None:
+                bounds: np.ndarray, toe_heights: np.ndarray, ankle_heights: np.ndarray, src_ball: np.ndarray) -> None:
     """Pin each planted ankle at its mean floor position (x, z) over the contact (two-bone IK of thigh and shin, the
     knee in the transferred bend plane; the foot keeps its world turn), ramped in and out over ``blend``
     frames inside the contact: the legs' directions change only as much as stopping the slide needs.
@@ -464,8 +507,6 @@ def _plant_feet(anim: RigAnimation, Qw: np.ndarray, scales: np.ndarray, jm, cont
     down as far as needed (:func:`_reach_drop`). Both legs at once, every frame (weight 0 leaves a frame
     as it is). ``Qw`` (T, J, 4): world rotations;
     ``bounds``: the clips' first frames and the end (contacts and signs never run across clips)."""
-    from motiongen.ik.feet import pinned_targets
-
     rig = anim.rig
     P_rest = rig.rest_positions()
     ups = np.array([jm["LeftUpLeg"], jm["RightUpLeg"]])
@@ -476,13 +517,41 @@ def _plant_feet(anim: RigAnimation, Qw: np.ndarray, scales: np.ndarray, jm, cont
     # (retarget_many), so every frame takes the same path and frames of weight 0 are left exactly as they are.
     P_all = fk_positions(rig, Qw, anim.translations, scales)
     hip, knee, ankle = P_all[:, ups], P_all[:, legs], P_all[:, feet]            # (T, 2, 3)
-    target, w = np.empty_like(ankle), np.empty(ankle_contact.shape)          # (T, 2, 3), (T, 2)
-    for a, b in zip(bounds[:-1], bounds[1:]):
-        target[a:b], w[a:b] = pinned_targets(ankle[a:b], ankle_contact[a:b], blend)
+    # Over each heel contact the ankle is held at its mean floor position on every frame of the contact, the
+    # correction fading in and out over ``blend`` frames around it (:func:`floor_ramp`): a ramp inside the
+    # contact would let the rig's foot slide on its first and last frames, where its proportions put its free
+    # path elsewhere than the source's.
+    target = ankle.copy()
+    hold = _contact_means(ankle, ankle_contact, bounds)                        # (T, 2, 3), NaN off contacts
+    target[..., 0], w = floor_ramp(hold[..., 0], ankle[..., 0], blend, bounds)
+    target[..., 2], _ = floor_ramp(hold[..., 2], ankle[..., 2], blend, bounds)
+    w = np.where(w > 0, 1.0, 0.0)   # the fade is in the targets: solve those frames fully
     # pinned over the floor; the height stays the transferred one (a heel that rises, rises) except where the
     # source's heel is down: there it is ``ankle_heights`` (T, 2) m, faded in and out around those frames
     target[..., 1], wh = floor_ramp(ankle_heights, ankle[..., 1], blend, bounds)
     w = np.where(wh > 0, 1.0, w)   # the fade is in the target already: solve those frames fully (a linear fade)
+    toes = np.array([jm["LeftToeBase"], jm["RightToeBase"]]) if ("LeftToeBase" in jm and "RightToeBase" in jm) else None
+    if toes is not None:
+        # The ball of the foot: the foot's rest ankle->ball vector carried by the foot's world turn (the foot keeps
+        # the source's turn, measured from each skeleton's own flat foot). While the heel is up and the ball down
+        # (push-off), the ball is held where the flat foot put it, and the ankle goes where the held ball and the
+        # foot's turn put it: the ball does not slide and the heel rises without a pop.
+        Q_rest = _world_rotations(rig)
+        foot_vec = R.apply(R.multiply(Qw[:, feet], R.inverse(Q_rest[feet])[None]), np.broadcast_to(P_rest[toes] - P_rest[feet], ankle.shape))
+        # the heel is "down" where the source's ankle is on the floor (finite height target), not merely in contact
+        ball_t, ball_w = _ball_targets(target + foot_vec, ankle + foot_vec, w, np.isfinite(ankle_heights), contacts[:, [1, 3]],
+                                       toe_heights, blend, bounds, src_ball)
+        held = ball_w > 0
+        # Push-off: the foot pivots on the held ball — it is aimed from the ankle at the ball (after the leg IK) — and
+        # the ankle is pulled only by what the foot's length cannot bridge, and at most BALL_PULL_LIMIT of the leg:
+        # a near-straight leg bends fast as its ankle is pulled towards the hip, so the foot's pitch gives, not the leg.
+        foot_len = np.linalg.norm(P_rest[toes] - P_rest[feet], axis=-1)[None, :, None]
+        to_ball = ball_t - ankle
+        dist = np.linalg.norm(to_ball, axis=-1, keepdims=True)
+        limit = BALL_PULL_LIMIT * np.linalg.norm(P_rest[feet] - P_rest[ups], axis=-1)[None, :, None]
+        pull = to_ball / np.maximum(dist, 1e-12) * np.clip(dist - foot_len, -limit, limit)
+        target = np.where(held[..., None], ankle + pull, target)
+        w = np.where(held, ball_w, w)
     l1 = np.linalg.norm(P_rest[legs] - P_rest[ups], axis=-1)                   # (2,)
     l2 = np.linalg.norm(P_rest[feet] - P_rest[legs], axis=-1)
     drop = _reach_drop(target - hip, (l1 + l2) * (1 - 1e-4), w > 0, blend, bounds)
@@ -501,6 +570,145 @@ def _plant_feet(anim: RigAnimation, Qw: np.ndarray, scales: np.ndarray, jm, cont
             anim.translations[rows, hips] += R.apply(R.inverse(Qw[rows, parent]), fall) / scales[parent]
         down = drop[:, None, None] * np.array([0.0, 1.0, 0.0])
         hip, knee, ankle = hip - down, knee - down, ankle - down     # the legs as they are now (targets stay)
+    _leg_ik(anim, Qw, ups, legs, feet, hip, knee, ankle, target, w, l1, l2)
+    if toes is not None:
+        _aim_feet(anim, Qw, scales, ups, legs, feet, toes, ball_t, ball_w)
+    if toes is not None:
+        _bend_toes(anim, Qw, scales, feet, toes)
+    _keep_soles_up(anim, Qw, scales, jm, ups, legs, feet, toes, l1, l2, bounds)
+    rot = R.normalize(anim.rotations)
+    for a, b in zip(bounds[:-1], bounds[1:]):
+        rot[a:b] = R.make_continuous(rot[a:b], axis=0)
+    anim.rotations = rot
+
+
+def _pitch(v: np.ndarray) -> np.ndarray:
+    """Elevation (radians) of vectors (..., 3) above the floor plane."""
+    return np.arctan2(v[..., 1], np.linalg.norm(v[..., [0, 2]], axis=-1))
+
+
+#: seconds over which the stance shift of the hips (:func:`_stance_shift`) is smoothed
+STANCE_SMOOTH_S = 0.2
+
+
+def _stance_shift(ankles: np.ndarray, heel: np.ndarray, bounds: np.ndarray, fps: float) -> np.ndarray:
+    """(T, 3) m, horizontal: how far to move the hips so that the planted ankles (``ankles`` (T, 2, 3), ``heel``
+    (T, 2) their contacts) stay where they are on average over each contact — the mean over the planted feet of
+    (contact mean - ankle), interpolated between contacts, smoothed over :data:`STANCE_SMOOTH_S`; per clip."""
+    hold = _contact_means(ankles, heel, bounds)
+    err = np.where(heel[..., None], hold - ankles, np.nan)
+    out = np.zeros((len(ankles), 3))
+    half = max(1, int(round(STANCE_SMOOTH_S * fps / 2)))
+    for a, b in zip(bounds[:-1], bounds[1:]):
+        e = err[a:b]
+        n = np.sum(np.isfinite(e[..., 0]), axis=1)
+        if not n.any():
+            continue
+        mean = np.where(n[:, None] > 0, np.nansum(np.nan_to_num(e, nan=0.0), axis=1) / np.maximum(n, 1)[:, None], np.nan)
+        t = np.arange(b - a)
+        have = n > 0
+        for d in (0, 2):
+            filled = np.interp(t, t[have], mean[have, d])
+            pad = np.pad(filled, half, mode="edge")
+            out[a:b, d] = np.convolve(pad, np.ones(2 * half + 1) / (2 * half + 1), mode="valid")
+    return out
+
+
+def _contact_means(x: np.ndarray, contact: np.ndarray, bounds: np.ndarray) -> np.ndarray:
+    """(T, K, D): on each frame of a contact run (``contact`` (T, K)), the mean of ``x`` (T, K, D) over that run;
+    NaN off contacts. Runs never cross the clips' ``bounds``."""
+    from motiongen.ik.feet import runs
+
+    out = np.full(x.shape, np.nan)
+    for a, b in zip(bounds[:-1], bounds[1:]):
+        for k in range(contact.shape[1]):
+            starts, ends = runs(contact[a:b, k])
+            for s0, e0 in zip(starts + a, ends + a):
+                out[s0:e0 + 1, k] = x[s0:e0 + 1, k].mean(axis=0)
+    return out
+
+
+def _flat_relative_pitch(foot: np.ndarray, contacts: np.ndarray, rest_pitch: float, bounds: np.ndarray) -> np.ndarray:
+    """(T,) radians: the source foot's pitch (ankle->toe, ``foot`` (T, 3)) against the pitch it has lying flat —
+    per clip, its median over the frames with heel and toe both down (``contacts`` (T, 2)), else its rest pitch.
+    The source's rest foot is not exactly its flat foot (CMU's planted feet sit a few degrees more toe-down than
+    the mean skeleton's rest), and a flat source foot must give a flat rig foot."""
+    p = _pitch(foot)
+    out = np.empty_like(p)
+    for a, b in zip(bounds[:-1], bounds[1:]):
+        flat = contacts[a:b, 0] & contacts[a:b, 1]
+        out[a:b] = p[a:b] - (float(np.median(p[a:b][flat])) if flat.any() else rest_pitch)
+    return out
+
+
+def _level_feet(rig: Rig, jm: dict[str, int], Qw: np.ndarray, weight: np.ndarray, pitch: dict[str, np.ndarray],
+                flat: np.ndarray | None = None, blend: int = 2, bounds: np.ndarray | None = None) -> None:
+    """Level each foot that is down (``weight`` (T, 2): 1 while it is, faded around; ``Qw`` (T, J, 4) world
+    rotations, in place): the foot keeps the heading of its turned rest direction, takes the pitch of its own
+    rest plus the source foot's pitch change from the source's rest (``pitch[side]`` (T,) radians), and its
+    lateral axis lies horizontal, as at rest — no roll about the foot's length, which IK cannot observe and
+    which would dip a sole's edge into the floor. Measured from each skeleton's own flat foot, a flat
+    source foot is a flat rig foot whatever the two rests' pitches. The toe (at its rest bend) turns with it."""
+    P_rest = rig.rest_positions()
+    Q_rest = _world_rotations(rig)
+    up = np.array([0.0, 1.0, 0.0])
+    for k, side in enumerate(("Left", "Right")):
+        foot, toe = jm[side + "Foot"], jm.get(side + "ToeBase")
+        if toe is None or not (weight[:, k] > 0).any():
+            continue
+        u_rest = P_rest[toe] - P_rest[foot]
+        turn = R.multiply(Qw[:, foot], R.inverse(Q_rest[foot])[None])                   # (T, 4) the foot's turn from rest
+        u = R.apply(turn, np.broadcast_to(u_rest, (len(turn), 3)))
+        psi = np.unwrap(np.arctan2(u[:, 0], u[:, 2]))                                   # heading about +Y
+        p = _pitch(u_rest) + pitch[side]
+        if flat is not None:
+            # flat on the floor (heel and toe down): the foot does not turn at all — its heading held at its mean
+            # over the contact, its pitch its rest pitch — so neither heel nor ball slides; faded in and out
+            hold = _contact_means(psi[:, None, None], flat[:, k:k + 1], bounds)[:, 0, 0]
+            psi, _ = floor_ramp(hold[:, None], psi[:, None], blend, bounds)
+            psi = psi[:, 0]
+            p, _ = floor_ramp(np.where(flat[:, k], _pitch(u_rest), np.nan)[:, None], p[:, None], blend, bounds)
+            p = p[:, 0]
+        heading = np.stack([np.sin(psi), np.zeros_like(psi), np.cos(psi)], axis=-1)
+        u = heading * np.cos(p)[:, None] + np.sin(p)[:, None] * up
+
+        def frame(v):   # (..., 3, 3) columns: forward (v), lateral (horizontal), up of a level foot
+            f = v / np.maximum(np.linalg.norm(v, axis=-1, keepdims=True), 1e-12)
+            lat = np.cross(np.broadcast_to(up, f.shape), f)
+            lat = lat / np.maximum(np.linalg.norm(lat, axis=-1, keepdims=True), 1e-12)
+            return np.stack([f, lat, np.cross(f, lat)], axis=-1)
+
+        level = R.from_matrix(frame(u) @ np.swapaxes(frame(u_rest), -1, -2))            # the level turn
+        level = R.multiply(level, Q_rest[foot][None])
+        w = weight[:, k]
+        new = np.where((w > 0)[:, None], R.slerp(Qw[:, foot], level, w), Qw[:, foot])
+        toe_turn = R.multiply(new, R.inverse(Qw[:, foot]))
+        Qw[:, toe] = np.where((w > 0)[:, None], R.multiply(toe_turn, Qw[:, toe]), Qw[:, toe])
+        Qw[:, foot] = new
+
+
+def _aim_feet(anim: RigAnimation, Qw: np.ndarray, scales, ups, legs, feet, toes, ball: np.ndarray, weight: np.ndarray) -> None:
+    """Turn each foot about its ankle (the shortest swing) so its ball points at ``ball`` (T, 2, 3), by ``weight``
+    (T, 2) (in place): a foot pivoting on its held ball at push-off. The toes turn with the foot."""
+    rig = anim.rig
+    P = fk_positions(rig, Qw, anim.translations, scales)
+    swing = R.between_vectors(P[:, toes] - P[:, feet], ball - P[:, feet])                # (T, 2, 4)
+    new_foot = R.multiply(swing, Qw[:, feet])
+    par = Qw[:, legs]
+    on = (weight > 0)[..., None]
+    local = R.multiply(R.inverse(par), new_foot)
+    anim.rotations[:, feet] = np.where(on, R.slerp(anim.rotations[:, feet], local, weight), anim.rotations[:, feet])
+    now = R.multiply(par, anim.rotations[:, feet])
+    turn = R.multiply(now, R.inverse(Qw[:, feet]))
+    Qw[:, toes] = np.where(on, R.multiply(turn, Qw[:, toes]), Qw[:, toes])   # the toes turn with the foot
+    Qw[:, feet] = np.where(on, now, Qw[:, feet])
+
+
+def _leg_ik(anim: RigAnimation, Qw: np.ndarray, ups, legs, feet, hip, knee, ankle, target, w, l1, l2) -> None:
+    """Two-bone IK of both legs (in place): thigh and shin turned so the ankle reaches ``target`` (T, 2, 3) by weight
+    ``w`` (T, 2), the knee kept in the transferred leg's bend plane (no knee flips); the foot keeps its world turn.
+    ``hip``, ``knee``, ``ankle`` (T, 2, 3): the joints as they are; ``l1``, ``l2`` (2,): thigh and shin lengths."""
+    rig = anim.rig
     reach = target - hip
     dist = np.linalg.norm(reach, axis=-1)
     D = np.clip(dist, np.abs(l1 - l2) + 1e-6, (l1 + l2) * (1 - 1e-6))
@@ -526,46 +734,168 @@ def _plant_feet(anim: RigAnimation, Qw: np.ndarray, scales: np.ndarray, jm, cont
     Qw[:, ups] = R.multiply(parent_w, anim.rotations[:, ups])
     Qw[:, legs] = R.multiply(Qw[:, ups], anim.rotations[:, legs])
     Qw[:, feet] = R.multiply(Qw[:, legs], anim.rotations[:, feet])
-    if "LeftToeBase" in jm and "RightToeBase" in jm:
-        _pitch_feet(anim, Qw, scales, jm, ups, feet, legs, toe_heights, blend, bounds, hip)
-    rot = R.normalize(anim.rotations)
-    for a, b in zip(bounds[:-1], bounds[1:]):
-        rot[a:b] = R.make_continuous(rot[a:b], axis=0)
-    anim.rotations = rot
 
 
-def _pitch_feet(anim, Qw, scales, jm, ups, feet, legs, toe_heights, blend: int, bounds, hip) -> None:
-    """Where the source's toe is on the floor, tip the rig's foot about its ankle so the toe is at its
-    height (``toe_heights`` (T, 2) m, NaN elsewhere) on all those frames, the correction ramped in and out
-    over ``blend`` frames around them (:func:`floor_ramp`): a rest foot tilts its toe differently from a
-    planted one, and the toe would ride above or below the floor."""
+#: the farthest a held ball of the foot may pull the ankle from its transferred place, as a share of the leg's length
+#: (hip to ankle): a near-straight leg bends fast as its ankle is pulled towards the hip, so 2 %
+BALL_PULL_LIMIT = 0.02
+#: how far under the floor (m) the rig's skinned sole may go before its foot is raised (the mesh's own rest
+#: pose has its lowest vertex on the floor; a foot turning on its ball dips its sole a little)
+SOLE_TOLERANCE_M = 0.005
+
+
+def _keep_soles_up(anim: RigAnimation, Qw: np.ndarray, scales, jm, ups, legs, feet, toes, l1, l2, bounds) -> None:
+    """Raise each foot (by leg IK of its ankle) on the frames where the rig's own skinned body would put its sole
+    or toes more than :data:`SOLE_TOLERANCE_M` under the floor (the floor: the rest pose's lowest vertex). A foot
+    turning on its ball, with its toes bent flat, blends the two joints' turns in the crease and dips the mesh
+    there by a centimetre or more; joints alone never show it. Rigs without a skinned body are left as they are."""
+    from motiongen.exporters.rig_body import rig_body_mesh
+
     rig = anim.rig
-    toes = np.array([jm["LeftToeBase"], jm["RightToeBase"]])
-    par = rig.parents
-    if np.all(par[toes] == feet) and np.all(par[feet] == legs) and np.all(par[legs] == ups):
-        # the leg chain from the (unchanged) hip joints: thigh, shin, foot offsets turned by their parents
-        tr = anim.translations
-        knee = hip + R.apply(Qw[:, ups], tr[:, legs]) * scales[ups][None, :, None]
-        ankle = knee + R.apply(Qw[:, legs], tr[:, feet]) * scales[legs][None, :, None]
-        toe = ankle + R.apply(Qw[:, feet], tr[:, toes]) * scales[feet][None, :, None]
-    else:
-        P = fk_positions(rig, Qw, anim.translations, scales)
-        ankle, toe = P[:, feet], P[:, toes]
-    heights, w = floor_ramp(toe_heights, toe[..., 1], blend, bounds)
-    on = w > 0
-    v = toe - ankle
-    L = np.linalg.norm(v, axis=-1)
-    dy = np.clip(heights - ankle[..., 1], -0.99 * L, 0.99 * L)
+    body = rig_body_mesh(rig) if rig.format in ("gltf", "usd") else None
+    if body is None:
+        return
+    floor = float(body.vertices[:, 1].min())
+    P = fk_positions(rig, Qw, anim.translations, scales)
+    Q_rest = _world_rotations(rig)
+    rest_w = rig.rest_world()
+    depth = np.zeros((len(P), 2))
+    for k in range(2):
+        chain = [int(feet[k])] + ([int(toes[k])] + rig.children(int(toes[k])) if toes is not None else [])
+        sel = np.isin(body.joint_indices, chain) & (body.joint_weights > 0)
+        idx = np.nonzero(sel.any(axis=1))[0]
+        if len(idx) == 0:
+            continue
+        v = body.vertices[idx].astype(np.float64)
+        ji, wts = body.joint_indices[idx], body.joint_weights[idx].astype(np.float64)
+        low = np.zeros((len(P), len(idx)))
+        for m in range(ji.shape[1]):
+            j = ji[:, m]
+            turn = R.multiply(Qw[:, j], R.inverse(Q_rest[j])[None])                      # (T, n, 4)
+            scale = (scales[j] / np.maximum(np.cbrt(np.abs(np.linalg.det(rest_w[j, :3, :3]))), 1e-12))[None, :, None]
+            low += wts[None, :, m] * (P[:, j, 1] + (R.apply(turn, np.broadcast_to(v - rest_w[j, :3, 3], turn.shape[:-1] + (3,))) * scale)[..., 1])
+        depth[:, k] = np.maximum(floor - SOLE_TOLERANCE_M - low.min(axis=1), 0.0)
+    for a, b in zip(bounds[:-1], bounds[1:]):   # a little spread in time: the foot rises and settles smoothly
+        for k in range(2):
+            d = depth[a:b, k]
+            pad = np.pad(d, 1, mode="edge")
+            depth[a:b, k] = np.maximum(d, np.maximum(pad[:-2], pad[2:]) * 0.5)
+    hip, knee, ankle = P[:, ups], P[:, legs], P[:, feet]
+    target = ankle + depth[..., None] * np.array([0.0, 1.0, 0.0])
+    _leg_ik(anim, Qw, ups, legs, feet, hip, knee, ankle, target, (depth > 0).astype(np.float64), l1, l2)
+
+
+def _ball_targets(anchor: np.ndarray, ball: np.ndarray, heel_w: np.ndarray, heel: np.ndarray, toe: np.ndarray,
+                  toe_heights: np.ndarray, blend: int, bounds: np.ndarray, src_ball: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Where the ball of each foot is held while its heel is up: (targets (T, 2, 3) m, weights (T, 2)).
+
+    ``anchor`` (T, 2, 3): the ball where the pinned ankle puts it (the heel pins' targets plus the foot
+    vector); ``ball`` (T, 2, 3): the ball as transferred; ``heel_w`` (T, 2): the heel pins' weights; ``heel``,
+    ``toe`` (T, 2) bool: the source's contacts; ``toe_heights`` (T, 2) m: the ball's height on the floor (NaN
+    off it). In each toe contact, the frames with the heel up hold the ball where the flat foot left it (the
+    anchor at the last heel frame), or, in a contact with no heel down at all (a toe strike, tiptoe), at
+    its mean position over the contact, on the floor; the hold fades out over ``blend`` frames after
+    the toe leaves the floor (and in over ``blend`` frames inside a contact that starts on the toe). The held
+    ball drifts as the source's ball does (``src_ball`` (T, 2, 3), scaled to the rig) from that moment: the rig's
+    ball rolls no more than the source's, and its legs keep the source's directions."""
+    from motiongen.ik.feet import runs
+
+    T = ball.shape[0]
+    targets = ball.copy()
+    weights = np.zeros((T, 2))
+    for a, b in zip(bounds[:-1], bounds[1:]):
+        for k in range(2):
+            starts, ends = runs(toe[a:b, k])
+            for s, e in zip(starts + a, ends + a):
+                up = np.nonzero(~heel[s:e + 1, k])[0] + s        # the contact's frames with the heel up
+                if len(up) == 0:
+                    continue
+                planted = np.nonzero(heel[s:e + 1, k] & (heel_w[s:e + 1, k] > 0))[0] + s
+                if len(planted):
+                    # where the flat foot leaves the ball (or, a toe strike, where it will put it): the heel frame
+                    # nearest the heel-up frames
+                    near = planted[np.argmin(np.abs(planted[:, None] - up[None, :]).min(axis=1))]
+                    hold = anchor[near, k]
+                    ramp_in = False
+                else:
+                    near = s
+                    hold = ball[s:e + 1, k].mean(axis=0)
+                    h = toe_heights[s:e + 1, k]
+                    if np.isfinite(h).any():
+                        hold = hold.copy()
+                        hold[1] = float(np.nanmean(h))
+                    ramp_in = s > a
+                frames = np.arange(up[0], min(e + blend + 1, b))
+                w = np.where(frames <= e, 1.0, 1.0 - (frames - e) / float(blend + 1))
+                if ramp_in:
+                    w = np.minimum(w, np.clip((frames - s + 1) / float(blend + 1), 0.0, 1.0))
+                w = np.where((frames <= e) & heel[np.minimum(frames, b - 1), k], 0.0, w)   # the heel pin rules where the heel is down
+                # the ball rolls as the source's does (scaled; its horizontal drift while the heel is up), never more
+                drift = (src_ball[frames, k] - src_ball[near, k]) * np.array([1.0, 0.0, 1.0])
+                targets[frames, k] = hold + drift
+                # on the floor: at the ball's floor height wherever the source's toe is on it
+                h = toe_heights[frames, k]
+                targets[frames, k, 1] = np.where(np.isfinite(h), h, targets[frames, k, 1])
+                weights[frames, k] = np.maximum(weights[frames, k], w)
+    return targets, weights
+
+
+def _bend_toes(anim: RigAnimation, Qw: np.ndarray, scales: np.ndarray, feet: np.ndarray, toes: np.ndarray) -> None:
+    """Bend each toe up where its tip would go under the floor (push-off: the heel up, the ball down), just as
+    far as puts the tip on the floor: the toes lie flat instead of sinking; elsewhere they keep their rest
+    bend relative to the foot (the source's skeleton has no toe tip to follow). The floor is each tip's
+    rest height (the rest pose stands on the floor)."""
+    rig = anim.rig
+    P_rest = rig.rest_positions()
+    Q_rest = _world_rotations(rig)
+    tips = toe_tip_vectors(rig, feet, toes)                        # (2, 3) rest world, toe joint -> tip
+    floor = P_rest[toes, 1] + tips[:, 1]
+    P = fk_positions(rig, Qw, anim.translations, scales)[:, toes]   # (T, 2, 3)
+    v = R.apply(R.multiply(Qw[:, toes], R.inverse(Q_rest[toes])[None]), np.broadcast_to(tips, P.shape))
+    L = np.linalg.norm(tips, axis=-1)[None]
+    need = np.clip(floor[None] - P[..., 1], -0.99 * L, 0.99 * L)   # the tip's height above the toe joint that reaches the floor
+    bend = v[..., 1] < need - 1e-6
     flat = v * np.array([1.0, 0.0, 1.0])
     n = np.linalg.norm(flat, axis=-1, keepdims=True)
-    want = flat / np.maximum(n, 1e-12) * np.sqrt(np.maximum(L * L - dy * dy, 0.0))[..., None]
-    want[..., 1] = dy
-    ok = (n[..., 0] > 1e-6) & on
-    want = np.where(ok[..., None], want, v)
-    new_foot = R.multiply(R.between_vectors(v, want), Qw[:, feet])
-    q = R.multiply(R.inverse(Qw[:, legs]), new_foot)
-    anim.rotations[:, feet] = np.where(ok[..., None], q, anim.rotations[:, feet])   # the ramp is in the target
-    Qw[:, feet] = R.multiply(Qw[:, legs], anim.rotations[:, feet])
+    want = flat / np.maximum(n, 1e-12) * np.sqrt(np.maximum(L * L - need * need, 0.0))[..., None]
+    want[..., 1] = need
+    bend &= n[..., 0] > 1e-6
+    new_toe = R.multiply(R.between_vectors(v, np.where(bend[..., None], want, v)), Qw[:, toes])
+    local = R.multiply(R.inverse(Qw[:, feet]), new_toe)
+    anim.rotations[:, toes] = np.where(bend[..., None], local, anim.rotations[:, toes])
+    Qw[:, toes] = np.where(bend[..., None], new_toe, Qw[:, toes])
+
+
+def toe_tip_vectors(rig: Rig, feet: np.ndarray, toes: np.ndarray) -> np.ndarray:
+    """(2, 3) m, rest world: from each toe joint to its tip — its first child joint (a Toe_End, ball_leaf), else
+    the farthest point of the skinned mesh the toe moves, else half the foot's length along the foot."""
+    cache = rig.extra.setdefault("_toe_tips", {})
+    key = (tuple(feet), tuple(toes))
+    if key in cache:
+        return cache[key]
+    P = rig.rest_positions()
+    out = np.zeros((2, 3))
+    body = None
+    for k, (f, t) in enumerate(zip(feet, toes)):
+        kids = rig.children(int(t))
+        along = P[t] - P[f]
+        along = along / max(float(np.linalg.norm(along)), 1e-9)
+        if kids:
+            out[k] = P[kids[0]] - P[t]
+            continue
+        if body is None:
+            from motiongen.exporters.rig_body import rig_body_mesh
+
+            body = rig_body_mesh(rig) if rig.format in ("gltf", "usd") else False
+        if body:
+            moved = (body.joint_indices == t) & (body.joint_weights > 0.5)
+            verts = body.vertices[moved.any(axis=1)].astype(np.float64)
+            if len(verts):
+                out[k] = verts[np.argmax((verts - P[t]) @ along)] - P[t]
+                continue
+        out[k] = along * 0.5 * float(np.linalg.norm(P[t] - P[f]))
+    cache[key] = out
+    return out
 
 
 def bone_angles_deg(motion: Motion, anim: RigAnimation, mapping: JointMap) -> dict[str, np.ndarray]:
