@@ -239,11 +239,29 @@ def gather(motion: Motion, *, mesh: Any = "default", metadata: dict | None = Non
 
 
 def gather_rig(anim, *, metadata: dict) -> "BVHDocument":
-    """A BVH rig's own hierarchy with this animation (a :class:`~motiongen.retarget.RigAnimation`), in the
-    rig file's units (``metadata`` does not apply to BVH)."""
-    from motiongen.exporters.rig import rig_motion
+    """A BVH rig's own hierarchy with this animation (a :class:`~motiongen.retarget.RigAnimation`): the file's
+    OFFSETs, units and axes, and the animation's local channels as they are — a BVH joint's rotation is its local
+    rotation, whatever pose the retargeting took as the rig's reference (the OFFSETs, or the first frame when they
+    do not stand) and whatever turn it put above the root for a Z-up file (the root's translation and rotation are
+    in the file's own frame). ``metadata`` does not apply to BVH."""
+    import numpy as np
 
-    return gather_document(rig_motion(anim), scale=float(anim.rig.doc.meta.get("scale_m_per_unit", 1.0)))
+    from motiongen.core.motion import Motion
+    from motiongen.core.skeleton import Skeleton
+
+    rig = anim.rig
+    root = int(np.nonzero(rig.parents < 0)[0][0])
+    offsets = np.array(rig.doc.skeleton.offsets, dtype=np.float64)   # the file's own OFFSETs (meters)
+    skeleton = Skeleton(rig.names, rig.parents, offsets)
+    moving = [j for j in anim.moving if j != root]
+    joint_t = None
+    if moving:
+        joint_t = np.broadcast_to(offsets, anim.translations.shape).copy()
+        joint_t[:, moving] = anim.translations[:, moving]
+    root_positions = anim.translations[:, root]   # the root position channels (they replace its OFFSET)
+    motion = Motion(skeleton, anim.fps, R.make_continuous(R.normalize(anim.rotations), axis=0), root_positions, anim.name,
+                    {}, joint_t)
+    return gather_document(motion, scale=float(rig.doc.meta.get("scale_m_per_unit", 1.0)))
 
 
 def write(doc: "BVHDocument", tmp: Path, path: Path) -> None:

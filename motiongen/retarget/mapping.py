@@ -39,6 +39,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from motiongen.core import rotations as R
 from motiongen.errors import ValidationError
 from motiongen.retarget.rig import Rig
 
@@ -55,7 +56,7 @@ PARTS: tuple[tuple[str, tuple[str, ...]], ...] = (
     ("Leg", ("lowerleg", "lowleg", "calf", "shin", "knee", "tibia", "leg")),
     ("Foot", ("foot", "ankle")),
     ("Shoulder", ("clavicle", "collar", "shoulder")),
-    ("Hand", ("hand", "wrist")),
+    ("Hand", ("hand", "wrist", "palm")),
 )
 CENTRE_PARTS: tuple[tuple[str, tuple[str, ...]], ...] = (
     ("Hips", ("hips", "pelvis", "hip")),
@@ -157,14 +158,16 @@ def map_by_name(rig: Rig) -> dict[str, int]:
             cands = found.get(side + part, [])
             if cands:  # nearest the body (shallowest); a twist segment of the same part lies below it
                 joints[side + part] = min(cands, key=lambda j: len(_path_to_root(rig, j)))
-    # Mixamo/Unreal name the upper leg "UpLeg"/"thigh" but CMU-like rigs name the shin "Leg": a lone "Leg"
-    # found above the foot is the shin; nothing to do. A "Shoulder" that is the upper arm (no separate Arm)
-    # would be caught by the geometry check.
+    # the limbs by the hierarchy from hands and feet (names disagree between conventions; the order does not)
+    _refine_limbs(rig, joints, found)
     heads = found.get("Head", [])
     necks = found.get("Neck", [])
     spines = found.get("Spine", [])
     if heads:
         joints["Head"] = min(heads, key=lambda j: len(_path_to_root(rig, j)))
+    _refine_hips(rig, joints)
+    for key in [k for k in joints if k.startswith("Spine")]:   # the spine is found below, on the hips..head path
+        del joints[key]
     if "Hips" in joints and "Head" in joints:
         path = _path_to_root(rig, joints["Head"])[::-1]          # root ... head
         if joints["Hips"] in path:
@@ -188,6 +191,89 @@ def map_by_name(rig: Rig) -> dict[str, int]:
     return joints
 
 
+def _is_helper(rig: Rig, j: int) -> bool:
+    name = rig.names[j]
+    side, word = normalise(name)
+    return name.lstrip(":|").startswith("__") or (any(h in word for h in HELPER_WORDS) and not word.startswith("neck"))
+
+
+def _chain_up(rig: Rig, j: int, P: np.ndarray) -> list[int]:
+    """The joints above ``j`` up to (not including) the first one without a side — the limb's chain from its end
+    towards the body, nearest first — without helpers, zero-length joints (on top of the next one down the
+    chain) and twist segments (a joint with the same body-part word as the one below it, along the same line)."""
+    out, below = [], j
+    k = int(rig.parents[j])
+    while k >= 0 and normalise(rig.names[k])[0] is not None:
+        if not _is_helper(rig, k) and np.linalg.norm(P[below] - P[k]) > 1e-4:
+            if out:
+                w_k, w_prev = normalise(rig.names[k])[1], normalise(rig.names[out[-1]])[1]
+                d1, d2 = P[out[-1]] - P[k], P[below] - P[out[-1]]
+                colinear = float(np.dot(d1, d2)) > 0.97 * float(np.linalg.norm(d1) * np.linalg.norm(d2))
+                if w_k == w_prev and colinear:
+                    out[-1] = k          # a twist segment: the part is the joint nearer the body
+                    below = k
+                    k = int(rig.parents[k])
+                    continue
+            out.append(k)
+            below = k
+        k = int(rig.parents[k])
+    return out
+
+
+def _refine_limbs(rig: Rig, joints: dict[str, int], found: dict[str, list[int]]) -> None:
+    """Place the limb joints by the hierarchy, from the hands and feet up: the forearm is the hand's parent, the
+    upper arm its parent, the clavicle the next (when it still has a side), and the shin, thigh likewise above the
+    foot. Names alone disagree between conventions (Biovision's ``LeftShoulder`` is the upper arm where Mixamo's is
+    the clavicle; CMU variants call the thigh ``LeftHip``); the order of the joints does not."""
+    P = rig.rest_positions()
+    for side in SIDES:
+        hand = joints.get(side + "Hand")
+        if hand is None and side + "ForeArm" in joints:     # no hand-named joint: the forearm's first non-helper child
+            kids = [c for c in rig.children(joints[side + "ForeArm"]) if not _is_helper(rig, c)]
+            if kids:
+                hand = joints[side + "Hand"] = kids[0]
+        if hand is not None:
+            chain = _chain_up(rig, hand, P)
+            for part, j in zip(("ForeArm", "Arm", "Shoulder"), chain):
+                joints[side + part] = j
+            if len(chain) < 3:
+                joints.pop(side + "Shoulder", None) if len(chain) < 3 and joints.get(side + "Shoulder") in chain[:2] else None
+        foot = joints.get(side + "Foot")
+        if foot is None and side + "Leg" in joints:
+            kids = [c for c in rig.children(joints[side + "Leg"]) if not _is_helper(rig, c)]
+            if kids:
+                foot = joints[side + "Foot"] = kids[0]
+        if foot is not None:
+            chain = _chain_up(rig, foot, P)
+            for part, j in zip(("Leg", "UpLeg"), chain):
+                joints[side + part] = j
+            toes = [c for c in rig.children(foot) if not _is_helper(rig, c)]
+            named = [c for c in toes if c in found.get(side + "ToeBase", [])]
+            if named or toes:
+                joints[side + "ToeBase"] = (named or toes)[0]
+
+
+def _refine_hips(rig: Rig, joints: dict[str, int]) -> None:
+    """The hips: the joint both thighs hang from (their nearest common ancestor) when the name pass found none or
+    one that is not above both thighs; when the spine does not go through it (the hips a sibling of the spine), the
+    common ancestor of thighs and head."""
+    if "LeftUpLeg" not in joints or "RightUpLeg" not in joints:
+        return
+    a, b = _path_to_root(rig, joints["LeftUpLeg"])[1:], _path_to_root(rig, joints["RightUpLeg"])[1:]
+    common = [j for j in a if j in b]
+    if not common:
+        return
+    h = joints.get("Hips")
+    if h is None or h not in common:
+        h = common[0]
+    if "Head" in joints and h not in _path_to_root(rig, joints["Head"]):
+        up = _path_to_root(rig, joints["Head"])
+        shared = [j for j in common if j in up]
+        if shared:
+            h = shared[0]
+    joints["Hips"] = h
+
+
 def spine_joints(joints: dict[str, int]) -> list[int]:
     return [joints[k] for k in sorted((k for k in joints if re.fullmatch(r"Spine\d+", k)), key=lambda k: int(k[5:]))]
 
@@ -199,10 +285,58 @@ def missing(joints: dict[str, int]) -> list[str]:
     return out
 
 
-def check_geometry(rig: Rig, joints: dict[str, int]) -> list[str]:
+def _up_of(P: np.ndarray, joints: dict[str, int]) -> np.ndarray | None:
+    """The body's up direction in a pose (head minus the feet's mean), or None when it has no length."""
+    v = P[joints["Head"]] - 0.5 * (P[joints["LeftFoot"]] + P[joints["RightFoot"]])
+    n = float(np.linalg.norm(v))
+    return v / n if n > 1e-6 else None
+
+
+def settle_bvh_rig(rig: Rig, joints: dict[str, int]) -> None:
+    """A BVH file says nothing of its up axis, and its OFFSETs need not spell a standing pose (a line along +X, a
+    figure lying on its side, every offset zero): in place, take the rig's reference pose and up axis from the
+    rig itself. The up axis is the body's in the first frame (head over feet: the motion lives in the world's
+    axes). The reference pose is the rest (OFFSETs) when it stands humanoid along that axis, else the first
+    frame. A rig whose up is not +Y gets the turn onto +Y above its root (``Rig.above``): its animation comes
+    out in the file's own axes again (the BVH writer writes the rig's local channels as they are)."""
+    from motiongen.core.kinematics import positions
+
+    motion = rig.doc
+    if motion is None or not getattr(motion, "num_frames", 0) or any(c not in joints for c in ("Head", "LeftFoot", "RightFoot")):
+        return
+    up0 = _up_of(positions(motion.slice(0, 1))[0], joints)
+    if up0 is None:
+        return
+    up_rest = _up_of(rig.rest_positions(), joints)
+    standing = up_rest is not None and float(np.dot(up_rest, up0)) > np.cos(np.radians(30)) and \
+        not check_geometry(rig, joints, up=up_rest)
+    if not standing:
+        rig.rest_q = np.array(motion.rotations[0], dtype=np.float64)
+        if motion.joint_translations is not None:
+            t = np.array(motion.joint_translations[0], dtype=np.float64)
+            t[0] = 0.0
+            rig.rest_t = t
+        rig.extra.clear()
+        rig.extra["reference_pose"] = "first frame"
+    # only a file's own axes are taken for its up (the nearest of +-X, +-Y, +-Z within 20 degrees): a body that is
+    # merely tilted (a four-legged rest pose has its head forward of its feet) is judged as it stands
+    axes = np.vstack([np.eye(3), -np.eye(3)])
+    axis = axes[int(np.argmax(axes @ up0))]
+    if float(np.dot(axis, up0)) >= np.cos(np.radians(20)) and axis[1] < 0.5:
+        fix = np.eye(4)
+        fix[:3, :3] = R.to_matrix(R.between_vectors(axis, np.array([0.0, 1.0, 0.0])))
+        rig.above = fix @ rig.above
+        ref = rig.extra.get("reference_pose")
+        rig.extra.clear()
+        if ref:
+            rig.extra["reference_pose"] = ref
+        rig.extra["up_axis_turn"] = True
+
+
+def check_geometry(rig: Rig, joints: dict[str, int], up: np.ndarray | None = None) -> list[str]:
     """What makes the rest pose not humanoid under this mapping (empty: humanoid)."""
     P = rig.rest_positions()
-    up = np.array([0.0, 1.0, 0.0])
+    up = np.array([0.0, 1.0, 0.0]) if up is None else np.asarray(up, dtype=np.float64)
     problems = []
     hips, head = P[joints["Hips"]], P[joints["Head"]]
     height = float(np.dot(head - hips, up))
@@ -246,6 +380,8 @@ def map_joints(rig: Rig, map_file=None) -> JointMap:
             f"({', '.join(rig.names[:12])}{' ...' if rig.num_joints > 12 else ''}); write a map file "
             "(--rig-map map.yaml with 'joints: {Hips: <rig joint>, LeftUpLeg: ..., Spine0: ..., Head: ...}', "
             "schema: motiongen schema rig-map)")
+    if rig.format == "bvh":
+        settle_bvh_rig(rig, joints)
     if not trust:
         problems = check_geometry(rig, joints)
         if problems:

@@ -163,11 +163,25 @@ def test_unmappable_and_non_humanoid_rigs_are_refused_and_a_map_file_fixes_a_ren
     (tmp_path / "bad2.yaml").write_text(yaml.safe_dump({"joints": {"Tail": "jnt_00"}}))
     with pytest.raises(ValidationError, match=r"unknown canonical joint 'Tail'"):
         map_joints(rig, tmp_path / "bad2.yaml")
-    # biped names on a four-legged rest pose (lying down: the spine horizontal)
+    # biped names on a four-legged rest pose: the spine bent forward level with the hips, the arms hanging to the
+    # floor as front legs (a BVH's up axis is inferred, but only as one of the file's own axes: this one stays as it is)
     names, parents, P, Qw = rigs.build(rigs.RigSpec(names={}))
     from motiongen.core import rotations as R
 
-    lying = R.apply(R.from_axis_angle(np.array([1.0, 0.0, 0.0]), np.pi / 2), P - P[0]) + np.array([0.0, 0.6, 0.0])
+    def below(j, top):
+        while j >= 0 and names[j] != top:
+            j = parents[j]
+        return j >= 0
+
+    lying = P.copy()
+    bend = R.from_axis_angle(np.array([1.0, 0.0, 0.0]), np.pi / 2)
+    upper = [j for j in range(len(names)) if below(j, "Spine")]
+    lying[upper] = R.apply(bend, P[upper] - P[0]) + P[0]
+    for side in ("Left", "Right"):
+        arm = [j for j in range(len(names)) if below(j, side + "Arm")]
+        top = lying[names.index(side + "Arm")]
+        length = np.linalg.norm(lying[arm] - top, axis=-1)
+        lying[arm] = top + length[:, None] * np.array([0.0, -1.0, 0.0]) * (top[1] / max(length.max(), 1e-9))
     from motiongen.core.motion import Motion
     from motiongen.core.skeleton import Skeleton
     from motiongen.exporters import export
