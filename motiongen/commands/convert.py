@@ -34,7 +34,8 @@ from motiongen.registry import CHOICES
               help="Retarget a CMU motion onto the 23-joint export skeleton by IK (needs motiongen.ik).")
 @click.option("--rig", type=click.Path(exists=True, dir_okay=False, path_type=Path), default=None,
               help="Put the motion on this character: a skinned glTF/glb, a UsdSkel USD file or a BVH; OUT gets exactly "
-                   "its skeleton (and, in its own format, its mesh and materials). CMU input only (implies --canonical).")
+                   "its skeleton (and, in its own format, its mesh and materials). IN may be any humanoid take: a CMU file, a BVH of "
+                   "another convention (Mixamo, Biovision, MotionBuilder, Rigify, Z-up files...) or an animated glTF/USD character.")
 @click.option("--rig-map", type=click.Path(exists=True, dir_okay=False, path_type=Path), default=None,
               help="Map file for a rig whose joint names are not recognised (schema: motiongen schema rig-map).")
 @click.option("--no-mesh", is_flag=True, help="Write the skeleton without the skinned body mesh.")
@@ -54,6 +55,8 @@ def command(source, dest, fps, source_fps, start, end, scale, asf, fmt, bvh_scal
       motiongen convert 02_03.amc walk.glb --fps 30 --start 120 --end 600
       motiongen convert take.bvh take.usdz --scale 0.01 --no-mesh
       motiongen convert 02_03.bvh hero_run.glb --rig hero.glb        # real mocap on the studio's character
+      motiongen convert studio_take.bvh hero.glb --rig hero.glb     # any humanoid BVH convention
+      motiongen convert bought_clip.glb hero.usda --rig hero.usda   # a character's own animation onto another
     """
     from motiongen.exporters import export, format_for_path, get_format
 
@@ -63,7 +66,17 @@ def command(source, dest, fps, source_fps, start, end, scale, asf, fmt, bvh_scal
     if end is not None and end <= start:
         raise click.BadParameter(f"--end ({end}) must be greater than --start ({start})", param_hint="--end")
 
-    motion = _load(source, fps=source_fps, scale=scale, asf=asf)
+    animated_rig = source.suffix.lower() in (".glb", ".gltf", ".usd", ".usda", ".usdc", ".usdz")
+    if animated_rig and not (canonical or rig is not None):
+        raise click.BadParameter(f"{source.name} is an animated character: give --rig (or --canonical) to convert its motion",
+                                 param_hint="IN")
+    facts = {}
+    if animated_rig:
+        from motiongen.retarget.source import source_motion
+
+        motion, facts = source_motion(source)   # any humanoid take: mapped as a rig, solved onto the export skeleton
+    else:
+        motion = _load(source, fps=source_fps, scale=scale, asf=asf)
     n = motion.num_frames
     stop = n if end is None else end
     if start >= n or stop > n:
@@ -80,8 +93,22 @@ def command(source, dest, fps, source_fps, start, end, scale, asf, fmt, bvh_scal
 
         target = rig_target(rig, rig_map)   # an unmappable rig fails before the motion is converted
         click.echo(target.mapping.summary(target.rig))
-    if canonical or rig is not None:
-        motion = _canonical(motion)
+    if (canonical or rig is not None) and not animated_rig:
+        from motiongen.mocap.canonical import is_cmu_skeleton
+
+        if is_cmu_skeleton(motion.skeleton):
+            motion = _canonical(motion)      # CMU: exact, no IK residual
+        else:                                 # any other humanoid convention: mapped as a rig, solved by IK
+            from motiongen.retarget.source import source_motion
+
+            motion, facts = source_motion(source)
+            if start > 0 or stop < n:
+                motion = motion.slice(start, stop)
+            if fps is not None and abs(fps - motion.fps) > 1e-9:
+                motion = _resample(motion, fps)
+    if facts:
+        click.echo(f"source {source.name}: mapped by names ({', '.join(f'{c}={n}' for c, n in facts['source_mapping'].items())}); "
+                   f"solved onto the export skeleton (IK max {facts['ik_max_m'] * 1000:.0f} mm)")
     if target is not None:
         from motiongen.exporters.rig import what_is_written
         from motiongen.retarget import retarget

@@ -294,11 +294,13 @@ def _up_of(P: np.ndarray, joints: dict[str, int]) -> np.ndarray | None:
 
 def settle_bvh_rig(rig: Rig, joints: dict[str, int]) -> None:
     """A BVH file says nothing of its up axis, and its OFFSETs need not spell a standing pose (a line along +X, a
-    figure lying on its side, every offset zero): in place, take the rig's reference pose and up axis from the
+    figure lying on its side, every offset zero): in place, take the rig's up axis and reference pose from the
     rig itself. The up axis is the body's in the first frame (head over feet: the motion lives in the world's
-    axes). The reference pose is the rest (OFFSETs) when it stands humanoid along that axis, else the first
-    frame. A rig whose up is not +Y gets the turn onto +Y above its root (``Rig.above``): its animation comes
-    out in the file's own axes again (the BVH writer writes the rig's local channels as they are)."""
+    axes), snapped to the nearest of the file's own axes (a body that is merely tilted, like a four-legged rest
+    pose with its head forward of its feet, is judged as it stands). The reference pose is the rest (OFFSETs)
+    when it stands humanoid along that axis, else the first of up to 40 frames spread over the take that does. A
+    rig whose up is not +Y gets the turn onto +Y above its root (``Rig.above``): its animation comes out in the
+    file's own axes again (the BVH writer writes the rig's local channels as they are)."""
     from motiongen.core.kinematics import positions
 
     motion = rig.doc
@@ -307,22 +309,35 @@ def settle_bvh_rig(rig: Rig, joints: dict[str, int]) -> None:
     up0 = _up_of(positions(motion.slice(0, 1))[0], joints)
     if up0 is None:
         return
-    up_rest = _up_of(rig.rest_positions(), joints)
-    standing = up_rest is not None and float(np.dot(up_rest, up0)) > np.cos(np.radians(30)) and \
-        not check_geometry(rig, joints, up=up_rest)
-    if not standing:
-        rig.rest_q = np.array(motion.rotations[0], dtype=np.float64)
-        if motion.joint_translations is not None:
-            t = np.array(motion.joint_translations[0], dtype=np.float64)
-            t[0] = 0.0
-            rig.rest_t = t
-        rig.extra.clear()
-        rig.extra["reference_pose"] = "first frame"
-    # only a file's own axes are taken for its up (the nearest of +-X, +-Y, +-Z within 20 degrees): a body that is
-    # merely tilted (a four-legged rest pose has its head forward of its feet) is judged as it stands
     axes = np.vstack([np.eye(3), -np.eye(3)])
     axis = axes[int(np.argmax(axes @ up0))]
-    if float(np.dot(axis, up0)) >= np.cos(np.radians(20)) and axis[1] < 0.5:
+    if float(np.dot(axis, up0)) < np.cos(np.radians(30)):
+        axis = np.array([0.0, 1.0, 0.0])          # not near one of the file's axes: judged as it stands (+Y)
+    if check_geometry(rig, joints, up=axis):
+        rest_q, rest_t = rig.rest_q, rig.rest_t
+        frames = np.unique(np.linspace(0, motion.num_frames - 1, min(40, motion.num_frames)).astype(int))
+        best = None
+        for f in frames:
+            rig.rest_q = np.array(motion.rotations[f], dtype=np.float64)
+            if motion.joint_translations is not None:
+                t = np.array(motion.joint_translations[f], dtype=np.float64)
+                t[0] = 0.0
+                rig.rest_t = t
+            rig.extra.clear()
+            n = len(check_geometry(rig, joints, up=axis))
+            if best is None or n < best[0]:
+                best = (n, int(f), rig.rest_q, rig.rest_t)
+            if n == 0:
+                break
+        if best[0] < len(check_geometry(Rig(rig.names, rig.parents, rest_t, rest_q, rig.rest_s, rig.above, rig.format, rig.path),
+                                            joints, up=axis)):
+            rig.rest_q, rig.rest_t = best[2], best[3]
+            rig.extra.clear()
+            rig.extra["reference_pose"] = f"frame {best[1]}"
+        else:
+            rig.rest_q, rig.rest_t = rest_q, rest_t
+            rig.extra.clear()
+    if axis[1] < 0.5:
         fix = np.eye(4)
         fix[:3, :3] = R.to_matrix(R.between_vectors(axis, np.array([0.0, 1.0, 0.0])))
         rig.above = fix @ rig.above
