@@ -88,6 +88,11 @@ def command(formats, model, kinds, sequence, prompt, loop, in_place, rig, rig_ma
                            project=project, count=count, seed=seed, formats=[f.lower() for f in formats], seconds=seconds,
                            name=name, fps=fps, mesh=mesh, ik=IKOptions(refine=refine, clean_feet=clean_feet))
         job = Job(output=str(out), assets=[group])
+        if group.rig is not None:   # the mapping, as convert prints it (loaded once: the run reuses it)
+            from motiongen.clips import rig_target
+
+            target = rig_target(group.rig, group.rig_map)
+            click.echo(target.mapping.summary(target.rig))
         if overwrite:
             for p in Path(out).glob("manifest*.json"):
                 p.unlink()

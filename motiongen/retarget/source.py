@@ -98,6 +98,39 @@ def feature_positions_of(rig, mapping, P: np.ndarray) -> np.ndarray:
     return out
 
 
+#: (feature parent, feature child) bones of the export skeleton; the export joints between them are scaled together
+FEATURE_BONES = (("Hips", "LeftUpLeg"), ("LeftUpLeg", "LeftLeg"), ("LeftLeg", "LeftFoot"), ("LeftFoot", "LeftToeBase"),
+                 ("Hips", "RightUpLeg"), ("RightUpLeg", "RightLeg"), ("RightLeg", "RightFoot"), ("RightFoot", "RightToeBase"),
+                 ("Hips", "Spine"), ("Spine", "Spine1"), ("Spine1", "Neck1"), ("Neck1", "Head"),
+                 ("Spine1", "LeftArm"), ("LeftArm", "LeftForeArm"), ("LeftForeArm", "LeftHand"),
+                 ("Spine1", "RightArm"), ("RightArm", "RightForeArm"), ("RightForeArm", "RightHand"))
+
+
+def take_skeleton(F: np.ndarray):
+    """The export skeleton with the take's proportions: each bone between two feature joints (through the
+    in-between joints: the lower back, the neck's base, the clavicles) scaled to the take's median length of
+    it, directions as the mean skeleton's. IK on it meets the take's joints with their own directions."""
+    from motiongen.core import rotations as R
+    from motiongen.core.kinematics import forward_skeleton
+    from motiongen.mocap.canonical import FEATURE_JOINTS, default_export_skeleton
+
+    base = default_export_skeleton()
+    si = {n: i for i, n in enumerate(base.names)}
+    fi = {n: i for i, n in enumerate(FEATURE_JOINTS)}
+    _, Pe = forward_skeleton(base, R.identity((base.num_joints,)), np.zeros(3))
+    offsets = np.array(base.offsets, dtype=np.float64)
+    for a, b in FEATURE_BONES:
+        take = float(np.median(np.linalg.norm(F[:, fi[b]] - F[:, fi[a]], axis=-1)))
+        ours = float(np.linalg.norm(Pe[si[b]] - Pe[si[a]]))
+        if ours < 1e-6 or take < 1e-6:
+            continue
+        j = si[b]
+        while j != si[a] and j > 0:             # the export joints from b up to (not including) a
+            offsets[j] *= take / ours
+            j = int(base.parents[j])
+    return base.with_offsets(offsets)
+
+
 def source_motion(path: str | Path, *, clean_feet: bool = True) -> tuple[Motion, dict]:
     """(Motion on the export skeleton at the take's fps, facts: the take's mapping, scale and IK residuals)."""
     from motiongen.ik import IKConfig, solve
@@ -127,6 +160,7 @@ def source_motion(path: str | Path, *, clean_feet: bool = True) -> tuple[Motion,
     # on the floor: the lower ankle of each frame, at its 5th percentile, at the planted ankle height
     ankles = F[:, [fi["LeftFoot"], fi["RightFoot"]], 1].min(axis=1)
     F[..., 1] += IKConfig().planted_height_m[0] - float(np.percentile(ankles, 5))
+    skeleton = take_skeleton(F)   # the take's proportions: the bones keep the take's directions
     result = solve(F, skeleton, fps, IKConfig(clean_feet=clean_feet))
     motion = result.motion.replace(name=Path(path).stem)
     facts = {"source_mapping": mapping.names(rig), "source_scale": k, "source_joints": rig.num_joints,
