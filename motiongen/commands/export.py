@@ -90,6 +90,11 @@ def command(formats, model, kinds, sequence, prompt, explain, loop, in_place, ri
         job = Job(output=str(out), assets=[group])
         if explain:
             explain_prompt(group)
+        if group.rig is not None:   # the mapping, as convert prints it (loaded once: the run reuses it)
+            from motiongen.clips import rig_target
+
+            target = rig_target(group.rig, group.rig_map)
+            click.echo(target.mapping.summary(target.rig))
         if overwrite:
             for p in Path(out).glob("manifest*.json"):
                 p.unlink()
