@@ -72,7 +72,7 @@ def command(source, dest, fps, source_fps, start, end, scale, asf, fmt, bvh_scal
                                  param_hint="IN")
     facts = {}
     if animated_rig:
-        from motiongen.retarget.source import source_motion
+        from motiongen.clips.takes import source_motion
 
         motion, facts = source_motion(source)   # any humanoid take: mapped as a rig, solved onto the export skeleton
     else:
@@ -99,7 +99,7 @@ def command(source, dest, fps, source_fps, start, end, scale, asf, fmt, bvh_scal
         if is_cmu_skeleton(motion.skeleton):
             motion = _canonical(motion)      # CMU: exact, no IK residual
         else:                                 # any other humanoid convention: mapped as a rig, solved by IK
-            from motiongen.retarget.source import source_motion
+            from motiongen.clips.takes import source_motion
 
             motion, facts = source_motion(source)
             if start > 0 or stop < n:

@@ -145,7 +145,7 @@ def _export_rig(anim, path, spec: FormatSpec, *, overwrite: bool, metadata: dict
     path = check_destination(path, overwrite)
     meta = rig_asset_metadata(anim, metadata)
     if not writes_natively(spec, anim.rig):
-        from motiongen.exporters.rig_body import rig_body_mesh
+        from motiongen.retarget.body import rig_body_mesh
 
         motion = rig_motion(anim)
         # a glTF rig written as USD, or a USD rig as glTF: the rig's own skinned body crosses over

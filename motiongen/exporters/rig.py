@@ -8,7 +8,7 @@ replaced by one), the USD writer a USD rig's flattened stage with a ``SkelAnimat
 Skeleton, the BVH writer a BVH rig's hierarchy in its own units. Any other pairing goes through
 :func:`rig_motion`: the rig's skeleton as a Motion (its joint names, hierarchy and rest positions in
 meters, joint frames aligned with the world at rest as motiongen's writers expect) with the rig's own
-skinned body carried across (:mod:`motiongen.exporters.rig_body`). So a new format writes rigs with no
+skinned body carried across (:mod:`motiongen.retarget.body`). So a new format writes rigs with no
 code of its own.
 """
 
@@ -91,7 +91,7 @@ def writes_natively(spec, rig) -> bool:
 
 def what_is_written(rig, path: str | Path) -> str:
     """A few words on what an asset of ``rig`` at ``path`` carries besides the animated skeleton (for messages)."""
-    from motiongen.exporters.rig_body import rig_body_mesh
+    from motiongen.retarget.body import rig_body_mesh
     from motiongen.registry import spec_for_path
 
     spec = spec_for_path(path)

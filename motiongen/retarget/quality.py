@@ -23,8 +23,8 @@ from motiongen.retarget.solve import RigAnimation, fidelity
 
 
 def skinned_points(anim: RigAnimation, body) -> np.ndarray:
-    """(T, V, 3) m: the rig's body (a :class:`~motiongen.exporters.mesh.BodyMesh` posed at the rig's rest on its
-    joints, :func:`motiongen.exporters.rig_body.rig_body_mesh`) skinned by the animation (linear blend skinning:
+    """(T, V, 3) m: the rig's body (a :class:`~motiongen.core.mesh.BodyMesh` posed at the rig's rest on its
+    joints, :func:`motiongen.retarget.body.rig_body_mesh`) skinned by the animation (linear blend skinning:
     each vertex moves with its joints' turn from rest)."""
     rest_inv = np.linalg.inv(anim.rig.rest_world())
     M = anim.world() @ rest_inv[None]                                        # (T, J, 4, 4) from rest

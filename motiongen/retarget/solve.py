@@ -749,7 +749,7 @@ def _keep_soles_up(anim: RigAnimation, Qw: np.ndarray, scales, jm, ups, legs, fe
     or toes more than :data:`SOLE_TOLERANCE_M` under the floor (the floor: the rest pose's lowest vertex). A foot
     turning on its ball, with its toes bent flat, blends the two joints' turns in the crease and dips the mesh
     there by a centimetre or more; joints alone never show it. Rigs without a skinned body are left as they are."""
-    from motiongen.exporters.rig_body import rig_body_mesh
+    from motiongen.retarget.body import rig_body_mesh
 
     rig = anim.rig
     body = rig_body_mesh(rig) if rig.format in ("gltf", "usd") else None
@@ -884,7 +884,7 @@ def toe_tip_vectors(rig: Rig, feet: np.ndarray, toes: np.ndarray) -> np.ndarray:
             out[k] = P[kids[0]] - P[t]
             continue
         if body is None:
-            from motiongen.exporters.rig_body import rig_body_mesh
+            from motiongen.retarget.body import rig_body_mesh
 
             body = rig_body_mesh(rig) if rig.format in ("gltf", "usd") else False
         if body:

@@ -132,14 +132,16 @@ def test_canonical(tmp_path, capsys, request, source):
     assert np.abs(rb.positions - expected).max() < 1e-4
 
 
-def test_canonical_needs_a_cmu_skeleton(tmp_path, capsys):
+def test_canonical_of_a_take_that_is_not_a_humanoid_names_what_it_could_not_place(tmp_path, capsys):
+    """A non-CMU take is mapped as a rig before it is solved onto the export skeleton: a skeleton that is not a
+    humanoid fails there, naming the file and the joints it could not place, and nothing is written."""
     from tests.exporters.exporter_fixtures import SMALL, make_skeleton, random_motion
 
     from motiongen.exporters import export
 
     src = export(random_motion(make_skeleton(SMALL), frames=3), tmp_path / "small.bvh")
     code, _, err = run([src, tmp_path / "c.usda", "--canonical"], capsys)
-    assert code == 1 and ("CMU skeleton" in err or "requires motiongen.ik" in err)
+    assert code == 1 and "small.bvh: could not place Hips" in err and not (tmp_path / "c.usda").exists()
 
 
 def test_skeleton_is_the_same_option_as_asf(tmp_path, capsys, amc, cmu_dir):

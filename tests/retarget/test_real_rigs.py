@@ -55,7 +55,7 @@ def test_feet_on_a_real_characters_mesh(name, clips):
     """Measured with the rig's own skinning: no vertex more than 1 cm under the floor on 98 % of frames nor 2 cm on
     any; the foot's pitch follows the source's from each one's own flat foot; the ball does not slide more than the
     source's; limbs keep the source's directions; the toes bend at push-off (they were fixed at one angle)."""
-    from motiongen.exporters.rig_body import rig_body_mesh
+    from motiongen.retarget.body import rig_body_mesh
 
     target = rig_target(RIGS / name)
     rig, mapping = target.rig, target.mapping
@@ -78,7 +78,7 @@ def test_any_humanoid_take_onto_a_character(tmp_path):
     """convert of every BVH convention onto a real character: the character's limbs take the take's own directions
     (its forward kinematics), median within 3 degrees."""
     from motiongen.retarget.solve import retarget
-    from motiongen.retarget.source import source_motion, take_positions
+    from motiongen.clips.takes import source_motion, take_positions
 
     target = rig_target(RIGS / "quaternius_superhero.glb")
     pairs = [(s + a, s + b) for s in ("Left", "Right") for a, b in (("UpLeg", "Leg"), ("Leg", "Foot"), ("Arm", "ForeArm"),

@@ -330,7 +330,7 @@ def test_a_rigs_body_crosses_formats_skinned_as_in_its_own_file(rig_files, clips
     the rig's own format puts them, frame by frame; validators clean; weights sum to 1."""
     from motiongen.exporters.readback import gltf_skinned_points, usd_skinned_points
     from motiongen.pipeline.validate import validate_gltf, validate_usd
-    from motiongen.exporters.rig_body import rig_body_mesh
+    from motiongen.retarget.body import rig_body_mesh
 
     motion, contacts = clips[0]
     keys = range(0, motion.num_frames, 11)

@@ -1,4 +1,4 @@
-"""A glTF or USD rig's own skinned mesh as a :class:`~motiongen.exporters.mesh.BodyMesh`, so that a
+"""A glTF or USD rig's own skinned mesh as a :class:`~motiongen.core.mesh.BodyMesh`, so that a
 rig's character can go into the *other* format (a Mixamo glb's body in a UsdSkel asset, a UsdSkel
 character's body in a glb).
 
@@ -74,7 +74,7 @@ def _top_influences(joints: np.ndarray, weights: np.ndarray, root: int) -> tuple
 def _merge(rig, parts):
     import trimesh
 
-    from motiongen.exporters.mesh import BodyMesh
+    from motiongen.core.mesh import BodyMesh
 
     root = int(np.nonzero(rig.parents < 0)[0][0])
     verts, faces, normals, joints, weights = [], [], [], [], []
