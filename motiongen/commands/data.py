@@ -20,11 +20,13 @@ def command():
 @click.option("--index", type=click.Path(exists=True, dir_okay=False, path_type=Path), default=None,
               help="Trial index (subset.tsv) with fps, descriptions and tags; found beside the source if omitted.")
 @click.option("--mirror/--no-mirror", default=False, show_default=True, help="Add left-right mirrored copies of training trials.")
-@click.option("--split-seed", default=0, show_default=True, help="Seed of the deterministic by-trial split.")
+@click.option("--split-seed", default=0, show_default=True, help="Seed of the deterministic split.")
+@click.option("--split-by", type=click.Choice(["trial", "subject"]), default="trial", show_default=True,
+              help="Deal trials, or whole subjects (people), to train/val/test: 'subject' holds out people the models never saw.")
 @click.option("--prefer", type=click.Choice(["amc", "bvh"]), default="amc", show_default=True,
               help="Format to read when a trial exists in both.")
 @click.option("--limit", type=int, default=None, help="Read only the first N trials (for quick tries).")
-def prepare_cmd(source, out, index, mirror, split_seed, prefer, limit):
+def prepare_cmd(source, out, index, mirror, split_seed, split_by, prefer, limit):
     """Read every CMU trial, resample to 30 fps, encode the 58-D frame, cut windows, write one .npz.
 
     \b
@@ -38,7 +40,7 @@ def prepare_cmd(source, out, index, mirror, split_seed, prefer, limit):
     """
     from motiongen.represent.dataset import prepare
 
-    report = prepare(source, out, index=index, mirror=mirror, split_seed=split_seed, prefer=prefer, limit=limit)
+    report = prepare(source, out, index=index, mirror=mirror, split_seed=split_seed, prefer=prefer, limit=limit, split_by=split_by)
     click.echo(report.summary())
     click.echo(f"wrote {out}")
 

@@ -72,10 +72,26 @@ class PrepareReport:
         return "\n".join(lines)
 
 
+def split_subjects(trials: list[tuple[str, str]], fractions=(0.8, 0.1, 0.1), seed: int = 0,
+                   frames: dict[str, int] | None = None) -> dict[str, int]:
+    """Deterministic split by subject (``trials``: (trial id, subject) pairs): every trial of a subject goes to
+    the subject's split, subjects ordered and cut as :func:`split_trials` orders and cuts trials (by frames),
+    so the validation and test splits hold people the training split has never seen."""
+    subjects = sorted({s for _, s in trials})
+    per_subject = {s: sum((frames or {}).get(t, 1) for t, ss in trials if ss == s) for s in subjects}
+    by_subject = split_trials(subjects, fractions, seed, frames=per_subject)
+    return {t: by_subject[s] for t, s in trials}
+
+
 def prepare(source: str | Path, out: str | Path, *, index: str | Path | None = None, mirror: bool = False,
             split_seed: int = 0, fractions=(0.8, 0.1, 0.1), prefer: str = "amc", limit: int | None = None,
-            progress: bool = True) -> PrepareReport:
-    """Read every trial of a CMU folder or zip, and write the dataset ``out`` (.npz) atomically."""
+            progress: bool = True, split_by: str = "trial") -> PrepareReport:
+    """Read every trial of a CMU folder or zip, and write the dataset ``out`` (.npz) atomically.
+
+    ``split_by``: "trial" (trials are dealt to train/val/test) or "subject" (people are: the held-out
+    splits hold subjects the training split never saw)."""
+    if split_by not in ("trial", "subject"):
+        raise ValidationError(f"split_by must be 'trial' or 'subject', got {split_by!r}")
     src = Source(source)
     if index is None:
         for cand in (Path(source).parent / "subset.tsv", Path(source) / "subset.tsv"):
@@ -116,7 +132,11 @@ def prepare(source: str | Path, out: str | Path, *, index: str | Path | None = N
     src.close()
     if not seqs:
         raise ValidationError(f"no trial in {source} could be read; first error: {report.failures[0][1] if report.failures else '-'}")
-    splits = split_trials([s[0] for s in seqs], fractions, split_seed, frames={s[0]: s[2].shape[0] for s in seqs})
+    frame_counts = {s[0]: s[2].shape[0] for s in seqs}
+    if split_by == "subject":
+        splits = split_subjects([(s[0], s[1]) for s in seqs], fractions, split_seed, frames=frame_counts)
+    else:
+        splits = split_trials([s[0] for s in seqs], fractions, split_seed, frames=frame_counts)
     rows = []
     for tid, subj, F, P, desc, tags in seqs:
         rows.append((tid, subj, splits[tid], F, P, desc, tags, False))
@@ -134,7 +154,7 @@ def prepare(source: str | Path, out: str | Path, *, index: str | Path | None = N
     norm = Normalizer.fit(train_frames)
     arrays = {
         "version": np.array(DATASET_VERSION), "fps": np.array(TRAIN_FPS), "layout": np.array(json.dumps(SEED_LAYOUT.to_dict())),
-        "source": np.array(str(source)), "split_seed": np.array(split_seed),
+        "source": np.array(str(source)), "split_seed": np.array(split_seed), "split_by": np.array(split_by),
         "trial_ids": np.array([r[0] for r in rows]), "trial_subjects": np.array([r[1] for r in rows]),
         "trial_splits": trial_splits, "trial_descriptions": np.array([r[5] for r in rows]),
         "trial_tags": np.array([r[6] for r in rows]), "trial_mirrored": np.array([r[7] for r in rows]),
