@@ -28,6 +28,7 @@ from typing import Any, Callable, Sequence
 import numpy as np
 
 from motiongen.clips.request import PROJECTOR_MODEL, ClipRequest, generator_for
+from motiongen.core import rotations as R
 from motiongen.core.motion import Motion, PositionBatch
 from motiongen.errors import HookError
 
@@ -146,6 +147,12 @@ def _solve_clip(request: ClipRequest, batch: PositionBatch, k: int, index: int, 
         travel = None
         result = solve(batch.positions[k], skeleton, batch.fps, cfg, contacts=contacts)
     motion = result.motion
+    if batch.hands is not None:
+        # the hands turn as the real takes' did (the 19 positions end at the wrists: IK leaves them at rest)
+        hands = [skeleton.index(n) for n in ("LeftHand", "RightHand")]
+        rotations = np.array(motion.rotations)
+        rotations[:, hands] = batch.hands[k]
+        motion = motion.replace(rotations=R.make_continuous(rotations, axis=0))
     meta = dict(motion.meta)
     meta.update({"generator": batch.generator, "seed": seed, "checkpoint_sha256": str(batch.meta.get("checkpoint_sha256", ""))})
     if travel is not None:

@@ -132,6 +132,10 @@ class PositionBatch:
         contacts: optional (N, T, 4) bool foot contacts of LeftFoot, LeftToeBase, RightFoot, RightToeBase
             (``motiongen.ik.feet.FOOT_JOINTS``) where the generator knows them (the example-based one
             takes them from the real patches); the exporter then pins exactly these.
+        hands: optional (N, T, 2, 4) xyzw: each hand's turn relative to its forearm (LeftHand, RightHand:
+            their local rotations on the export skeleton, whose rest frames are the world's), where the
+            generator knows them (the example-based one takes them from the real takes). Positions of
+            the 19 joints end at the wrists and cannot show a hand's orientation.
     """
 
     positions: np.ndarray
@@ -141,6 +145,7 @@ class PositionBatch:
     generator: str = "unknown"
     meta: dict[str, Any] = field(default_factory=dict)
     contacts: np.ndarray | None = None
+    hands: np.ndarray | None = None
 
     def __post_init__(self):
         pos = _frozen(self.positions)
@@ -165,6 +170,12 @@ class PositionBatch:
                 raise ValidationError(f"contacts must have shape {pos.shape[:2] + (4,)}, got {c.shape}")
             c.setflags(write=False)
             object.__setattr__(self, "contacts", c)
+        if self.hands is not None:
+            h = np.array(self.hands, dtype=np.float64, copy=True)
+            if h.shape != pos.shape[:2] + (2, 4) or not np.all(np.isfinite(h)):
+                raise ValidationError(f"hands must be finite with shape {pos.shape[:2] + (2, 4)}, got {h.shape}")
+            h.setflags(write=False)
+            object.__setattr__(self, "hands", h)
 
     def __len__(self) -> int:
         return self.positions.shape[0]

@@ -326,6 +326,24 @@ def slerp(a, b, t) -> np.ndarray:
     return out / np.linalg.norm(out, axis=-1, keepdims=True)
 
 
+def to_6d(q) -> np.ndarray:
+    """(..., 6): the first two columns of each rotation's matrix (a representation without sign flips, which
+    blends linearly: :func:`from_6d` takes a blend back to the nearest rotation)."""
+    m = to_matrix(q)
+    return np.concatenate([m[..., :, 0], m[..., :, 1]], axis=-1)
+
+
+def from_6d(r) -> np.ndarray:
+    """(..., 4) xyzw from 6-D rotations (..., 6) (Gram-Schmidt on the two columns)."""
+    r = _as_float(r)
+    a, b = r[..., :3], r[..., 3:6]
+    x = a / np.maximum(np.linalg.norm(a, axis=-1, keepdims=True), 1e-12)
+    b = b - np.sum(x * b, axis=-1, keepdims=True) * x
+    y = b / np.maximum(np.linalg.norm(b, axis=-1, keepdims=True), 1e-12)
+    z = np.cross(x, y)
+    return normalize(from_matrix(np.stack([x, y, z], axis=-1)))
+
+
 def make_continuous(q, axis: int = 0) -> np.ndarray:
     """Flip signs along ``axis`` (time) so that consecutive quaternions have a non-negative dot."""
     q = np.moveaxis(_as_float(q).copy(), axis, 0)

@@ -15,6 +15,8 @@ from importlib import resources
 
 import numpy as np
 
+from motiongen.core import rotations as R
+
 from motiongen.core.kinematics import positions as fk_positions
 from motiongen.core.motion import Motion
 from motiongen.core.skeleton import Skeleton
@@ -145,6 +147,33 @@ def default_export_skeleton() -> Skeleton:
 
 def default_feature_skeleton() -> Skeleton:
     return feature_skeleton_from(default_export_skeleton())
+
+
+#: the joints whose world rotation is a hand's orientation: the CMU hand bone (ASF ``lhand``, the BVH conversion's
+#: ``LeftFingerBase``), whose turn orients the palm; the wrist joint (``lwrist`` = LeftHand) only twists
+HAND_JOINTS = (("lhand", "LeftFingerBase"), ("rhand", "RightFingerBase"))
+
+
+def hand_world_rotations(motion: Motion) -> np.ndarray:
+    """(T, 2, 4) xyzw world rotations of the left and right hand bones of a CMU motion (the palm's orientation;
+    rest frames are the world's), by forward kinematics on its full skeleton; the wrist's where a file has no
+    hand bone."""
+    from motiongen.core.kinematics import forward
+
+    names = list(motion.skeleton.names)
+    G, _ = forward(motion.skeleton.parents, motion.rotations, motion.local_translations())
+    out = []
+    for (asf, bvh), wrist in zip(HAND_JOINTS, ("LeftHand", "RightHand")):
+        j = next((names.index(n) for n in (asf, bvh, wrist, "lwrist" if wrist == "LeftHand" else "rwrist") if n in names), None)
+        out.append(R.identity((motion.num_frames,)) if j is None else G[:, j])
+    return np.stack(out, axis=1)
+
+
+def mirror_hand_rotations(q: np.ndarray) -> np.ndarray:
+    """Left-right mirror of hand rotations (..., 2, 4) to go with :func:`mirror_feature_positions` (x -> -x:
+    xyzw -> (x, -y, -z, w); left and right swapped)."""
+    m = np.array(q, dtype=np.float64, copy=True) * np.array([1.0, -1.0, -1.0, 1.0])
+    return m[..., ::-1, :]
 
 
 def mirror_feature_positions(positions: np.ndarray) -> np.ndarray:

@@ -26,7 +26,8 @@ import numpy as np
 
 from motiongen.core.skeleton import Skeleton
 from motiongen.errors import MotiongenError, ValidationError
-from motiongen.mocap.canonical import export_skeleton_from, feature_positions, mirror_feature_positions
+from motiongen.mocap.canonical import (export_skeleton_from, feature_positions, hand_world_rotations, mirror_feature_positions,
+                                      mirror_hand_rotations)
 from motiongen.mocap.resample import resample
 from motiongen.mocap.sources import Source, find_trials, load_trial, read_index
 from motiongen.represent.features import SEED_LAYOUT, encode
@@ -120,6 +121,7 @@ def prepare(source: str | Path, out: str | Path, *, index: str | Path | None = N
             m30 = resample(motion, TRAIN_FPS)
             P = feature_positions(m30)
             F = encode(P, TRAIN_FPS)
+            H = hand_world_rotations(m30)
         except (MotiongenError, ValueError) as e:
             report.failures.append((t.trial_id, str(e)))
             continue
@@ -128,7 +130,7 @@ def prepare(source: str | Path, out: str | Path, *, index: str | Path | None = N
         if fmt == "amc" and t.subject not in subject_skels:
             subject_skels[t.subject] = export_skeleton_from(motion.skeleton)
         info = t.info
-        seqs.append((t.trial_id, t.subject, F, P, info.description if info else "", ",".join(info.tags) if info else ""))
+        seqs.append((t.trial_id, t.subject, F, P, info.description if info else "", ",".join(info.tags) if info else "", H))
     src.close()
     if not seqs:
         raise ValidationError(f"no trial in {source} could be read; first error: {report.failures[0][1] if report.failures else '-'}")
@@ -138,17 +140,18 @@ def prepare(source: str | Path, out: str | Path, *, index: str | Path | None = N
     else:
         splits = split_trials([s[0] for s in seqs], fractions, split_seed, frames=frame_counts)
     rows = []
-    for tid, subj, F, P, desc, tags in seqs:
-        rows.append((tid, subj, splits[tid], F, P, desc, tags, False))
+    for tid, subj, F, P, desc, tags, H in seqs:
+        rows.append((tid, subj, splits[tid], F, P, desc, tags, False, H))
         if mirror and splits[tid] == 0:
             Pm = mirror_feature_positions(P)
-            rows.append((tid + "_mirror", subj, 0, encode(Pm, TRAIN_FPS), Pm, desc, tags, True))
+            rows.append((tid + "_mirror", subj, 0, encode(Pm, TRAIN_FPS), Pm, desc, tags, True, mirror_hand_rotations(H)))
     report.trials_read = len(seqs)
     report.frames_30fps = int(sum(r[3].shape[0] for r in rows if not r[7]))
     lengths = np.array([r[3].shape[0] for r in rows])
     offsets = np.concatenate([[0], np.cumsum(lengths)])
     features = np.concatenate([r[3] for r in rows]).astype(np.float32)
     positions = np.concatenate([r[4] for r in rows]).astype(np.float32)
+    hands = np.concatenate([r[8] for r in rows]).astype(np.float32)   # (N, 2, 4) the hands' world rotations
     trial_splits = np.array([r[2] for r in rows], dtype=np.int8)
     train_frames = np.concatenate([r[3] for r in rows if r[2] == 0])
     norm = Normalizer.fit(train_frames)
@@ -158,7 +161,7 @@ def prepare(source: str | Path, out: str | Path, *, index: str | Path | None = N
         "trial_ids": np.array([r[0] for r in rows]), "trial_subjects": np.array([r[1] for r in rows]),
         "trial_splits": trial_splits, "trial_descriptions": np.array([r[5] for r in rows]),
         "trial_tags": np.array([r[6] for r in rows]), "trial_mirrored": np.array([r[7] for r in rows]),
-        "trial_frame_offsets": offsets, "features": features, "positions": positions,
+        "trial_frame_offsets": offsets, "features": features, "positions": positions, "hand_rotations": hands,
         "mean": norm.mean, "std": norm.std,
     }
     for name, (length, hop) in WINDOW_SETTINGS.items():

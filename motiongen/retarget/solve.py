@@ -958,6 +958,7 @@ def fidelity(motion: Motion, anim: RigAnimation, mapping: JointMap, contacts: np
     return {"angle_median_deg": float(np.median(ang)), "angle_max_deg": float(ang.max()),
             "contact_floor_p95_m": float(np.percentile(np.abs(floor), 95)) if floor.size else 0.0,
             "source_floor_p95_m": float(np.percentile(np.abs(own), 95)) if own.size else 0.0,
+            "source_floor_max_m": float(np.abs(own).max()) if own.size else 0.0,
             "skating_source_mps": float(np.mean(np.concatenate(skate_src))) if sum(map(len, skate_src)) else 0.0,
             "skating_rig_mps": float(np.mean(np.concatenate(skate_rig))) if sum(map(len, skate_rig)) else 0.0,
             "contact_floor_max_m": float(np.abs(floor).max()) if floor.size else 0.0,

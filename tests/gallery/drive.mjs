@@ -121,6 +121,8 @@ try {
       result.viewer_a = await viewerPixels();
       await page.click("#viewer-play");            // pause
       await page.evaluate(() => { const s = document.getElementById("viewer-scrub"); s.value = "1.5"; s.dispatchEvent(new Event("input")); });
+      // a loaded machine may take a while to draw the scrubbed frame: wait for it (the test then checks it)
+      await page.waitForFunction(() => /^1\.50 /.test(document.getElementById("viewer-time").textContent), null, { timeout: 10000 }).catch(() => {});
       await page.waitForTimeout(300);
       result.viewer_b = await viewerPixels();
       await page.waitForTimeout(300);

@@ -42,14 +42,15 @@ def test_train_builds_a_bank_that_loads_and_samples(dataset_file, tmp_path):
     model = Path(summary["model"])
     assert model.is_file() and summary["epochs"] == 0
     raw = torch.load(model, map_location="cpu", weights_only=True)  # no pickled code
-    assert raw["generator"] == "genmm" and raw["layout"]["blocks"][-1] == ["foot_contacts", 4]
+    assert raw["generator"] == "genmm" and raw["layout"]["blocks"][-2:] == [["foot_contacts", 4], ["hand_turns", 12]]
     report = json.loads((tmp_path / "run" / "bank.json").read_text())
     assert report["frames"] == raw["state_dict"]["features"].shape[0] > 0
     assert all(abs(t["retarget_scale"] - 1.0) < 0.3 for t in report["trials"])
     gen = load(model)
     batch = gen.sample(3, 2.0, seed=1)
     assert batch.positions.shape == (3, 60, 19, 3) and batch.contacts.shape == (3, 60, 4)
-    assert np.all(np.isfinite(batch.positions))
+    assert batch.hands.shape == (3, 60, 2, 4)
+    assert np.all(np.isfinite(batch.positions)) and np.allclose(np.linalg.norm(batch.hands, axis=-1), 1.0)
 
 
 def test_train_refuses_epoch_options(dataset_file, tmp_path):
@@ -193,6 +194,38 @@ def test_planted_feet_do_not_slide_after_the_root_lock(clips):
     step = np.linalg.norm(np.diff(feet[..., [0, 2]], axis=1), axis=-1)   # (N, T-1, 4)
     planted = both[:, 1:] & both[:, :-1]
     assert np.median(step[planted]) < 0.002  # 2 mm per frame, down from 20
+
+
+def test_limbs_keep_their_length_through_the_blend(clips, genmm):
+    from motiongen.models.genmm.feet import LIMB_CHAINS
+    names = list(genmm.skeleton.names)
+    rest = genmm.skeleton.rest_positions()
+    for chain in LIMB_CHAINS:
+        for a, b in zip(chain[:-1], chain[1:]):
+            ia, ib = names.index(a), names.index(b)
+            length = np.linalg.norm(clips.positions[..., ib, :] - clips.positions[..., ia, :], axis=-1)
+            assert np.abs(length - np.linalg.norm(rest[ib] - rest[ia])).max() < 1e-6, (a, b)
+
+
+def _turn_deg(q):
+    return np.degrees(2 * np.arccos(np.clip(np.abs(q[..., 3]), 0.0, 1.0)))
+
+
+def test_hands_turn_as_the_real_takes_did(genmm):
+    """The 19 positions end at the wrists; the hands' turns come from the real takes' patches."""
+    from motiongen.core import rotations as R
+    real = R.from_6d(genmm.net.features.numpy()[:, genmm.layout.slice("hand_turns")].astype(np.float64).reshape(-1, 2, 6))
+    real_median = np.median(_turn_deg(real))
+    boxing = genmm.sample(6, 4.0, seed=5, kinds=["boxing"]).hands
+    walk = genmm.sample(6, 4.0, seed=5, kinds=["walk"]).hands
+    assert np.allclose(np.linalg.norm(boxing, axis=-1), 1.0)
+    for hands in (boxing, walk):
+        turn = _turn_deg(hands)
+        assert 0.3 * real_median < np.median(turn) < 2.0 * real_median   # neither frozen at rest nor wild
+        step = _turn_deg(R.multiply(R.inverse(hands[:, :-1]), hands[:, 1:]))
+        assert np.percentile(step, 99) < 20.0                               # no flips between frames (at 30 fps)
+    # a boxer's wrists work more than a walker's
+    assert np.median(np.ptp(_turn_deg(boxing), axis=1)) > np.median(np.ptp(_turn_deg(walk), axis=1))
 
 
 def test_novelty_index_flags_copies_and_passes_new_motion(genmm):

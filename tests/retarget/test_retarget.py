@@ -76,8 +76,9 @@ def test_retargeted_asset_has_the_rigs_skeleton_and_follows_the_motion(name, rig
         fig = fidelity(motion, anim, mapping, contacts)
         assert fig["angle_median_deg"] <= 2.0 and fig["angle_max_deg"] <= 10.0, fig
         assert fig["skating_rig_mps"] <= 1.1 * fig["skating_source_mps"] + 1e-3, fig
-        # on every frame the source has a foot on the floor, the rig's lowest foot joint is within 1 cm of it
-        assert fig["contact_floor_max_m"] <= 0.01 + 1e-6, fig
+        # on every frame the source has a foot on the floor, the rig's lowest foot joint is on it too: within 1 cm,
+        # or within 3 mm of how far the source's own planted joint strays (a generated heel may sit 1 cm up)
+        assert fig["contact_floor_max_m"] <= max(0.01, fig["source_floor_max_m"] + 0.003) + 1e-6, fig
         out = export(anim, tmp_path / f"{name}_{i}{ext}")
         back = load_rig(out)
         # exactly the rig's skeleton: names, parents, rest transforms, the transform above the root

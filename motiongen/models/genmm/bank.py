@@ -30,7 +30,13 @@ from motiongen.represent.features import SEED_LAYOUT, FeatureLayout, encode
 from motiongen.represent.normalize import Normalizer
 
 CONTACT_BLOCK = "foot_contacts"
-BANK_LAYOUT = FeatureLayout(SEED_LAYOUT.blocks + ((CONTACT_BLOCK, len(FOOT_JOINT_NAMES)),))
+#: each hand's turn relative to its forearm (LeftHand, RightHand local rotations on the export skeleton), 6-D each:
+#: carried through synthesis like the contacts (blended with the patches they came in), so a clip's hands turn
+#: as the real takes' did — fists, guards, gestures — though the 19 positions end at the wrists
+HAND_BLOCK = "hand_turns"
+BANK_LAYOUT = FeatureLayout(SEED_LAYOUT.blocks + ((CONTACT_BLOCK, len(FOOT_JOINT_NAMES)), (HAND_BLOCK, 12)))
+#: the export skeleton's forearm and hand joints (left, right)
+FOREARMS, HANDS = ("LeftForeArm", "RightForeArm"), ("LeftHand", "RightHand")
 FOOT_FEATURE_INDEX = FOOT_INDEX
 _F = {n: i for i, n in enumerate(FEATURE_JOINTS)}
 
@@ -68,18 +74,29 @@ def skeleton_leg_length(export_skeleton) -> float:
                           for s in ("Left", "Right")]))
 
 
-def retarget(positions: np.ndarray, export_skeleton, fps: float) -> tuple[np.ndarray, float, float]:
+def retarget(positions: np.ndarray, export_skeleton, fps: float, hands: np.ndarray | None = None):
     """Feature positions (T, 19, 3) of any CMU subject -> the same motion on ``export_skeleton``.
 
-    Returns (positions (T, 19, 3), scale, mean IK residual m). The whole trial is scaled about the
-    world origin (the floor stays at y = 0) by the leg-length ratio, then solved onto the skeleton.
+    Returns (positions (T, 19, 3), scale, mean IK residual m, hand turns (T, 2, 4)). The whole trial is
+    scaled about the world origin (the floor stays at y = 0) by the leg-length ratio, then solved onto the
+    skeleton; ``hands`` (T, 2, 4), the hands' world rotations, become their turns relative to the solved
+    forearms (identity without them).
     """
     from motiongen.core.kinematics import positions as fk
     from motiongen.ik import IKConfig, solve
 
+    from motiongen.core import rotations as R
+    from motiongen.core.kinematics import forward
+
     scale = skeleton_leg_length(export_skeleton) / leg_length(positions)
     result = solve(np.asarray(positions, dtype=np.float64) * scale, export_skeleton, fps, IKConfig())
-    return fk(result.motion)[:, FEATURE_IN_EXPORT], float(scale), float(result.stats["mean_position_error_m"])
+    m = result.motion
+    turns = R.identity((m.num_frames, 2))
+    if hands is not None:
+        G, _ = forward(m.skeleton.parents, m.rotations, m.local_translations())
+        arms = [m.skeleton.index(n) for n in FOREARMS]
+        turns = R.make_continuous(R.multiply(R.inverse(G[:, arms]), np.asarray(hands, dtype=np.float64)), axis=0)
+    return fk(m)[:, FEATURE_IN_EXPORT], float(scale), float(result.stats["mean_position_error_m"]), turns
 
 
 def label_contacts(positions: np.ndarray, fps: float, height_m: tuple[float, float], speed_mps: float) -> np.ndarray:
@@ -109,17 +126,21 @@ def build_bank(dataset, config, *, progress: bool = False, exclude: tuple[str, .
         it = tqdm(keep, desc="exemplar bank", unit="trial", disable=not progress)
     except ImportError:  # pragma: no cover
         it = keep
+    from motiongen.core import rotations as R
+
     feats, scales, errors = [], [], []
+    has_hands = "hand_rotations" in dataset
     for k in it:
         P = dataset["positions"][offs[k]:offs[k + 1]].astype(np.float64)
+        H = dataset["hand_rotations"][offs[k]:offs[k + 1]].astype(np.float64) if has_hands else None
         if P.shape[0] < 2:
             continue
         if config.retarget:
-            P, scale, err = retarget(P, skeleton, fps)
+            P, scale, err, turns = retarget(P, skeleton, fps, H)
         else:
-            scale, err = 1.0, 0.0
+            scale, err, turns = 1.0, 0.0, R.identity((P.shape[0], 2))
         contacts = label_contacts(P, fps, config.contact_height_m, config.contact_speed_mps)
-        feats.append(np.concatenate([encode(P, fps), contacts.astype(np.float64)], axis=1))
+        feats.append(np.concatenate([encode(P, fps), contacts.astype(np.float64), R.to_6d(turns).reshape(len(P), 12)], axis=1))
         scales.append(scale)
         errors.append(err)
     lengths = np.array([len(f) for f in feats])
@@ -131,12 +152,14 @@ def build_bank(dataset, config, *, progress: bool = False, exclude: tuple[str, .
 
 
 def matching_weights(config, layout: FeatureLayout = BANK_LAYOUT) -> np.ndarray:
-    """(62,) per-feature weights that turn z-scores into the matching space."""
+    """(F,) per-feature weights that turn z-scores into the matching space."""
     w = np.ones(layout.width)
     w[layout.slice("local_positions")] = config.pose_weight
     w[layout.slice("root_yaw_rate")] = config.root_weight
     w[layout.slice("root_velocity_xz")] = config.root_weight
     w[layout.slice(CONTACT_BLOCK)] = config.contact_weight
+    if HAND_BLOCK in layout.names():
+        w[layout.slice(HAND_BLOCK)] = config.hand_weight
     return w
 
 

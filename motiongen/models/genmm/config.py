@@ -22,6 +22,8 @@ class GenMMConfig(ConfigMixin):
     pose_weight: float = 1.0            # local_positions (55)
     root_weight: float = 1.0            # root_yaw_rate (1), root_velocity_xz (2)
     contact_weight: float = 1.0         # foot_contacts (4), 0/1 channels z-scored
+    hand_weight: float = 0.05           # hand_turns (12): mostly carried with their patches (the body decides);
+                                        # > 0 because the matching space is divided back by these weights
     # ---- synthesis ----------------------------------------------------------------------------
     patch_size: int = 11                # frames per patch, at every level
     coarse_ratio: float = 0.35          # coarsest level length / clip length (relative to the request)
@@ -39,6 +41,7 @@ class GenMMConfig(ConfigMixin):
     guide_weight: float = 1.0           # projection: weight of "follows the seed clip" against "smooth transition"
     guide_choices: int = 4              # projection: each segment drawn among this many best (from the clip's seed)
     lock_root: bool = True              # re-integrate the root path from the planted feet (feet.py)
+    rigid_limbs: bool = True            # restore the limbs' bone lengths along their blended directions (feet.py)
     novelty_filter: bool = True         # also remake clips nearer to a training window than held-out motion comes (novelty.py)
     max_seconds: float = 600.0          # longest clip
 
@@ -59,3 +62,6 @@ class GenMMConfig(ConfigMixin):
             raise ValidationError("init_noise is retired (it measured worse) and must be 0")
         if self.segment_seconds <= 0 or self.max_seconds <= 0:
             raise ValidationError("segment_seconds and max_seconds must be positive")
+        if min(self.pose_weight, self.root_weight, self.contact_weight, self.hand_weight) <= 0:
+            raise ValidationError("pose_weight, root_weight, contact_weight and hand_weight must be > 0 "
+                                  "(the matching space is divided back by them)")

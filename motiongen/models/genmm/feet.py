@@ -47,3 +47,31 @@ def lock_root_to_contacts(positions: np.ndarray, contacts: np.ndarray, smooth: i
     new_root = np.concatenate([root[:, :1], root[:, :1] + np.cumsum(new_step, axis=1)], axis=1)
     P[..., [0, 2]] += (new_root - root)[:, :, None, :]
     return P
+
+
+#: the rigid limb chains of the feature joints (names; each bone's length is the skeleton's): legs from the hip
+#: joint down, arms from the shoulder joint out, the head from the upper neck
+LIMB_CHAINS = (("LeftUpLeg", "LeftLeg", "LeftFoot", "LeftToeBase"), ("RightUpLeg", "RightLeg", "RightFoot", "RightToeBase"),
+               ("LeftArm", "LeftForeArm", "LeftHand"), ("RightArm", "RightForeArm", "RightHand"), ("Neck1", "Head"))
+
+
+def rigid_limbs(positions: np.ndarray, skeleton) -> np.ndarray:
+    """Feature positions (N, T, 19, 3) with every limb bone at its rest length along its blended direction.
+
+    Blending overlapping patches averages joint *positions*: where the patches bend a limb differently, the
+    averaged elbow or knee comes in towards the body and the limb shortens for some frames (IK then misses its
+    targets by up to 0.2 m and bends the limb to meet them). Each chain keeps its root joint (hip, shoulder,
+    upper neck) and its blended bone directions; only the lengths are restored, outward along the chain."""
+    P = np.array(positions, dtype=np.float64, copy=True)
+    idx = {n: i for i, n in enumerate(skeleton.names)}
+    rest = skeleton.rest_positions()
+    for chain in LIMB_CHAINS:
+        if not all(n in idx for n in chain):
+            continue
+        for a, b in zip(chain[:-1], chain[1:]):
+            ia, ib = idx[a], idx[b]
+            length = float(np.linalg.norm(rest[ib] - rest[ia]))
+            d = positions[..., ib, :] - positions[..., ia, :]          # the blended direction (of the inputs)
+            n = np.linalg.norm(d, axis=-1, keepdims=True)
+            P[..., ib, :] = P[..., ia, :] + np.where(n > 1e-9, d / np.maximum(n, 1e-12), 0.0) * length
+    return P

@@ -270,7 +270,17 @@ class GenMMGenerator(Generator):
             positions = self._positions(raw, contacts)
         return PositionBatch(positions, self.skeleton, self.fps, np.asarray(seeds, dtype=np.int64), self.name,
                              {"checkpoint_sha256": self.sha256, "generator": self.name, "config": self.config.to_dict(), **meta},
-                             contacts=contacts)
+                             contacts=contacts, hands=self._hands(raw))
+
+    def _hands(self, raw: np.ndarray) -> np.ndarray | None:
+        """(N, T, 2, 4) the hands' turns relative to their forearms, from a bank with hand channels (else None)."""
+        from motiongen.core import rotations as R
+        from motiongen.models.genmm.bank import HAND_BLOCK
+
+        if HAND_BLOCK not in self.layout.names():
+            return None
+        six = raw[..., self.layout.slice(HAND_BLOCK)]
+        return R.make_continuous(R.from_6d(six.reshape(six.shape[:-1] + (2, 6))), axis=1)
 
     def _loop_positions(self, raw: np.ndarray, contacts: np.ndarray, margin: int = 8) -> tuple[np.ndarray, np.ndarray]:
         """Loop clips (N, T, 62) -> positions (N, T, 19, 3) starting at the origin facing +Z, and each
@@ -305,8 +315,11 @@ class GenMMGenerator(Generator):
 
     def _positions(self, raw: np.ndarray, contacts: np.ndarray) -> np.ndarray:
         """Raw features (N, T, 62) -> feature positions, the root path from the planted feet (``lock_root``)."""
+        from motiongen.models.genmm.feet import rigid_limbs
+
         positions = self.to_positions(raw)
-        return lock_root_to_contacts(positions, contacts) if self.config.lock_root else positions
+        positions = lock_root_to_contacts(positions, contacts) if self.config.lock_root else positions
+        return rigid_limbs(positions, self.skeleton) if self.config.rigid_limbs else positions
 
     # ---- manifold projection -------------------------------------------------------------------
     def project(self, batch: PositionBatch) -> PositionBatch:
@@ -334,15 +347,20 @@ class GenMMGenerator(Generator):
         return PositionBatch(self._positions(raw, contacts), self.skeleton, self.fps, batch.seeds,
                              batch.generator, {**batch.meta, "projected_by": self.name, "projection_checkpoint_sha256": self.sha256,
                                                "sources": sources},
-                             contacts=contacts)
+                             contacts=contacts, hands=self._hands(raw))
 
     def _matching_space(self, positions: np.ndarray) -> np.ndarray:
-        """Feature positions (N, T, 19, 3) -> (N, T, 62) matching-space frames (contacts labelled like the bank's)."""
+        """Feature positions (N, T, 19, 3) -> (N, T, F) matching-space frames (contacts labelled like the bank's;
+        hands, which positions do not show, at rest: they are not matched)."""
+        from motiongen.core import rotations as R
+
         cfg = self.config
+        extra = self.layout.width - 62
         rows = []
         for clip in np.asarray(positions, dtype=np.float64):
             contacts = label_contacts(clip, self.fps, cfg.contact_height_m, cfg.contact_speed_mps)
-            rows.append(np.concatenate([encode(clip, self.fps), contacts.astype(np.float64)], axis=1))
+            hands = np.tile(R.to_6d(R.identity((2,))).reshape(-1), (len(clip), 1))[:, :extra]
+            rows.append(np.concatenate([encode(clip, self.fps), contacts.astype(np.float64), hands], axis=1))
         return self.normalizer.normalize(np.stack(rows)) * self.weights
 
     def _reconstruct(self, feats, dev):
