@@ -119,16 +119,43 @@ def take_skeleton(F: np.ndarray):
     fi = {n: i for i, n in enumerate(FEATURE_JOINTS)}
     _, Pe = forward_skeleton(base, R.identity((base.num_joints,)), np.zeros(3))
     offsets = np.array(base.offsets, dtype=np.float64)
+    # the hip joints where the take has them in its pelvis: CMU's sit below and in front of its pelvis joint, a
+    # Mixamo or Biovision rig's beside it; with CMU's directions IK could not put the thighs where the take's are
+    # (they came out 22-28 degrees off). (The shoulders stay scaled: the clavicles and the neck start at one thorax
+    # point, which turning a clavicle alone would break.)
+    placed = {}
+    for root, up, side_joints in (("Hips", "Spine", ("LeftUpLeg", "RightUpLeg")),):
+        frames_take = _body_frames(F[:, fi[root]], F[:, fi[side_joints[0]]], F[:, fi[side_joints[1]]], F[:, fi[up]])
+        frame_rest = _body_frames(Pe[si[root]], Pe[si[side_joints[0]]], Pe[si[side_joints[1]]], Pe[si[up]])
+        for b in side_joints:
+            local = np.median(np.einsum("tji,tj->ti", frames_take, F[:, fi[b]] - F[:, fi[root]]), axis=0)
+            placed[(root, b)] = frame_rest @ local
     for a, b in FEATURE_BONES:
-        take = float(np.median(np.linalg.norm(F[:, fi[b]] - F[:, fi[a]], axis=-1)))
-        ours = float(np.linalg.norm(Pe[si[b]] - Pe[si[a]]))
-        if ours < 1e-6 or take < 1e-6:
-            continue
+        chain = []
         j = si[b]
         while j != si[a] and j > 0:             # the export joints from b up to (not including) a
-            offsets[j] *= take / ours
+            chain.append(j)
             j = int(base.parents[j])
+        ours_vec = Pe[si[b]] - Pe[si[a]]
+        ours = float(np.linalg.norm(ours_vec))
+        want = placed.get((a, b))
+        take = float(np.median(np.linalg.norm(F[:, fi[b]] - F[:, fi[a]], axis=-1))) if want is None else float(np.linalg.norm(want))
+        if ours < 1e-6 or take < 1e-6:
+            continue
+        turn = R.identity() if want is None else R.between_vectors(ours_vec, want)
+        for j in chain:                         # the chain turned and scaled as one: its sum is the take's bone
+            offsets[j] = R.apply(turn, offsets[j]) * (take / ours)
     return base.with_offsets(offsets)
+
+
+def _body_frames(root, left, right, up) -> np.ndarray:
+    """(..., 3, 3) orthonormal frames (columns: left, up, forward) of a pelvis or chest from its joints."""
+    x = left - right
+    x = x / np.maximum(np.linalg.norm(x, axis=-1, keepdims=True), 1e-12)
+    y = up - root
+    y = y - np.sum(y * x, -1, keepdims=True) * x
+    y = y / np.maximum(np.linalg.norm(y, axis=-1, keepdims=True), 1e-12)
+    return np.stack([x, y, np.cross(x, y)], axis=-1)
 
 
 def source_motion(path: str | Path, *, clean_feet: bool = True) -> tuple[Motion, dict]:
@@ -161,7 +188,9 @@ def source_motion(path: str | Path, *, clean_feet: bool = True) -> tuple[Motion,
     ankles = F[:, [fi["LeftFoot"], fi["RightFoot"]], 1].min(axis=1)
     F[..., 1] += IKConfig().planted_height_m[0] - float(np.percentile(ankles, 5))
     skeleton = take_skeleton(F)   # the take's proportions: the bones keep the take's directions
-    result = solve(F, skeleton, fps, IKConfig(clean_feet=clean_feet))
+    # the pelvis fitted to both hips and the spine: a take's hip joints may lie on one line through its pelvis joint
+    # (Mixamo, Biovision), where the two hip vectors alone do not fix its turn
+    result = solve(F, skeleton, fps, IKConfig(clean_feet=clean_feet, hips_spine_weight=1.0))
     motion = result.motion.replace(name=Path(path).stem)
     facts = {"source_mapping": mapping.names(rig), "source_scale": k, "source_joints": rig.num_joints,
              "ik_max_m": float(result.position_error_m.max())}

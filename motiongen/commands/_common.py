@@ -70,3 +70,19 @@ def explain_prompt(group) -> None:
     if group.prompt is None:
         raise JobError("--explain: explains how a --prompt was read; give one")
     click.echo(explain(build_request(group).plan))
+
+
+def load_rig_target(rig, rig_map=None, option: str = "--rig"):
+    """``motiongen.clips.rig_target`` for a command's ``--rig``/``--rig-map``: a rig that cannot be loaded or mapped
+    raises its own error (same type) with the option named first, so the one-line message says which argument
+    (``error: --rig: /x/hero.glb: ...``)."""
+    from motiongen.clips import rig_target
+    from motiongen.errors import MotiongenError
+
+    try:
+        return rig_target(rig, rig_map)
+    except MotiongenError as e:
+        text = str(e)
+        if not text.startswith(option + ":"):
+            e.args = (f"{option}: {text}",)
+        raise

@@ -89,9 +89,9 @@ def command(source, dest, fps, source_fps, start, end, scale, asf, fmt, bvh_scal
         raise click.BadParameter("--rig-map needs --rig", param_hint="--rig-map")
     target = None
     if rig is not None:
-        from motiongen.clips import rig_target
+        from motiongen.commands._common import load_rig_target
 
-        target = rig_target(rig, rig_map)   # an unmappable rig fails before the motion is converted
+        target = load_rig_target(rig, rig_map)   # an unmappable rig fails before the motion is converted
         click.echo(target.mapping.summary(target.rig))
     if (canonical or rig is not None) and not animated_rig:
         from motiongen.mocap.canonical import is_cmu_skeleton

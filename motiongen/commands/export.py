@@ -91,9 +91,9 @@ def command(formats, model, kinds, sequence, prompt, explain, loop, in_place, ri
         if explain:
             explain_prompt(group)
         if group.rig is not None:   # the mapping, as convert prints it (loaded once: the run reuses it)
-            from motiongen.clips import rig_target
+            from motiongen.commands._common import load_rig_target
 
-            target = rig_target(group.rig, group.rig_map)
+            target = load_rig_target(group.rig, group.rig_map)
             click.echo(target.mapping.summary(target.rig))
         if overwrite:
             for p in Path(out).glob("manifest*.json"):

@@ -58,7 +58,8 @@ def command(inp, out, skeleton_spec, refine, clean_feet, device, fps, rig, rig_m
 
     \b
     IN.npz holds `positions` (T, 19, 3) or (N, T, 19, 3), meters, FEATURE_JOINTS order, and `fps`;
-    optionally `skeleton` (JSON of Skeleton.to_dict) or `skeleton_offsets` (23, 3).
+    optionally `skeleton` (JSON of Skeleton.to_dict) or `skeleton_offsets` (23, 3), `contacts` (..., T, 4)
+    (pinned as given) and `hands` (..., T, 2, 4) xyzw (the hands' local turns; `motiongen sample` writes both).
     OUT.npz gets `rotations` (..., T, 23, 4) xyzw, `root_positions` (..., T, 3), `position_error_m`
     (..., T, 19), `bone_length_error_m` (..., 19), `fps`, `joint_names`, `parents`, `offsets`
     (and `foot_skating_before/after` with --clean-feet). Residuals are printed.
@@ -94,27 +95,36 @@ def command(inp, out, skeleton_spec, refine, clean_feet, device, fps, rig, rig_m
         contacts = contacts[None] if single else contacts
         if contacts.shape != positions.shape[:2] + (4,):
             raise MotionFormatError(f"'contacts' must have shape {positions.shape[:2] + (4,)}, got {data['contacts'].shape}", inp)
+    hands = None
+    if "hands" in data.files:  # the hands' turns a generator wrote (genmm): set after IK (the positions end at the wrists)
+        hands = np.asarray(data["hands"], dtype=np.float64)
+        hands = hands[None] if single else hands
+        if hands.shape != positions.shape[:2] + (2, 4):
+            raise MotionFormatError(f"'hands' must have shape {positions.shape[:2] + (2, 4)}, got {data['hands'].shape}", inp)
+        hands = hands / np.maximum(np.linalg.norm(hands, axis=-1, keepdims=True), 1e-12)
     skeleton = _load_skeleton(skeleton_spec, data)
     travel = None
     if "loop_root_travel_m" in data.files:  # loops from `sample --loop`: solved (and retargeted) as rings
         travel = np.asarray(data["loop_root_travel_m"], dtype=np.float64).reshape(-1, 3)
         if travel.shape[0] != positions.shape[0]:
             raise MotionFormatError(f"'loop_root_travel_m' must have one row per clip ({positions.shape[0]}), got {travel.shape[0]}", inp)
-    from motiongen.clips import rig_target, solve_batch
+    from motiongen.clips import solve_batch
     from motiongen.clips.request import positions_request
     from motiongen.core.motion import PositionBatch
     from motiongen.mocap.canonical import default_feature_skeleton
 
     if rig_map is not None and rig is None:
         raise click.BadParameter("--rig-map needs --rig", param_hint="--rig-map")
-    target = None if rig is None else rig_target(rig, rig_map)
+    from motiongen.commands._common import load_rig_target
+
+    target = None if rig is None else load_rig_target(rig, rig_map)
     if target is not None:
         click.echo(target.mapping.summary(target.rig))
     request = positions_request(positions.shape[1], fps, loop=travel is not None, refine=refine, clean_feet=clean_feet,
                                 refine_device=device, rig=target)
     meta = {} if travel is None else {"loop": True, "loop_root_travel_m": travel.tolist()}
     batch = PositionBatch(positions, default_feature_skeleton(), fps, np.zeros(positions.shape[0], dtype=np.int64), "input", meta,
-                          contacts=contacts)
+                          contacts=contacts, hands=hands)
     clips = solve_batch(request, batch, skeleton=skeleton)
     results = [c.result for c in clips]
     for n, res in enumerate(results):
@@ -130,8 +140,8 @@ def command(inp, out, skeleton_spec, refine, clean_feet, device, fps, rig, rig_m
         return arr[0] if single else arr
 
     arrays = {
-        "rotations": stack(lambda r: np.asarray(r.motion.rotations)),
-        "root_positions": stack(lambda r: np.asarray(r.motion.root_positions)),
+        "rotations": np.stack([np.asarray(c.motion.rotations) for c in clips])[0 if single else slice(None)],
+        "root_positions": np.stack([np.asarray(c.motion.root_positions) for c in clips])[0 if single else slice(None)],
         "position_error_m": stack(lambda r: r.position_error_m),
         "bone_length_error_m": stack(lambda r: r.bone_length_error_m),
         "fps": np.float64(fps),

@@ -11,7 +11,7 @@ from motiongen.commands._common import EXPLAIN_HELP, KIND_HELP, PROJECT_HELP, PR
 
 def write_samples_npz(path: Path, batch, **extra) -> Path:
     """positions (N, T, J, 3) m, fps, seeds, parents, joint_names, generator, checkpoint_sha256, contacts
-    (N, T, 4) when the generator gives them, ``loop_root_travel_m`` (N, 3) for loops and ``segments`` (JSON)
+    (N, T, 4) and hands (N, T, 2, 4) xyzw (LeftHand, RightHand local turns) when the generator gives them, ``loop_root_travel_m`` (N, 3) for loops and ``segments`` (JSON)
     for sequences (+ extra); atomic."""
     import numpy as np
 
@@ -23,6 +23,8 @@ def write_samples_npz(path: Path, batch, **extra) -> Path:
     }
     if batch.contacts is not None:
         arrays["contacts"] = batch.contacts
+    if batch.hands is not None:
+        arrays["hands"] = batch.hands.astype(np.float32)
     if batch.meta.get("loop") and batch.meta.get("loop_root_travel_m") is not None:
         arrays["loop_root_travel_m"] = np.asarray(batch.meta["loop_root_travel_m"], dtype=np.float64)   # (N, 3) per cycle
     if batch.meta.get("segments"):

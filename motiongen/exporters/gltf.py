@@ -41,7 +41,7 @@ from motiongen.core.skeleton import Skeleton
 import pygltflib  # a required dependency; imported only when a glTF format is used
 from pygltflib import GLTF2
 
-from motiongen.errors import ExportError
+from motiongen.errors import ExportError, MotionFormatError
 from motiongen.exporters import _io
 
 GLTF_EXTENSIONS = (".gltf", ".glb")
@@ -477,11 +477,85 @@ def _embedded_doc(rig) -> "GLTF2":
     gltf = copy.deepcopy(rig.doc)
     gltf._path = rig.doc._path if hasattr(rig.doc, "_path") else rig.path.parent
     try:
-        gltf.convert_images(pygltflib.ImageFormat.DATAURI)
         gltf.convert_buffers(pygltflib.BufferFormat.BINARYBLOB)
+        builder = BufferBuilder(gltf)
+        blob = gltf.binary_blob() or b""
+        builder.chunks, builder.size = [blob], len(blob)
+        _images_into_buffer(gltf, builder, rig.path)
+        _normalized_skin_weights(gltf, builder, rig.path)
+        if builder.size != len(blob):
+            if not gltf.buffers:
+                gltf.buffers = [pygltflib.Buffer(byteLength=0)]
+            gltf.set_binary_blob(builder.blob())
+            gltf.buffers[0].byteLength = len(builder.blob())
+    except MotionFormatError:
+        raise
     except Exception as e:
         raise ExportError(f"{rig.path}: cannot embed the rig's buffers and images ({type(e).__name__}: {e})") from None
     return gltf
+
+
+#: image MIME types by file extension (an image in a bufferView must name its type)
+_IMAGE_TYPES = {".png": "image/png", ".jpg": "image/jpeg", ".jpeg": "image/jpeg", ".webp": "image/webp",
+                ".ktx2": "image/ktx2"}
+
+
+def _images_into_buffer(gltf, builder: BufferBuilder, path: Path) -> None:
+    """Images given by uri (a data URI or a file beside the rig) moved into bufferViews of the one buffer: a
+    .glb stands alone that way, and the glTF validator warns on data URIs inside a GLB container."""
+    from motiongen.mocap.gltf import data_uri_bytes, external_file
+
+    for i, image in enumerate(gltf.images or []):
+        uri = image.uri
+        if not uri:
+            continue
+        if uri.startswith("data:"):
+            data = data_uri_bytes(uri)
+            mime = image.mimeType or uri[5:].split(";", 1)[0].split(",", 1)[0]
+        else:
+            f = external_file(uri, Path(path).parent, f"images[{i}].uri", path)
+            data, mime = f.read_bytes(), image.mimeType or _IMAGE_TYPES.get(f.suffix.lower())
+        if not mime:
+            raise MotionFormatError(f"images[{i}]: cannot tell the image's type (give its mimeType)", path)
+        image.bufferView, image.mimeType, image.uri = builder.add_view(data), mime, None
+
+
+def _normalized_skin_weights(gltf, builder: BufferBuilder, path: Path) -> None:
+    """Skin weights whose four (or eight) influences do not sum to 1, as the glTF spec requires (CesiumMan's sum
+    to 0.57-1.0), renormalised into new float accessors — what three.js and Blender do on import, so the mesh
+    deforms as it did, and the validator finds nothing. Rigs whose weights are fine keep their bytes."""
+    from motiongen.mocap.gltf import gltf_accessor
+
+    buffers = {0: gltf.binary_blob() or b""}
+    done: dict[tuple[int, ...], tuple[int, ...]] = {}
+    for mesh in gltf.meshes or []:
+        for prim in mesh.primitives or []:
+            attrs = prim.attributes
+            names = [n for n in ("WEIGHTS_0", "WEIGHTS_1") if getattr(attrs, n, None) is not None]
+            if not names:
+                continue
+            key = tuple(getattr(attrs, n) for n in names)
+            if key not in done:
+                sets = []
+                for index in key:
+                    w = gltf_accessor(gltf, index, path, buffers).astype(np.float64)
+                    acc = gltf.accessors[index]
+                    if acc.componentType != FLOAT:   # normalized integers
+                        w = w / float(np.iinfo(_NUMPY[acc.componentType]).max)
+                    sets.append(w)
+                w = np.concatenate(sets, axis=1)
+                total = w.sum(axis=1, keepdims=True)
+                bad = (np.abs(total - 1.0) > 1e-5) & (total > 1e-9)
+                if not bad.any():
+                    done[key] = key
+                else:
+                    w = np.where(bad, w / np.maximum(total, 1e-12), w).astype(np.float32)
+                    # float32 rounding: put what is left on each vertex's largest influence
+                    big = np.argmax(w, axis=1)
+                    w[np.arange(len(w)), big] += np.float32(1.0) - w.sum(axis=1, dtype=np.float32)
+                    done[key] = tuple(gather_accessor(builder, w[:, 4 * k:4 * k + 4], FLOAT) for k in range(len(key)))
+            for n, index in zip(names, done[key]):
+                setattr(attrs, n, index)
 
 
 def rig_animation_keys(anim) -> tuple[np.ndarray, list[tuple[int, str, np.ndarray]]]:

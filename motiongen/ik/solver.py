@@ -417,10 +417,14 @@ def closed_form(P: np.ndarray, skeleton: Skeleton, config: IKConfig, noise: floa
     X[0] = tp["Hips"]
     uL = tp["LeftUpLeg"] - X[0]
     uR = tp["RightUpLeg"] - X[0]
-    if config.hips_spine_weight > 0:
-        vs = [o[j["LeftUpLeg"]], o[j["RightUpLeg"]], o[j["LowerBack"]] + o[j["Spine"]]]
-        Gh = g.kabsch(vs, np.stack([uL, uR, tp["Spine"] - X[0]]), [1.0, 1.0, config.hips_spine_weight])
-        ok = g.norm(g.cross(uL, uR)) > eps * eps
+    # hip joints on one line through the pelvis joint (Mixamo's, Biovision's) leave the two-vector fit undetermined:
+    # the spine direction joins the fit there
+    vL, vR = o[j["LeftUpLeg"]], o[j["RightUpLeg"]]
+    collinear = np.linalg.norm(np.cross(vL, vR)) < 1e-3 * np.linalg.norm(vL) * np.linalg.norm(vR)
+    if config.hips_spine_weight > 0 or collinear:
+        vs = [vL, vR, o[j["LowerBack"]] + o[j["Spine"]]]
+        Gh = g.kabsch(vs, np.stack([uL, uR, tp["Spine"] - X[0]]), [1.0, 1.0, config.hips_spine_weight or 1.0])
+        ok = g.norm(g.cross(uL - uR, tp["Spine"] - X[0])) > eps * eps     # the hip line and the spine fix it
     else:
         Gh, ok = g.fit_two(o[j["LeftUpLeg"]], o[j["RightUpLeg"]], uL, uR, eps=eps)
     if not ok.all():

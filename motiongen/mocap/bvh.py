@@ -8,8 +8,12 @@
   joints (they have no channels).
 * CRLF, tabs and arbitrary whitespace are accepted; errors carry file and line.
 * Units: ``scale`` meters per file unit. CMU conversions (recognised by their joint names) use the
-  CMU factor 0.056444; any other file defaults to centimeters (0.01), the unit most BVH exporters
-  write. The unit used is recorded in ``meta["scale_m_per_unit"]``.
+  CMU factor 0.056444. A BVH does not say its unit, and exporters differ (Blender writes meters,
+  MotionBuilder and most mocap tools centimeters, MakeHuman decimeters, Biovision inches, CMU data
+  under other names CMU's unit): for any other file the unit is read from the figure's size — of
+  meters, decimeters, CMU's unit, inches, centimeters and millimeters, the one that makes the longest chain of bones from the root (hips to fingertip or toe,
+  pose-independent) nearest 1.1 m (:func:`guess_scale`). The unit used is recorded in
+  ``meta["scale_m_per_unit"]``; pass ``scale`` when it is known.
 * The CMU conversions start with a synthetic T-pose frame; ``drop_tpose="auto"`` detects and drops
   it in files recognised as CMU conversions (``meta["dropped_tpose"]``); other files keep frame 0.
 * Frame rate: ``fps`` from the caller (or the trial index) wins over the header's ``Frame Time``,
@@ -31,7 +35,26 @@ from motiongen.errors import MotionFormatError
 from motiongen.mocap.asfamc import MAX_ABS_VALUE, read_bytes_limited
 
 CMU_SCALE = 0.056444
-DEFAULT_BVH_SCALE = 0.01  # centimeters, for BVH files that are not recognised as CMU
+DEFAULT_BVH_SCALE = 0.01  # centimeters, for BVH files that are not recognised as CMU and have no bones to measure
+#: the units :func:`guess_scale` chooses among (meters per file unit): m, dm, CMU's, inch, cm, mm
+BVH_UNITS = (1.0, 0.1, CMU_SCALE, 0.0254, 0.01, 0.001)
+#: a human's longest chain of bones from the hips (to a fingertip or a toe), meters: what the guess aims at
+HUMAN_CHAIN_M = 1.1
+
+
+def guess_scale(parents, offsets) -> float:
+    """Meters per file unit of a non-CMU BVH (see the module doc): the unit of :data:`BVH_UNITS` that puts the
+    longest root-to-leaf chain of bone lengths (the root's own OFFSET excluded) nearest :data:`HUMAN_CHAIN_M`
+    on a log scale; :data:`DEFAULT_BVH_SCALE` when the bones have no length."""
+    parents = np.asarray(parents)
+    lengths = np.linalg.norm(np.asarray(offsets, dtype=np.float64), axis=-1)
+    chain = np.zeros(len(parents))
+    for j, p in enumerate(parents):   # parents come before their children
+        chain[j] = 0.0 if p < 0 else chain[p] + lengths[j]
+    longest = float(chain.max(initial=0.0))
+    if not np.isfinite(longest) or longest <= 0:
+        return DEFAULT_BVH_SCALE
+    return float(min(BVH_UNITS, key=lambda u: abs(np.log(longest * u / HUMAN_CHAIN_M))))
 CMU_BVH_MARKERS = {"LHipJoint", "RHipJoint", "LowerBack", "Spine1", "Neck1", "LeftFingerBase"}
 _CHANNELS = {"xposition", "yposition", "zposition", "xrotation", "yrotation", "zrotation"}
 _TOKEN = re.compile(r"\S+")
@@ -65,7 +88,7 @@ def read_bvh(path: str | Path, *, fps: float | None = None, scale: float | None 
     Args:
         path: the file (or just its name when ``data`` holds the content).
         fps: the true frame rate if known (overrides the header).
-        scale: meters per file unit (default: CMU factor for CMU conversions, else centimeters).
+        scale: meters per file unit (default: CMU factor for CMU conversions, else :func:`guess_scale`).
         drop_tpose: "auto" (drop a detected synthetic T-pose first frame), True (always drop frame 0)
             or False (keep every frame).
 
@@ -80,7 +103,9 @@ def read_bvh(path: str | Path, *, fps: float | None = None, scale: float | None 
         raise MotionFormatError("no MOTION section (truncated file?)", path, text.count("\n") + 1)
     table, frame_time, first_line = _parse_motion(text, m_motion.end(), h, path)
     is_cmu = is_cmu_bvh_names(h.names)
-    scale = float(CMU_SCALE if is_cmu else DEFAULT_BVH_SCALE) if scale is None else float(scale)
+    if scale is None:
+        scale = CMU_SCALE if is_cmu else guess_scale(h.parents, h.offsets)
+    scale = float(scale)
     header_fps = 1.0 / frame_time
     rounded = round(header_fps)
     if abs(header_fps - rounded) < 1e-3 * max(1.0, rounded):
@@ -121,6 +146,7 @@ def _parse_hierarchy(text: str, path, stop: int) -> _Hierarchy:
     if not re.match(r"\s*HIERARCHY\b", text):
         raise MotionFormatError("expected 'HIERARCHY' at the start of a BVH file", path, 1)
     names: list[str] = []
+    seen: set[str] = set()   # the names so far, for the repeat check (a list scan is quadratic in the joints)
     parents: list[int] = []
     offsets: list[np.ndarray] = []
     channels: list[list[str]] = []
@@ -160,9 +186,10 @@ def _parse_hierarchy(text: str, path, stop: int) -> _Hierarchy:
             elif not stack or stack[-1] < 0:
                 raise MotionFormatError("JOINT outside a joint block", path, ln)
             jname, _ = need(i + 1, "a joint name")
-            if jname in names:
+            if jname in seen:
                 raise MotionFormatError(f"joint name {jname!r} is used twice", path, ln)
             names.append(jname)
+            seen.add(jname)
             parents.append(stack[-1] if stack else -1)
             offsets.append(np.zeros(3))
             channels.append([])

@@ -57,6 +57,13 @@ def _top_influences(joints: np.ndarray, weights: np.ndarray, root: int) -> tuple
     """(V, K) influences -> the INFLUENCES largest per vertex, renormalised; a vertex without weight
     follows the root."""
     V, K = weights.shape
+    weights = np.array(weights, dtype=np.float64, copy=True)
+    # one joint named twice on a vertex (legal in UsdSkel) is one influence: its weights summed
+    for a in range(K):
+        for b in range(a + 1, K):
+            same = (joints[:, a] == joints[:, b]) & (weights[:, b] != 0)
+            weights[same, a] += weights[same, b]
+            weights[same, b] = 0.0
     if K < INFLUENCES:
         joints = np.concatenate([joints, np.zeros((V, INFLUENCES - K), dtype=joints.dtype)], axis=1)
         weights = np.concatenate([weights, np.zeros((V, INFLUENCES - K))], axis=1)
@@ -123,13 +130,13 @@ def _gltf_parts(rig) -> list:
             if a.POSITION is None or a.JOINTS_0 is None or a.WEIGHTS_0 is None:
                 continue
             try:
-                p = gltf_accessor(gltf, a.POSITION, where).astype(np.float64)
+                p = _floats(gltf, a.POSITION, where)
                 j = gltf_accessor(gltf, a.JOINTS_0, where).astype(np.int64)
                 w = _weights(gltf, a.WEIGHTS_0, where)
                 if getattr(a, "JOINTS_1", None) is not None and getattr(a, "WEIGHTS_1", None) is not None:
                     j = np.concatenate([j, gltf_accessor(gltf, a.JOINTS_1, where).astype(np.int64)], axis=1)
                     w = np.concatenate([w, _weights(gltf, a.WEIGHTS_1, where)], axis=1)
-                n = gltf_accessor(gltf, a.NORMAL, where).astype(np.float64) if a.NORMAL is not None else None
+                n = _floats(gltf, a.NORMAL, where) if a.NORMAL is not None else None
                 f = (gltf_accessor(gltf, prim.indices, where).reshape(-1) if prim.indices is not None
                      else np.arange(len(p))).astype(np.int64).reshape(-1, 3)
             except Exception as e:
@@ -153,6 +160,17 @@ def _weights(gltf, index: int, where) -> np.ndarray:
         return raw / 255.0
     if raw.dtype == np.uint16:
         return raw / 65535.0
+    return raw.astype(np.float64)
+
+
+def _floats(gltf, index: int, where) -> np.ndarray:
+    """A POSITION/NORMAL accessor as floats: normalized integers (KHR_mesh_quantization) mapped to [-1, 1] or
+    [0, 1] as the glTF spec says, other integers as their values."""
+    from motiongen.mocap.gltf import gltf_accessor
+
+    raw = gltf_accessor(gltf, index, where)
+    if raw.dtype.kind in "iu" and gltf.accessors[index].normalized:
+        return np.maximum(raw.astype(np.float64) / float(np.iinfo(raw.dtype).max), -1.0)
     return raw.astype(np.float64)
 
 

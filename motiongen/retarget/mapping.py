@@ -346,6 +346,36 @@ def settle_bvh_rig(rig: Rig, joints: dict[str, int]) -> None:
         if ref:
             rig.extra["reference_pose"] = ref
         rig.extra["up_axis_turn"] = True
+    _stand_on_the_floor(rig, joints)
+
+
+def _stand_on_the_floor(rig: Rig, joints: dict[str, int]) -> None:
+    """In place: a BVH's root OFFSET is replaced by its position channels, so the rest pose has its hips at the
+    origin and its feet a leg's length under the floor; the retargeting measures the floor from the rest pose
+    (as a glTF/USD character's rest stands on it). Lift the rest root so the lower rest ankle stands at the planted
+    ankle height, scaled to the rig's legs (the animation's root channels stay absolute in the file's frame)."""
+    from motiongen.ik import IKConfig
+    from motiongen.mocap.canonical import default_export_skeleton
+    from motiongen.core.kinematics import forward_skeleton
+
+    P = rig.rest_positions()
+    ex = default_export_skeleton()
+    _, Pe = forward_skeleton(ex, R.identity((ex.num_joints,)), np.zeros(3))
+    ei = {n: i for i, n in enumerate(ex.names)}
+
+    def leg(X, up, knee, foot):
+        return np.linalg.norm(X[knee] - X[up]) + np.linalg.norm(X[foot] - X[knee])
+
+    rig_leg = np.mean([leg(P, joints[s + "UpLeg"], joints[s + "Leg"], joints[s + "Foot"]) for s in SIDES])
+    ex_leg = np.mean([leg(Pe, ei[s + "UpLeg"], ei[s + "Leg"], ei[s + "Foot"]) for s in SIDES])
+    want = IKConfig().planted_height_m[0] * rig_leg / max(ex_leg, 1e-12)
+    lift = want - min(P[joints["LeftFoot"], 1], P[joints["RightFoot"], 1])
+    root = int(np.nonzero(rig.parents < 0)[0][0])
+    keep = {k: v for k, v in rig.extra.items() if k in ("reference_pose", "up_axis_turn")}
+    rig.rest_t = np.array(rig.rest_t, dtype=np.float64, copy=True)
+    rig.rest_t[root] += np.linalg.solve(rig.above[:3, :3], np.array([0.0, lift, 0.0]))
+    rig.extra.clear()
+    rig.extra.update(keep)
 
 
 def check_geometry(rig: Rig, joints: dict[str, int], up: np.ndarray | None = None) -> list[str]:
@@ -402,8 +432,28 @@ def map_joints(rig: Rig, map_file=None) -> JointMap:
         if problems:
             raise ValidationError(f"rig {rig.path.name}: the rest pose is not humanoid under this mapping ({'; '.join(problems)}); "
                                   "motiongen retargets biped humans only (a map file with 'trust_geometry: true' overrides this)")
+    _check_bone_lengths(rig, joints)
     used = set(joints.values())
     return JointMap(joints, source, tuple(n for j, n in enumerate(rig.names) if j not in used))
+
+
+#: the limb bones the retarget aims and solves (a canonical joint and the one it points at)
+_LIMB_BONES = (("UpLeg", "Leg", "thigh"), ("Leg", "Foot", "shin"), ("Arm", "ForeArm", "upper arm"), ("ForeArm", "Hand", "forearm"))
+
+
+def _check_bone_lengths(rig: Rig, joints: dict[str, int]) -> None:
+    """In place: a toe joint on top of its foot (a BVH toe with OFFSET 0 0 0) is left unmapped (the rig is retargeted
+    as one without toes); a limb bone with no length (a knee on its hip joint) cannot be aimed and is refused."""
+    P = rig.rest_positions()
+    size = max(float(np.linalg.norm(P[joints["Head"]] - P[joints["Hips"]])), 1e-12)
+    for side in SIDES:
+        toe = joints.get(side + "ToeBase")
+        if toe is not None and np.linalg.norm(P[toe] - P[joints[side + "Foot"]]) < 1e-4 * size:
+            del joints[side + "ToeBase"]
+        for a, b, word in _LIMB_BONES:
+            if np.linalg.norm(P[joints[side + b]] - P[joints[side + a]]) < 1e-4 * size:
+                raise ValidationError(f"rig {rig.path.name}: the {side.lower()} {word} ({rig.names[joints[side + a]]} to "
+                                      f"{rig.names[joints[side + b]]}) has no length at rest; a limb needs its joints apart")
 
 
 def _from_map_file(rig: Rig, map_file) -> tuple[dict[str, int], str, bool]:

@@ -298,6 +298,19 @@ def retarget_many(items, rig: Rig, mapping: JointMap, *, blend_s: float = PIN_BL
         if c in jm and child in jm:
             bone_swing(jm[c], c, jm[child], X[:, si[child]] - X[:, si[c]])
     solve_swings()
+    # the hands: the source's wrist turn (hand relative to forearm), expressed in the rig's forearm frame as it stands
+    # in the source's rest pose, on top of the rig's own rest wrist. (The source hand's world turn on the rig's rest
+    # hand, as the toes take it, bent an A-pose rig's wrists by its arm angle, 34-40 degrees, on every frame.)
+    for side in ("Left", "Right"):
+        fa, hand = side + "ForeArm", side + "Hand"
+        if fa in jm and hand in jm and done[jm[fa]]:
+            j_fa, j_hand = jm[fa], jm[hand]
+            swing = R.between_vectors(R.apply(A, P_rest[j_hand] - P_rest[j_fa]), src_rest[si[hand]] - src_rest[si[fa]])
+            frame = R.multiply(swing, Q_aligned[j_fa])                            # the rig's forearm in the source's rest
+            turn = R.multiply(R.inverse(G[:, si[fa]]), G[:, si[hand]])          # (T, 4) the source's wrist
+            in_rig = R.multiply(R.multiply(R.inverse(frame)[None], turn), frame[None])
+            Qw[:, j_hand] = R.multiply(R.multiply(Qw[:, j_fa], in_rig), R.multiply(R.inverse(Q_rest[j_fa]), Q_rest[j_hand])[None])
+            done[j_hand] = True
     for c in ("LeftToeBase", "RightToeBase", "LeftHand", "RightHand", "LeftFoot", "RightFoot"):
         if c in jm and not done[jm[c]]:
             Qw[:, jm[c]] = R.multiply(G[:, si[c]], Q_aligned[None, jm[c]])
@@ -716,7 +729,7 @@ def _leg_ik(anim: RigAnimation, Qw: np.ndarray, ups, legs, feet, hip, knee, ankl
     kv = knee - hip
     perp = kv - np.sum(kv * u, -1, keepdims=True) * u                             # the bend plane of the transferred leg
     perp = perp / np.maximum(np.linalg.norm(perp, axis=-1, keepdims=True), 1e-12)
-    cos_a = np.clip((l1 * l1 + D * D - l2 * l2) / (2 * l1 * D), -1.0, 1.0)
+    cos_a = np.clip((l1 * l1 + D * D - l2 * l2) / np.maximum(2 * l1 * D, 1e-12), -1.0, 1.0)
     knee_t = hip + l1[None, :, None] * (cos_a[..., None] * u + np.sqrt(1 - cos_a ** 2)[..., None] * perp)
     ankle_t = hip + D[..., None] * u
     # world rotations: swing the thigh onto hip->knee_t, the shin onto knee_t->ankle_t; the foot keeps its world turn

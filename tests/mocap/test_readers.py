@@ -1,5 +1,7 @@
 """ASF/AMC and BVH readers on real CMU excerpts, and their errors."""
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -76,11 +78,25 @@ Frame Time: 0.04
 """
 
 
+def test_bvh_units_are_read_from_the_figures_size():
+    """A BVH does not say its unit: real files of six exporters, each read at its own (Blender meters, MakeHuman
+    decimeters, CMU data under other names in CMU's unit, Biovision and Meta's inches, mocap tools' centimeters)."""
+    rigs = Path(__file__).resolve().parents[1] / "data" / "rigs"
+    expected = {"blender_rigify_basic_zup": 1.0, "makehuman_walk_zup_dm": 0.1, "animdrawings_cmu_jumping_jacks": 0.056444,
+                "bvhio_biovision_example": 0.0254, "animdrawings_fair_dab_zup": 0.0254, "animdrawings_rokoko_dance": 0.01,
+                "assimp_boxing_toes": 0.01}
+    for stem, unit in expected.items():
+        m = read_bvh(rigs / f"{stem}.bvh")
+        assert m.meta["scale_m_per_unit"] == unit, stem
+        height = np.ptp(positions(m)[0], axis=0).max()
+        assert 0.7 < height < 2.3, (stem, height)          # a person's size in meters (the first frame's extent)
+
+
 def test_bvh_generic_orders_positions_and_whitespace(tmp_path):
     p = tmp_path / "generic.bvh"
     p.write_text(BVH_GENERIC)
-    m = read_bvh(p)
-    assert m.fps == 25 and m.meta["scale_m_per_unit"] == 0.01  # not CMU: centimeters
+    m = read_bvh(p, scale=0.01)   # (a two-bone figure has no human size to read a unit from)
+    assert m.fps == 25 and m.meta["scale_m_per_unit"] == 0.01
     assert m.num_frames == 2 and m.meta["end_sites"] == {"Chest": [0.0, 0.05, 0.0]}
     pos = positions(m)
     np.testing.assert_allclose(pos[0, 0], [0.01, 0.02, 0.03])

@@ -81,6 +81,7 @@ def test_retargeted_asset_has_the_rigs_skeleton_and_follows_the_motion(name, rig
         assert fig["contact_floor_max_m"] <= max(0.01, fig["source_floor_max_m"] + 0.003) + 1e-6, fig
         out = export(anim, tmp_path / f"{name}_{i}{ext}")
         back = load_rig(out)
+        map_joints(back)   # (a BVH rig is settled by its mapping: up axis, reference pose, standing on the floor)
         # exactly the rig's skeleton: names, parents, rest transforms, the transform above the root
         assert back.names == rig.names
         np.testing.assert_array_equal(back.parents, rig.parents)
