@@ -25,14 +25,16 @@ COMMANDS: dict[str, str] = {
     "train": "Build (genmm) or train (wgan-gp, vrnn) a generator on a prepared dataset.",
     "sample": "Sample joint-position clips from a model; interpolate on the motion manifold.",
     "ik": "Solve joint rotations from a joint-positions file (debugging).",
-    "convert": "Convert a mocap file (BVH, ASF/AMC) to USD, glTF or BVH.",
-    "export": "Generate motions and write them as USD, glTF or BVH assets.",
+    "convert": "Convert a mocap file (BVH, ASF/AMC, an animated glTF/USD/FBX character) to USD, glTF, BVH or FBX.",
+    "export": "Generate motions and write them as USD, glTF, BVH or FBX assets.",
     "gallery": "Write an offline HTML page that plays every clip of an output folder (review, reject, redo).",
     "kinds": "List the kinds of motion (--kind) with the minutes of data of each.",
     "run": "Run a batch job file (YAML or JSON).",
     "schema": "Print the JSON Schema of job files or manifests.",
     "eval": "Evaluate models against real CMU motion (FID, diversity, foot skating, ...).",
     "preview": "Draw stick-figure previews of any motion source (PNG grid, GIF, MP4).",
+    "setup": "Install what an optional feature runs beside motiongen (setup fbx: Blender's bpy, for FBX).",
+    "blender-addon": "Write the Blender add-on (a motiongen panel in the 3D view) as an extension zip.",
 }
 
 
@@ -43,10 +45,11 @@ class LazyGroup(click.Group):
     def get_command(self, ctx, name):
         if name not in COMMANDS:
             return None
+        module_name = f"motiongen.commands.{name.replace('-', '_')}"
         try:
-            module = importlib.import_module(f"motiongen.commands.{name}")
+            module = importlib.import_module(module_name)
         except ModuleNotFoundError as e:
-            if e.name == f"motiongen.commands.{name}":
+            if e.name == module_name:
                 return _unavailable(name)
             raise
         return module.command

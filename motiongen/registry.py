@@ -19,7 +19,7 @@ class FormatSpec:
     """One asset format.
 
     Attributes:
-        name: registry key (``"usd"``, ``"usdz"``, ``"gltf"``, ``"glb"``, ``"bvh"``).
+        name: registry key (``"usd"``, ``"usdz"``, ``"gltf"``, ``"glb"``, ``"bvh"``, ``"fbx"``).
         extensions: lower-case file extensions with the dot; the first is the default.
         aliases: other names a user may give for one of its extensions (``{"usda": ".usda"}``).
         module: dotted path of the writer module (``gather(motion, *, mesh, metadata, **options)`` and
@@ -31,7 +31,11 @@ class FormatSpec:
         rig_format: the rig format (:attr:`motiongen.retarget.Rig.format`) this writer keeps natively: a rig
             read from such a file is written by the module's ``gather_rig(anim, metadata=)`` (and
             ``fast_rig_bytes``, when it has one) with the rig's own document; every other rig goes
-            through the Motion writer (:mod:`motiongen.exporters.rig`). None: no native rig path.
+            through the Motion writer (:mod:`motiongen.exporters.rig`). None: no native rig path. (FBX
+            names "gltf": its writer converts a glTF rig's own document, and an FBX character is loaded as
+            one, :mod:`motiongen.retarget.fbx`.)
+        check: ``module:function`` that raises a MotiongenError when the format cannot be written on this
+            machine (a tool it runs is missing); requests call it before any work. None: always writable.
     """
 
     name: str
@@ -43,11 +47,18 @@ class FormatSpec:
     aliases: dict[str, str] = field(default_factory=dict)
     options: tuple[str, ...] = ()
     rig_format: str | None = None
+    check: str | None = None
 
     def read(self, path):
         """Read a written file back through the format's own library (``ReadBack``)."""
         module, _, fn = self.reader.partition(":")
         return getattr(importlib.import_module(module), fn)(path)
+
+    def check_available(self) -> None:
+        """Raise a MotiongenError (one line: what to install) when this format cannot be written here."""
+        if self.check is not None:
+            module, _, fn = self.check.partition(":")
+            getattr(importlib.import_module(module), fn)()
 
 
 FORMATS: dict[str, FormatSpec] = {
@@ -62,6 +73,9 @@ FORMATS: dict[str, FormatSpec] = {
     "bvh": FormatSpec("bvh", (".bvh",), "motiongen.exporters.bvh", "motiongen.exporters.readback:read_bvh", False,
                       "Biovision hierarchy; centimeters by default, CMU units for CMU skeletons (scale= meters per unit)",
                       options=("scale",), rig_format="bvh"),
+    "fbx": FormatSpec("fbx", (".fbx",), "motiongen.exporters.fbx", "motiongen.exporters.readback:read_fbx", True,
+                      "Autodesk FBX 7.4 binary, through Blender's own FBX exporter (Unity, Unreal; needs `motiongen setup fbx`)",
+                      rig_format="gltf", check="motiongen.exporters.fbx:check_available"),
 }
 
 #: Every name a user may give as a format (registry names and aliases) -> (format name, extension written).

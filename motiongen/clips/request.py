@@ -239,6 +239,19 @@ def rig_target(rig, rig_map=None) -> RigTarget:
 _ASKS = {"kind": "a kind of motion", "sequence": "a sequence of kinds", "prompt": "a prompt", "loop": "a seamless loop"}
 
 
+def _check_formats(formats) -> None:
+    """Each format can be written here (one that runs a tool, FBX's Blender, says how to install it), before any work."""
+    from motiongen.registry import spec_for_choice
+
+    for name in formats:
+        spec = spec_for_choice(name)
+        try:
+            if spec is not None:
+                spec.check_available()
+        except MotiongenError as e:
+            raise RequestError("formats", str(e)) from None
+
+
 def build_request(group, *, device: str = "cpu") -> ClipRequest:
     """The validated request of an :class:`~motiongen.schemas.job.AssetGroup` (its rig and rig map as
     absolute paths, or relative to the current folder). Raises :class:`RequestError` naming the field."""
@@ -257,6 +270,7 @@ def build_request(group, *, device: str = "cpu") -> ClipRequest:
         raise RequestError("seeds", f"'seeds' has {len(group.seeds)} entries but count is {group.count}")
     if len(set(group.formats)) != len(group.formats):
         raise RequestError("formats", "formats must not repeat")
+    _check_formats(group.formats)
 
     generator, ckpt = checkpoint_facts(group.model)
     cls = generator_class(generator)

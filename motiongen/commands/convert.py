@@ -66,7 +66,7 @@ def command(source, dest, fps, source_fps, start, end, scale, asf, fmt, bvh_scal
     if end is not None and end <= start:
         raise click.BadParameter(f"--end ({end}) must be greater than --start ({start})", param_hint="--end")
 
-    animated_rig = source.suffix.lower() in (".glb", ".gltf", ".usd", ".usda", ".usdc", ".usdz")
+    animated_rig = source.suffix.lower() in (".glb", ".gltf", ".usd", ".usda", ".usdc", ".usdz", ".fbx")
     if animated_rig and not (canonical or rig is not None):
         raise click.BadParameter(f"{source.name} is an animated character: give --rig (or --canonical) to convert its motion",
                                  param_hint="IN")

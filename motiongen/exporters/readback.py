@@ -8,6 +8,8 @@ Each reader returns a :class:`ReadBack`: joint names, key times (seconds) and wo
 * glTF: pygltflib parses the file; forward kinematics of the node TRS data at every sampler key
   (our own FK from node data, not the writer's arrays).
 * BVH: :meth:`motiongen.exporters.bvh.BVHDocument.parse` and FK of the channels.
+* FBX: Blender's FBX importer (:mod:`motiongen.blender`), the armature evaluated by Blender at every
+  frame of its take: bone heads in the world, turned from Blender's Z up to +Y up.
 
 Importing this module imports no optional library; each reader imports its own.
 """
@@ -288,6 +290,33 @@ def read_bvh(path: str | os.PathLike, scale: float | None = None) -> ReadBack:
 def bvh_joint_world_positions(path: str | os.PathLike, scale: float | None = None) -> np.ndarray:
     """(T, J, 3) world joint positions (meters) of a BVH file, joints in file order."""
     return read_bvh(path, scale).positions
+
+
+# --------------------------------------------------------------------------------------------------
+# FBX
+
+
+def read_fbx(path: str | os.PathLike) -> ReadBack:
+    """Joint world positions of an FBX file's armature at every frame of its take, evaluated by Blender
+    (its FBX importer, then ``scene.frame_set`` per frame); meters, +Y up; fps from the file's time mode.
+    A file Blender cannot read raises MotionFormatError (one line)."""
+    import tempfile
+
+    from motiongen import blender
+    from motiongen.errors import MotionFormatError
+
+    with tempfile.TemporaryDirectory(prefix="motiongen-fbx-") as work:
+        out = Path(work) / "positions.npy"
+        try:
+            info = blender.call("read_fbx", feature="reading FBX", fbx=str(Path(path).resolve()), out=str(out))
+        except blender.BlenderMissing:
+            raise
+        except blender.BlenderError as e:
+            raise MotionFormatError(str(e).removeprefix(f"{Path(path).resolve()}: "), path) from None
+        positions = np.load(out)
+    fps = float(info["fps"])
+    times = np.arange(len(positions)) / fps
+    return ReadBack(tuple(info["names"]), times, positions, fps, np.array(info["parents"]))
 
 
 def read_asset(path: str | os.PathLike) -> ReadBack:

@@ -110,6 +110,9 @@ def load_rig(path: str | Path) -> Rig:
         return _load_usd(path)
     if ext == ".bvh":
         return _load_bvh(path)
+    if ext == ".fbx":   # through Blender's FBX importer, as a glTF rig (motiongen/retarget/fbx.py)
+        from motiongen.retarget.fbx import load_fbx
+        return load_fbx(path, _load_gltf)
     raise MotionFormatError(f"{path}: a rig must be a glTF/glb, USD or BVH file, not {ext or 'a file without extension'}", path)
 
 
