@@ -49,3 +49,38 @@ def pytest_runtest_makereport(item, call):
         return
     report.outcome = "failed"
     report.longrepr = f"skipped under CI, which allows only the shared-data skips: {reason}"
+
+
+# FBX is written and read by Blender (motiongen.blender), in a Python of its own with bpy: `make test` installs
+# it (.venv-bpy) and points MOTIONGEN_BPY_PYTHON at it. Every test that touches FBX — tests/fbx, and the
+# registry-wide tests' fbx cases — carries the `fbx` marker; where no bpy is found they skip (under CI, a skip
+# is a failure: CI must have Blender).
+NO_BPY = "Blender's bpy is not installed (motiongen setup fbx, or MOTIONGEN_BPY_PYTHON)"
+
+
+def _uses_fbx(item) -> bool:
+    if item.get_closest_marker("fbx") is not None:
+        return True
+    params = getattr(getattr(item, "callspec", None), "params", {})
+    return any(isinstance(v, str) and v.lower() in ("fbx", ".fbx") for v in params.values())
+
+
+def pytest_collection_modifyitems(config, items):
+    for item in items:
+        if _uses_fbx(item) and item.get_closest_marker("fbx") is None:
+            item.add_marker(pytest.mark.fbx)
+
+
+def has_bpy() -> bool:
+    from motiongen.blender import BlenderMissing, bpy_python
+
+    try:
+        bpy_python()
+    except BlenderMissing:
+        return False
+    return True
+
+
+def pytest_runtest_setup(item):
+    if item.get_closest_marker("fbx") is not None and item.get_closest_marker("no_bpy_needed") is None and not has_bpy():
+        pytest.skip(NO_BPY)

@@ -27,6 +27,7 @@ from __future__ import annotations
 import datetime
 import json
 import os
+import re
 import sys
 import traceback
 
@@ -68,8 +69,9 @@ def _import_fbx(path: str, **options):
     try:
         result = bpy.ops.import_scene.fbx(filepath=path, **options)
     except Exception as e:   # the importer raises on damaged files
-        msg = " ".join(str(e).split())
-        raise UserError(f"{path}: Blender's FBX importer cannot read it ({msg[:200]})") from None
+        msg = " ".join(str(e).split()).removeprefix("Error: ")
+        inner = re.match(r"Couldn't open file '.*' \((.*)\)$", msg)   # the importer's wrapper names the path again
+        raise UserError(f"{path}: Blender's FBX importer cannot read it ({(inner.group(1) if inner else msg)[:200]})") from None
     if "FINISHED" not in result:
         raise UserError(f"{path}: Blender's FBX importer cannot read it")
     return [o for o in bpy.data.objects if o not in before]

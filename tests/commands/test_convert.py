@@ -99,7 +99,7 @@ def test_overwrite(tmp_path, capsys, bvh):
 
 
 def test_errors_are_one_line(tmp_path, capsys, bvh):
-    code, _, err = run([bvh, tmp_path / "a.fbx"], capsys)
+    code, _, err = run([bvh, tmp_path / "a.abc"], capsys)
     assert code == 1 and ".usda" in err and ".glb" in err and err.count("\n") == 1
     code, _, err = run([bvh, tmp_path / "a.usda", "--start", "100"], capsys)
     assert code == 1 and "outside" in err and "60 frames" in err

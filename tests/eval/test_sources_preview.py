@@ -46,8 +46,8 @@ def test_gif_preview(cmu_dir, tmp_path):
 
 
 def test_bad_source(tmp_path):
-    (tmp_path / "x.fbx").write_text("")
+    (tmp_path / "x.abc").write_text("")
     from motiongen.errors import MotiongenError
 
     with pytest.raises(MotiongenError, match="cannot preview"):
-        read_positions(tmp_path / "x.fbx")
+        read_positions(tmp_path / "x.abc")

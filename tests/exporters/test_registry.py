@@ -33,7 +33,7 @@ def test_import_is_light():
 
 
 def test_registry_contents():
-    assert [s.name for s in formats()] == ["usd", "usdz", "gltf", "glb", "bvh"]
+    assert [s.name for s in formats()] == ["usd", "usdz", "gltf", "glb", "bvh", "fbx"]
     assert FORMATS["usd"].extensions == (".usd", ".usda", ".usdc")  # .usd first: what --format usd writes
     assert format_for_path("a/b/C.USDZ").name == "usdz"
     assert format_for_path("x.gltf").name == "gltf" and format_for_path("x.glb").name == "glb"
@@ -44,13 +44,13 @@ def test_registry_contents():
 
 def test_unknown_extension_lists_the_known_ones(tmp_path, motion):
     with pytest.raises(ExportError) as e:
-        export(motion, tmp_path / "clip.fbx")
-    for ext in (".usda", ".usdz", ".glb", ".gltf", ".bvh"):
+        export(motion, tmp_path / "clip.abc")
+    for ext in (".usda", ".usdz", ".glb", ".gltf", ".bvh", ".fbx"):
         assert ext in str(e.value)
     with pytest.raises(ExportError, match="known extensions"):
         export(motion, tmp_path / "noext")
     with pytest.raises(ExportError, match="unknown export format"):
-        export(motion, tmp_path / "a.usda", format="fbx")
+        export(motion, tmp_path / "a.usda", format="abc")
     with pytest.raises(ExportError, match="writes .glb"):
         export(motion, tmp_path / "a.usda", format="glb")
     assert leftovers(tmp_path) == []
@@ -232,8 +232,18 @@ def _check_bvh(path):
     return "Frame Time: 0.5\n" in path.read_text()
 
 
+def _edit_fbx(doc):
+    doc.metadata["edited"] = True   # the FBXDocument: stored as the armature's 'motiongen' user property
+
+
+def _check_fbx(path):
+    from motiongen import blender
+
+    return '"edited": true' in (blender.call("read_fbx", fbx=str(path), out=str(path.with_suffix(".npy")))["metadata"] or "")
+
+
 HOOKS = {"usd": (_edit_usd, _check_usd), "usdz": (_edit_usd, _check_usd), "gltf": (_edit_gltf, _check_gltf),
-         "glb": (_edit_gltf, _check_gltf), "bvh": (_edit_bvh, _check_bvh)}
+         "glb": (_edit_gltf, _check_gltf), "bvh": (_edit_bvh, _check_bvh), "fbx": (_edit_fbx, _check_fbx)}
 
 
 def test_every_format_has_a_hook_test():

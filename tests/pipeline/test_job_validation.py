@@ -37,7 +37,7 @@ def test_schema_command_prints_it():
         ({"assets": [{"count": "many"}]}, "assets[0].count", "integer"),
         ({"assets": [{"count": -3}]}, "assets[0].count", "greater than or equal to 1"),
         ({"assets": [{"seconds": 0}]}, "assets[0].seconds", "seconds must be positive"),
-        ({"assets": [{"formats": ["fbx"]}]}, "assets[0].formats[0]", "usd"),
+        ({"assets": [{"formats": ["obj"]}]}, "assets[0].formats[0]", "usd"),
         ({"assets": []}, "assets", "at least 1"),
         ({"assets": [{"name": "{model}_{colour}"}]}, "assets[0].name", "unknown field {colour}"),
         ({"assets": [{}], "version": 2}, "version", "1"),
