@@ -1,6 +1,6 @@
 """Render exported clips in Blender (headless, Workbench on the CPU) as contact sheets, to look at them.
 
-Each clip is imported with Blender's own importer (glTF/glb, USD or BVH), a floor and a following
+Each clip is imported with Blender's own importer (glTF/glb, USD, BVH or FBX), a floor and a following
 camera are added, and frames every ``--step`` seconds are rendered side by side into one PNG per clip
 (with a close-up row of the feet, where skating and sinking show first).
 
@@ -30,6 +30,8 @@ def _import(bpy, path: Path):
         bpy.ops.wm.usd_import(filepath=str(path))
     elif ext == ".bvh":
         bpy.ops.import_anim.bvh(filepath=str(path), axis_forward="Z", axis_up="Y", global_scale=0.056444)
+    elif ext == ".fbx":
+        bpy.ops.import_scene.fbx(filepath=str(path), anim_offset=0.0)
     else:
         raise SystemExit(f"{path}: cannot import {ext}")
     arm = next(o for o in bpy.context.scene.objects if o.type == "ARMATURE")
@@ -38,7 +40,7 @@ def _import(bpy, path: Path):
 
 def _hips_world(arm, frame, scene):
     scene.frame_set(frame)
-    bone = arm.pose.bones.get("Hips") or arm.pose.bones[0]
+    bone = next((arm.pose.bones[n] for n in ("Hips", "pelvis", "hips", "mixamorig:Hips") if n in arm.pose.bones), arm.pose.bones[0])
     return arm.matrix_world @ bone.head
 
 
@@ -80,8 +82,16 @@ def render_clip(path: Path, out: Path, step_s: float = 0.5, size=(320, 400)):
     from PIL import Image
 
     _clear(bpy)
-    scene = bpy.context.scene
     arm = _import(bpy, path)
+    return render_armature(arm, out, step_s, size)
+
+
+def render_armature(arm, out: Path, step_s: float = 0.5, size=(320, 400)):
+    """The contact sheet of an armature already in the scene, over its action's frames."""
+    import bpy
+    from PIL import Image
+
+    scene = bpy.context.scene
     for o in scene.objects:
         if o.type == "MESH":
             o.color = (0.85, 0.55, 0.35, 1.0)

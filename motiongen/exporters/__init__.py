@@ -1,7 +1,8 @@
-"""Writers for motion assets: UsdSkel (.usda/.usdc/.usd/.usdz), glTF 2.0 (.gltf/.glb) and BVH.
+"""Writers for motion assets: UsdSkel (.usda/.usdc/.usd/.usdz), glTF 2.0 (.gltf/.glb), BVH and FBX.
 
 One module per format (:mod:`~motiongen.exporters.usd`, :mod:`~motiongen.exporters.gltf`,
-:mod:`~motiongen.exporters.bvh`), listed once in :data:`motiongen.registry.FORMATS` (the trimesh
+:mod:`~motiongen.exporters.bvh`, :mod:`~motiongen.exporters.fbx`: Blender's FBX exporter, run in a Python of
+its own by :mod:`motiongen.blender`), listed once in :data:`motiongen.registry.FORMATS` (the trimesh
 ``exchange/`` pattern). usd-core, pygltflib and trimesh are required dependencies; importing this
 package imports none of them (nor torch): a format's module and its library are imported when that
 format is used.
@@ -99,7 +100,8 @@ def export(
             ``motion.meta``; USD stores it in the layer's and SkelRoot's customData, glTF in
             ``asset.extras``. BVH has no place for it.
         on_document: ``callable(doc) -> doc or None``, called with the gathered native document
-            (``Usd.Stage`` / ``pygltflib.GLTF2`` / ``BVHDocument``) before writing; a returned
+            (``Usd.Stage`` / ``pygltflib.GLTF2`` / ``BVHDocument`` / FBX: the ``FBXDocument`` Blender will
+            convert) before writing; a returned
             object replaces the document.
         **options: format-specific options (BVH: ``scale`` meters per file unit).
 
