@@ -51,7 +51,8 @@ def test_fbx_character_as_rig_keeps_names_and_mesh_and_moves_like_the_glb(rigs, 
         rb = read_asset(path)
         assert set(rb.names) == names and rb.positions.shape == (120, 65, 3)
         ang = limb_angles(rb.positions, ref.positions, rb.names, ref.names, UE_LIMBS)
-        print(f"{ext}: limb directions vs the glb character: median {np.median(ang):.4f} deg, max {ang.max():.4f} deg")
+        with capsys.disabled():
+            print(f"{ext}: limb directions vs the glb character: median {np.median(ang):.4f} deg, max {ang.max():.4f} deg")
         assert np.median(ang) <= 2.0 and ang.max() <= 10.0
     # the mesh: FBX (its own meshes, skinned), glb (Blender's glTF of the character), USD (its body)
     scene = assimp_read.read(tmp_path / "fbxrig" / "genmm_3_0000.fbx", tmp_path)
@@ -81,7 +82,8 @@ def test_convert_an_animated_fbx_take(rigs, tmp_path, capsys):
     a, b = outs[".fbx"], outs[".glb"]
     assert a.positions.shape == b.positions.shape and a.fps == pytest.approx(24.0, abs=1e-3) and b.fps == pytest.approx(24.0, abs=1e-3)
     ang = limb_angles(a.positions, b.positions, a.names, b.names, UE_LIMBS)
-    print(f"FBX take vs glb take: median {np.median(ang):.3f} deg, max {ang.max():.3f} deg")
+    with capsys.disabled():
+        print(f"FBX take vs glb take: median {np.median(ang):.3f} deg, max {ang.max():.3f} deg")
     assert np.median(ang) <= 2.0 and ang.max() <= 10.0
     # and an FBX take written as FBX on an FBX character
     code, stdout, err = _cli(["convert", rigs / "blender_rigify_basic.fbx", tmp_path / "hero.fbx", "--rig",
