@@ -25,6 +25,7 @@ Blender's glTF importer and exporter convert):
 from __future__ import annotations
 
 import datetime
+import hashlib
 import json
 import os
 import re
@@ -112,13 +113,21 @@ def _skinned_meshes(objects, arm):
     return out
 
 
-def _deterministic_fbx_header():
-    """Blender's FBX exporter stamps the file with the time of day; stamp it with the epoch instead, so that
-    the same scene gives the same bytes."""
-    from io_scene_fbx import export_fbx_bin
+def _stable_hash(key) -> int:
+    return int.from_bytes(hashlib.sha256(repr(key).encode()).digest()[:8], "little", signed=True)
 
+
+def _deterministic_fbx():
+    """The same scene gives the same bytes: Blender's FBX exporter stamps the file with the time of day (here
+    the epoch) and derives its object ids from Python's ``hash``, which differs between processes (here a
+    SHA-256 of the key), remembering them across exports (here forgotten before each)."""
+    from io_scene_fbx import export_fbx_bin, fbx_utils
+
+    fbx_utils._keys_to_uuids.clear()
+    fbx_utils._uuids_to_keys.clear()
     if getattr(export_fbx_bin.fbx_header_elements, "_motiongen", False):
         return
+    fbx_utils.hash = _stable_hash   # the module's global 'hash' shadows the builtin inside fbx_utils only
     original = export_fbx_bin.fbx_header_elements
 
     def header(root, scene_data, time=None):
@@ -159,7 +168,7 @@ def _export_fbx(out: str, arm, meshes, *, frames: int, fps: float, metadata: str
     bpy.context.view_layer.objects.active = arm
     if metadata:
         arm["motiongen"] = metadata
-    _deterministic_fbx_header()
+    _deterministic_fbx()
     scene.name = name or "motiongen"   # the take (animation stack) is named after the scene
     result = bpy.ops.export_scene.fbx(filepath=out, **FBX_EXPORT)
     if "FINISHED" not in result or not os.path.isfile(out):

@@ -13,8 +13,9 @@ What the file says (checked by ``tests/fbx``): Y up, the character facing +Z, X 
 as motiongen's world); ``UnitScaleFactor`` 100 (1 unit = 1 m = 100 cm), objects at scale 1;
 ``TimeMode`` and ``CustomFrameRate`` the clip's fps; the take named after the clip, frames 0..T-1 (a
 loop's T frames, the last not repeating the first, as in USD and BVH); motiongen's metadata as the
-armature's ``motiongen`` user property (JSON). Blender's exporter stamps no time of day here: the same
-clip gives the same bytes with the same Blender (``bpy`` version).
+armature's ``motiongen`` user property (JSON). The worker fixes the exporter's time stamp and its object ids
+(Blender derives them from Python's per-process ``hash``): the same clip gives the same bytes with the same
+Blender (``bpy`` version), in any process.
 
 The document an ``on_document`` hook gets is :class:`FBXDocument`: the glb that Blender will convert
 (a ``pygltflib.GLTF2``), its fps and frame count, which the hook may edit.

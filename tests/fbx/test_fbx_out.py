@@ -82,8 +82,13 @@ def test_other_rates_and_loops_keep_their_frames(tmp_path, assimp, fps, loop):
 def test_same_clip_same_bytes_and_skeleton_only(tmp_path):
     import motiongen
 
+    from motiongen import blender
+
     motion = motiongen.generate(count=1, seconds=1.5, seed=2)[0]
-    a, b = export(motion, tmp_path / "a.fbx"), export(motion, tmp_path / "b.fbx")
+    a = export(motion, tmp_path / "a.fbx")
+    export(motiongen.generate(count=1, seconds=1.5, seed=9)[0], tmp_path / "other.fbx")   # another export between
+    blender.stop()                                    # and another Blender process: its own hash seed
+    b = export(motion, tmp_path / "b.fbx")
     assert a.read_bytes() == b.read_bytes()
     bare = read_fbx(export(motion, tmp_path / "bare.fbx", mesh=None))
     facts = fbx_facts(tmp_path / "bare.fbx", tmp_path)
