@@ -149,20 +149,25 @@ class Rig:
 
 
 def load_rig(path: str | Path) -> Rig:
-    """The rig of a skinned glTF/glb, a USD file with a UsdSkel Skeleton, or a BVH file (checked: see
-    the module doc); raises MotionFormatError naming the file."""
+    """The rig of a skinned glTF/glb, a USD file with a UsdSkel Skeleton, a BVH file (checked: see the module
+    doc) or an FBX character (read by Blender's FBX importer, then as its glTF); raises MotionFormatError naming
+    the file."""
     path = Path(path)
     if not path.is_file():
         raise MotionFormatError("no such rig file", path)
     ext = path.suffix.lower()
-    if ext not in (".glb", ".gltf", ".usd", ".usda", ".usdc", ".usdz", ".bvh"):
-        raise MotionFormatError(f"a rig must be a glTF/glb, USD or BVH file, not {ext or 'a file without extension'}", path)
+    if ext not in (".glb", ".gltf", ".usd", ".usda", ".usdc", ".usdz", ".bvh", ".fbx"):
+        raise MotionFormatError(f"a rig must be a glTF/glb, USD, BVH or FBX file, not {ext or 'a file without extension'}", path)
     _check_size(path, path)
     with np.errstate(all="ignore"):   # bad numbers are found and refused, not warned about
         if ext in (".glb", ".gltf"):
             rig = _load_gltf(path)
         elif ext == ".bvh":
             rig = _load_bvh(path)
+        elif ext == ".fbx":   # through Blender's FBX importer, as a glTF rig (motiongen/retarget/fbx.py)
+            from motiongen.retarget.fbx import load_fbx
+
+            rig = load_fbx(path, _load_gltf)
         else:
             rig = _load_usd(path)
         _check_rest(rig)
