@@ -261,3 +261,132 @@ def longest_verbatim_runs(poses: np.ndarray, ref_poses: np.ndarray, ref_trial: n
     last_break = np.maximum.accumulate(np.where(cont, 0, pos), axis=1)
     run = np.where(cont, pos - last_break, 0)
     return np.where(taken.any(axis=1), run.max(axis=1) + 1, 0)
+
+
+# ------------------------------------------------------------------------------------------------
+# Kinetics: timing and speed profiles (issue 23)
+
+#: the feature joints the hips-line (pelvis) facing is read from
+_LEFT_HIP, _RIGHT_HIP = FEATURE_JOINTS.index("LeftUpLeg"), FEATURE_JOINTS.index("RightUpLeg")
+#: frames of the centred difference that gives the root's velocity (0.3 s at 30 fps: about half a run
+#: stride, so the sideways sway of a gait averages out and a run's flight phases are kept)
+PACE_SPAN_FRAMES = 9
+#: root speed (m/s) above which a frame counts as travelling, for the facing-vs-travel angle
+MOVING_MPS = 0.5
+#: mean joint speed (m/s) under which a frame counts as held (the long-clip benchmark's "still")
+HOLD_MPS = 0.1
+
+
+def kinetic_features(positions: np.ndarray, fps: float) -> np.ndarray:
+    """(N, 3·J + 4) kinetic features of clips (N, T, J, 3) m (J = 19 feature joints, T ≥ 3), after Onuma
+    et al.'s kinetic features: per joint the mean and std of its speed (m/s, world) and its mean
+    |acceleration| (m/s², second differences); the root's (Hips') horizontal speed, mean and std (m/s);
+    the heading's yaw rate, mean |rate| and std (rad/s). No poses: only how fast things move and change."""
+    from motiongen.represent.features import heading_angles
+
+    p = np.asarray(positions, dtype=np.float64)
+    if p.ndim != 4 or p.shape[1] < 3:
+        raise ValidationError(f"kinetic features need clips (N, T >= 3, J, 3), got shape {p.shape}")
+    speed = np.linalg.norm(np.diff(p, axis=1), axis=-1) * fps                 # (N, T-1, J)
+    accel = np.linalg.norm(np.diff(p, n=2, axis=1), axis=-1) * fps ** 2       # (N, T-2, J)
+    root = np.linalg.norm(np.diff(p[:, :, 0, [0, 2]], axis=1), axis=-1) * fps  # (N, T-1)
+    yaw = np.stack([np.diff(np.unwrap(heading_angles(clip))) * fps for clip in p])   # (N, T-1)
+    return np.concatenate([speed.mean(axis=1), speed.std(axis=1), accel.mean(axis=1),
+                           np.stack([root.mean(axis=1), root.std(axis=1), np.abs(yaw).mean(axis=1), yaw.std(axis=1)], axis=1)],
+                          axis=1)
+
+
+def root_velocity_xz(positions: np.ndarray, fps: float, *, span: int = PACE_SPAN_FRAMES) -> np.ndarray:
+    """(N, T - span + 1, 2) the Hips' horizontal (x, z) velocity, m/s, of clips (N, T, 19, 3): the
+    displacement over ``span`` frames (a centred difference; value k is at frame k + (span - 1) / 2)."""
+    p = np.asarray(positions, dtype=np.float64)
+    if p.shape[1] < span:
+        raise ValidationError(f"root velocity over {span} frames needs clips of at least {span} frames, got {p.shape[1]}")
+    root = p[:, :, 0, :][..., [0, 2]]
+    return (root[:, span - 1:] - root[:, :p.shape[1] - span + 1]) * fps / (span - 1)
+
+
+def pelvis_facing_xz(positions: np.ndarray) -> np.ndarray:
+    """(N, T, 2) unit horizontal (x, z) direction the pelvis faces: up × (RightUpLeg → LeftUpLeg)
+    (at rest the hips line is +X, the character's left, and it faces +Z)."""
+    p = np.asarray(positions, dtype=np.float64)
+    across = p[:, :, _LEFT_HIP] - p[:, :, _RIGHT_HIP]
+    f = np.stack([-across[..., 2], across[..., 0]], axis=-1)
+    return f / np.maximum(np.linalg.norm(f, axis=-1, keepdims=True), 1e-9)
+
+
+def pace_and_facing(positions: np.ndarray, fps: float, *, span: int = PACE_SPAN_FRAMES,
+                    moving_mps: float = MOVING_MPS) -> tuple[np.ndarray, np.ndarray]:
+    """Per frame of clips (N, T, 19, 3): (root speed (N, T'), m/s; angle between the pelvis facing and
+    the direction of travel (N, T'), degrees in [0, 180], NaN where the root moves slower than
+    ``moving_mps``), T' = T - span + 1 (see :func:`root_velocity_xz`). 0° walks forward, 90° sideways
+    (crab-like), 180° backwards."""
+    v = root_velocity_xz(positions, fps, span=span)
+    speed = np.linalg.norm(v, axis=-1)
+    h = (span - 1) // 2
+    facing = pelvis_facing_xz(positions)[:, h:h + v.shape[1]]
+    cos = np.sum(facing * v, axis=-1) / np.maximum(speed, 1e-9)
+    angle = np.degrees(np.arccos(np.clip(cos, -1.0, 1.0)))
+    return speed, np.where(speed > moving_mps, angle, np.nan)
+
+
+def longest_hold_frames(positions: np.ndarray, fps: float, *, speed_mps: float = HOLD_MPS) -> np.ndarray:
+    """(N,) frames of each clip's (N, T, J, 3) longest frozen hold: consecutive frame steps whose mean
+    joint speed (m/s, world) stays under ``speed_mps`` (a run of k such steps spans k + 1 frames; 0
+    when there is none)."""
+    p = np.asarray(positions, dtype=np.float64)
+    still = np.linalg.norm(np.diff(p, axis=1), axis=-1).mean(axis=2) * fps < speed_mps    # (N, T-1)
+    out = np.zeros(len(p), dtype=np.int64)
+    for n, row in enumerate(still):
+        best = run = 0
+        for s in row:
+            run = run + 1 if s else 0
+            best = max(best, run)
+        out[n] = best + 1 if best else 0
+    return out
+
+
+# ------------------------------------------------------------------------------------------------
+# Loop seams, per joint
+
+
+#: a seam's change may exceed the p95 by this much (m) and pass: rounding, for joints that do not move
+SEAM_TOLERANCE_M = 1e-6
+
+
+def loop_seam(positions: np.ndarray, travel=None) -> dict:
+    """The seam of one loop (T, J, 3) m world (frames 0..T-1 are a cycle: frame T would be frame 0 moved
+    by ``travel`` (3,) m, the root's move per cycle, as in :mod:`motiongen.ik.loop`), per joint:
+
+    * ``pose`` (J,): the position change of the seam step (last frame -> first frame + travel), m/frame;
+    * ``velocity`` (J,): the larger of the two velocity changes (|second difference|, m/frame²) at the
+      frames either side of the seam;
+    * ``pose_p95``, ``velocity_p95`` (J,): the 95th percentile of the same changes over the clip's
+      other frames (its own ordinary frame-to-frame changes);
+    * ``ordinary_pose``, ``ordinary_velocity`` (J,): the same two figures at the middle frame (an
+      ordinary frame measured as the seam is: how often an ordinary frame passes the same test);
+    * ``within``, ``ordinary_within`` (bool): both changes within the p95 at every joint (to
+      :data:`SEAM_TOLERANCE_M`).
+
+    A perfect loop can fail this: a seam that falls where the motion is fastest (or turns hardest) is in
+    the clip's top 5 % by construction; the ordinary frame's figure is the base rate.
+    """
+    P = np.asarray(positions, dtype=np.float64)
+    if P.ndim != 3 or P.shape[0] < 8:
+        raise ValidationError(f"a loop seam needs positions (T >= 8, J, 3), got shape {P.shape}")
+    T = P.shape[0]
+    off = np.zeros(3) if travel is None else np.asarray(travel, dtype=np.float64).reshape(3)
+    Q = np.concatenate([P, P[:1] + off])                                       # (T+1): step t is frame t -> t+1
+    step = np.linalg.norm(np.diff(Q, axis=0), axis=-1)                         # (T, J); step T-1 is the seam
+    R = np.concatenate([P[-1:] - off, P, P[:1] + off])                         # (T+2)
+    acc = np.linalg.norm(R[2:] - 2 * R[1:-1] + R[:-2], axis=-1)                # (T, J): at frame t
+    pose_p95 = np.percentile(step[:T - 1], 95, axis=0)
+    vel_p95 = np.percentile(acc[1:T - 1], 95, axis=0)
+    seam_pose, seam_vel = step[T - 1], np.maximum(acc[0], acc[T - 1])
+    m = T // 2
+    ord_pose, ord_vel = step[m], np.maximum(acc[m], acc[m + 1])
+    tol = SEAM_TOLERANCE_M
+    return {"pose": seam_pose, "velocity": seam_vel, "pose_p95": pose_p95, "velocity_p95": vel_p95,
+            "ordinary_pose": ord_pose, "ordinary_velocity": ord_vel,
+            "within": bool(np.all(seam_pose <= pose_p95 + tol) and np.all(seam_vel <= vel_p95 + tol)),
+            "ordinary_within": bool(np.all(ord_pose <= pose_p95 + tol) and np.all(ord_vel <= vel_p95 + tol))}
