@@ -65,7 +65,7 @@ class RunSummary:
         lines = ["  ".join(c.ljust(w) for c, w in zip(r, widths)) for r in rows]
         if self.written:
             lines.append("IK err: distance of the solved joints from the generated targets (normal: mean about 1-2 mm; "
-                         "the max, a few cm, is where a blend shortens a limb for some frames or a foot is moved onto its plant)")
+                         "the max, a few cm, is where the foot cleanup moves a foot onto its plant, and its knee with it)")
         lines.append(f"written {len(self.written)}, already complete {self.skipped}, failed {len(self.failed)}, "
                      f"{self.seconds:.1f} s -> {self.out_dir}")
         if self.rejected_removed:

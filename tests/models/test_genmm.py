@@ -207,6 +207,19 @@ def test_limbs_keep_their_length_through_the_blend(clips, genmm):
             assert np.abs(length - np.linalg.norm(rest[ib] - rest[ia])).max() < 1e-6, (a, b)
 
 
+def test_ik_meets_every_generated_joint_without_the_foot_cleanup(clips):
+    """Rigid bones and a rigid thorax (the neck and both shoulders at their distances from one thorax point): IK
+    meets the generated joints exactly; what the export's IK error still shows is the foot cleanup's own moves.
+    (Blended positions missed by up to 0.23 m at the neck and shoulders, 0.14 m at knees and elbows.)"""
+    from motiongen.ik import IKConfig, solve
+    from motiongen.mocap.canonical import default_export_skeleton
+
+    skeleton = default_export_skeleton()
+    worst = max(float(solve(clips.positions[k], skeleton, 30.0, IKConfig(clean_feet=False)).position_error_m.max())
+                for k in range(len(clips)))
+    assert worst < 1e-3, worst
+
+
 def _turn_deg(q):
     return np.degrees(2 * np.arccos(np.clip(np.abs(q[..., 3]), 0.0, 1.0)))
 

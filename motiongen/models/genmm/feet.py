@@ -49,29 +49,87 @@ def lock_root_to_contacts(positions: np.ndarray, contacts: np.ndarray, smooth: i
     return P
 
 
-#: the rigid limb chains of the feature joints (names; each bone's length is the skeleton's): legs from the hip
-#: joint down, arms from the shoulder joint out, the head from the upper neck
-LIMB_CHAINS = (("LeftUpLeg", "LeftLeg", "LeftFoot", "LeftToeBase"), ("RightUpLeg", "RightLeg", "RightFoot", "RightToeBase"),
+#: the rigid chains of the feature joints (names; each bone's length is the skeleton's): the spine from the hips up
+#: to the thorax's base, legs from the hips (through the hip joint) down, arms from the shoulder joint out, the head from the upper neck
+#: (the thorax between them is placed by :func:`_rigid_thorax`)
+LIMB_CHAINS = (("Hips", "Spine", "Spine1"),
+               ("Hips", "LeftUpLeg", "LeftLeg", "LeftFoot", "LeftToeBase"),
+               ("Hips", "RightUpLeg", "RightLeg", "RightFoot", "RightToeBase"),
                ("LeftArm", "LeftForeArm", "LeftHand"), ("RightArm", "RightForeArm", "RightHand"), ("Neck1", "Head"))
+#: the feature joints around the thorax point (where the neck and both clavicles start: the export skeleton's Neck,
+#: LeftShoulder and RightShoulder joints, which the 19 positions do not include), with the joint whose rest position
+#: each is measured from
+THORAX_POINTS = (("Spine1", "Neck"), ("Neck1", "Neck"), ("LeftArm", "LeftShoulder"), ("RightArm", "RightShoulder"))
+
+
+def _chain(P: np.ndarray, source: np.ndarray, chain, idx, rest) -> None:
+    """In place: each bone of ``chain`` at its rest length along its direction in ``source``, outward."""
+    for a, b in zip(chain[:-1], chain[1:]):
+        ia, ib = idx[a], idx[b]
+        length = float(np.linalg.norm(rest[ib] - rest[ia]))
+        d = source[..., ib, :] - source[..., ia, :]
+        n = np.linalg.norm(d, axis=-1, keepdims=True)
+        P[..., ib, :] = P[..., ia, :] + np.where(n > 1e-9, d / np.maximum(n, 1e-12), 0.0) * length
+
+
+def _rigid_thorax(P: np.ndarray, idx, rest, names, iterations: int = 10) -> None:
+    """In place: the thorax point T where Spine1, Neck1 and both arm joints are nearest their rest distances from
+    it (Gauss-Newton, a few steps from its rest offset above Spine1), then Neck1 and the arm joints moved onto
+    their spheres about T (Spine1 stays). Blending averages these four points independently; IK's thorax solve
+    then could not meet them and missed Neck1 and the shoulders by up to 0.23 m."""
+    sk = {n: i for i, n in enumerate(names)}
+    pts = [idx[a] for a, _ in THORAX_POINTS]
+    radii = np.array([np.linalg.norm(rest[sk["Neck"]] - rest[sk[a]]) if a == "Spine1"
+                      else np.linalg.norm(rest[sk[a]] - rest[sk[b]]) for a, b in THORAX_POINTS])
+    X = P[..., pts, :]                                              # (..., 4, 3)
+    up = P[..., idx["Neck1"], :] - P[..., idx["Spine1"], :]
+    T = P[..., idx["Spine1"], :] + radii[0] * up / np.maximum(np.linalg.norm(up, axis=-1, keepdims=True), 1e-12)
+    for _ in range(iterations):
+        d = T[..., None, :] - X
+        dist = np.maximum(np.linalg.norm(d, axis=-1), 1e-9)         # (..., 4)
+        J = d / dist[..., None]                                     # (..., 4, 3)
+        r = dist - radii
+        H = np.einsum("...ki,...kj->...ij", J, J) + 1e-3 * np.eye(3)   # damped: four nearly coplanar spheres
+        g = np.einsum("...ki,...k->...i", J, r)
+        step = np.linalg.solve(H, g[..., None])[..., 0]
+        n = np.linalg.norm(step, axis=-1, keepdims=True)
+        T = T - step * np.minimum(1.0, 0.05 / np.maximum(n, 1e-12))   # at most 5 cm a step
+    for (a, _), radius in zip(THORAX_POINTS[1:], radii[1:]):
+        d = P[..., idx[a], :] - T
+        n = np.linalg.norm(d, axis=-1, keepdims=True)
+        P[..., idx[a], :] = T + np.where(n > 1e-9, d / np.maximum(n, 1e-12), 0.0) * radius
 
 
 def rigid_limbs(positions: np.ndarray, skeleton) -> np.ndarray:
-    """Feature positions (N, T, 19, 3) with every limb bone at its rest length along its blended direction.
+    """Feature positions (N, T, 19, 3) on the skeleton's rigid bones, along their blended directions.
 
     Blending overlapping patches averages joint *positions*: where the patches bend a limb differently, the
-    averaged elbow or knee comes in towards the body and the limb shortens for some frames (IK then misses its
-    targets by up to 0.2 m and bends the limb to meet them). Each chain keeps its root joint (hip, shoulder,
-    upper neck) and its blended bone directions; only the lengths are restored, outward along the chain."""
-    P = np.array(positions, dtype=np.float64, copy=True)
+    averaged elbow or knee comes in towards the body and the limb shortens for some frames, and the chest's points
+    (Spine1, the upper neck, both shoulders) drift apart (IK then missed its targets by up to 0.23 m). The spine
+    keeps the hips and its blended directions; the thorax point is fitted and the neck and shoulders put at their
+    distances from it (:func:`_rigid_thorax`); each leg (from the hips), arm and the head keeps its root joint
+    and blended directions; only lengths change, outward along each chain."""
+    src = np.array(positions, dtype=np.float64, copy=True)
     idx = {n: i for i, n in enumerate(skeleton.names)}
+    from motiongen.core import rotations as R
+    from motiongen.core.kinematics import forward_skeleton
+    from motiongen.mocap.canonical import default_export_skeleton
+
     rest = skeleton.rest_positions()
-    for chain in LIMB_CHAINS:
-        if not all(n in idx for n in chain):
-            continue
-        for a, b in zip(chain[:-1], chain[1:]):
-            ia, ib = idx[a], idx[b]
-            length = float(np.linalg.norm(rest[ib] - rest[ia]))
-            d = positions[..., ib, :] - positions[..., ia, :]          # the blended direction (of the inputs)
-            n = np.linalg.norm(d, axis=-1, keepdims=True)
-            P[..., ib, :] = P[..., ia, :] + np.where(n > 1e-9, d / np.maximum(n, 1e-12), 0.0) * length
+    P = src.copy()
+    spine = LIMB_CHAINS[0]
+    if all(n in idx for n in spine):
+        _chain(P, src, spine, idx, rest)
+        shift = P[..., idx["Spine1"], :] - src[..., idx["Spine1"], :]
+        for n in ("Neck1", "Head", "LeftArm", "RightArm", "LeftForeArm", "RightForeArm", "LeftHand", "RightHand"):
+            if n in idx:   # the upper body rides on the thorax's base
+                P[..., idx[n], :] += shift
+        export = default_export_skeleton()
+        _, export_rest = forward_skeleton(export, R.identity((export.num_joints,)), np.zeros(3))
+        if all(a in idx for a, _ in THORAX_POINTS):
+            _rigid_thorax(P, idx, export_rest, list(export.names))
+    moved = P.copy()
+    for chain in LIMB_CHAINS[1:]:
+        if all(n in idx for n in chain):
+            _chain(P, moved, chain, idx, rest)
     return P

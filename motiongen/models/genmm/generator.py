@@ -314,12 +314,13 @@ class GenMMGenerator(Generator):
                  "share": round(float(n[i] / n.sum()), 3)} for i in order]
 
     def _positions(self, raw: np.ndarray, contacts: np.ndarray) -> np.ndarray:
-        """Raw features (N, T, 62) -> feature positions, the root path from the planted feet (``lock_root``)."""
+        """Raw features (N, T, 74) -> feature positions on rigid bones (``rigid_limbs``), the root path from the
+        planted feet (``lock_root``; after the bone lengths, which move the feet)."""
         from motiongen.models.genmm.feet import rigid_limbs
 
         positions = self.to_positions(raw)
-        positions = lock_root_to_contacts(positions, contacts) if self.config.lock_root else positions
-        return rigid_limbs(positions, self.skeleton) if self.config.rigid_limbs else positions
+        positions = rigid_limbs(positions, self.skeleton) if self.config.rigid_limbs else positions
+        return lock_root_to_contacts(positions, contacts) if self.config.lock_root else positions
 
     # ---- manifold projection -------------------------------------------------------------------
     def project(self, batch: PositionBatch) -> PositionBatch:
