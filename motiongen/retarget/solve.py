@@ -672,7 +672,11 @@ def _level_feet(rig: Rig, jm: dict[str, int], Qw: np.ndarray, weight: np.ndarray
         u_rest = P_rest[toe] - P_rest[foot]
         turn = R.multiply(Qw[:, foot], R.inverse(Q_rest[foot])[None])                   # (T, 4) the foot's turn from rest
         u = R.apply(turn, np.broadcast_to(u_rest, (len(turn), 3)))
-        psi = np.unwrap(np.arctan2(u[:, 0], u[:, 2]))                                   # heading about +Y
+        psi = np.arctan2(u[:, 0], u[:, 2])                                              # heading about +Y
+        # unwrapped clip by clip: across a batch the turns of the clips before would add 2*pi*k to this clip's
+        # headings, and its bits would depend on the clips it is solved with
+        for a, b in zip(*(((0,), (len(psi),)) if bounds is None else (bounds[:-1], bounds[1:]))):
+            psi[a:b] = np.unwrap(psi[a:b])
         p = _pitch(u_rest) + pitch[side]
         if flat is not None:
             # flat on the floor (heel and toe down): the foot does not turn at all — its heading held at its mean

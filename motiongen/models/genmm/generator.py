@@ -114,8 +114,44 @@ class GenMMGenerator(Generator):
                 radius=cfg.propagate_radius, jitter=cfg.propagate_jitter, steps=cfg.steps_per_level,
                 segment_frames=cfg.segment_seconds * self.fps, transition_candidates=cfg.transition_candidates,
                 max_run=cfg.max_run, attempts=cfg.attempts, guide_weight=cfg.guide_weight,
-                guide_choices=cfg.guide_choices)
+                guide_choices=cfg.guide_choices, openable=self._openable(raw, offs))
         return self._synth
+
+    def _openable(self, raw: np.ndarray, offs: np.ndarray) -> list[np.ndarray]:
+        """Per bank trial, (T,) bool: the frames a clip may open at — a foot on the floor for four frames (the
+        contact labels, and an ankle within 8.5 cm or a toe within 5 cm of the floor), the hips over the next half second no lower than 0.9 of the bank's median height (a sprint
+        start or a crouch is not an opening), and in a take that travels (median root speed over 0.5 m/s) already
+        moving at 0.8 of its median speed. A take with no such frame may open at any frame with a foot down (or any).
+        Clips opened mid-air, crouched and standing still before (issue 23's openings count)."""
+        window = int(round(0.5 * self.fps))
+        hips = raw[:, self.layout.slice("local_positions")][:, 0]
+        down = raw[:, self.layout.slice(CONTACT_BLOCK)] > 0.5
+        speed = np.linalg.norm(raw[:, self.layout.slice("root_velocity_xz")], axis=1)
+        # heights of LeftFoot, LeftToeBase, RightFoot, RightToeBase (local_positions keeps y of joint j >= 1 at 3j - 1)
+        feet_y = raw[:, self.layout.slice("local_positions")][:, [3 * j - 1 for j in (3, 4, 7, 8)]]
+        stand = 0.9 * float(np.median(hips))
+
+        def ahead(x):   # mean over the next `window` frames (fewer at the end)
+            c = np.concatenate([[0.0], np.cumsum(x)])
+            i = np.arange(len(x))
+            j = np.minimum(i + window, len(x))
+            return (c[j] - c[i]) / (j - i)
+
+        out = []
+        for a, b in zip(offs[:-1], offs[1:]):
+            if b <= a:
+                out.append(np.zeros(0, dtype=bool))
+                continue
+            foot = down[a:b].any(axis=1) & ((feet_y[a:b, ::2].min(axis=1) <= 0.085) | (feet_y[a:b, 1::2].min(axis=1) <= 0.05))
+            grounded = foot.copy()
+            for k in range(1, 4):   # down for a few frames (the finer levels may move the opening by a frame or two)
+                grounded[:-k] &= foot[k:]
+            ok = grounded & (ahead(hips[a:b]) >= stand)
+            typical = float(np.median(speed[a:b]))
+            if typical > 0.5:
+                ok &= ahead(speed[a:b]) >= 0.8 * typical
+            out.append(ok if ok.any() else (grounded if grounded.any() else np.ones(b - a, dtype=bool)))
+        return out
 
     def seconds_limit(self) -> float:
         return float(self.config.max_seconds)

@@ -360,7 +360,8 @@ class Synthesizer:
     def __init__(self, trials: list[np.ndarray], *, patch: int, factors: list[float], coarse_mean: np.ndarray,
                  coarse_basis: np.ndarray, rerank: int, radius: int, jitter: int, steps: int,
                  segment_frames: float, transition_candidates: int, max_run: float = 1.0,
-                 attempts: int = 1, guide_weight: float = 1.0, guide_choices: int = 1):
+                 attempts: int = 1, guide_weight: float = 1.0, guide_choices: int = 1,
+                 openable: list[np.ndarray] | None = None):
         if not trials:
             raise ValidationError("the exemplar bank is empty")
         self.patch = int(patch)
@@ -376,6 +377,16 @@ class Synthesizer:
         self.guide_weight = float(guide_weight)
         self.guide_choices = max(1, int(guide_choices))
         self.width = trials[0].shape[1]
+        # the coarsest level's patches a clip may open with (``openable``: per trial, (T,) bool at the bank's rate:
+        # feet on the floor, not crouched, a travelling take already moving); all where not given
+        lev = self.levels[0]
+        self.open_patches = np.ones(lev.num_patches, dtype=bool)
+        if openable is not None:
+            for k, ok in enumerate(openable):
+                a, b = int(lev.patch_offsets[k]), int(lev.patch_offsets[k + 1])
+                if b > a:
+                    full = np.clip(np.round(np.arange(b - a) / lev.factor).astype(np.int64), 0, len(ok) - 1)
+                    self.open_patches[a:b] = np.asarray(ok, dtype=bool)[full]
 
     # ---- the pyramid of one request -------------------------------------------------------------
     def synthesis_frames(self, frames: int, cyclic: bool = False) -> int:
@@ -428,17 +439,26 @@ class Synthesizer:
         by_trial = [None if a is None else np.split(st, np.nonzero(np.diff(lev.patch_trial(st)))[0] + 1)
                     for a, st in zip(allowed, starts)]
 
-        def restart(c, s):
-            if by_trial[s] is None:
-                b = np.array([starts[s][rngs[c].integers(len(starts[s]))]])
+        # a clip opens where a real take could (feet down, standing, a run already running: see open_patches), unless
+        # none of the first segment's patches can; a loop has no opening
+        opening = starts[0] if close else starts[0][self.open_patches[starts[0]]]
+        opening = opening if len(opening) else starts[0]
+        opening_by_trial = None if by_trial[0] is None else [t for t in (x[self.open_patches[x]] for x in by_trial[0]) if len(t)]
+        if opening_by_trial is not None and (close or not opening_by_trial):
+            opening_by_trial = by_trial[0]
+
+        def restart(c, s, first_draw=False):
+            pool, takes = (opening, opening_by_trial) if first_draw else (starts[s], by_trial[s])
+            if takes is None:
+                b = np.array([pool[rngs[c].integers(len(pool))]])
             else:
-                take = by_trial[s][rngs[c].integers(len(by_trial[s]))]
+                take = takes[rngs[c].integers(len(takes))]
                 b = np.array([take[rngs[c].integers(len(take))]])
             trial[c] = lev.patch_trial(b)[0]
             start[c] = lev.patch_start_frame(b)[0]
 
         for c in range(N):
-            restart(c, 0)
+            restart(c, 0, first_draw=True)
             if first is not None:  # a retry keeps the clip's first segment (its activity) and redraws the rest
                 trial[c], start[c] = first[c]
         first_out = np.stack([trial, start], axis=1)
