@@ -75,7 +75,16 @@ def asset_metadata(motion: Motion, metadata: dict | None) -> dict[str, Any]:
     for source in (motion.meta, metadata or {}):
         for k, v in source.items():
             out[str(k)] = _json_safe(v)
+    for k in FILE_KEYS:
+        if isinstance(out.get(k), str) and out[k]:
+            # a take's file by its name only: an asset shows no folder of the machine that made it, and
+            # the same take gives the same bytes in any checkout
+            out[k] = Path(out[k].replace("\\", "/")).name
     return out
+
+
+FILE_KEYS = ("source", "source_file", "asf")
+"""Metadata keys holding a file path (the readers' ``meta``), written into assets as the file's name."""
 
 
 def _json_safe(v):

@@ -76,8 +76,23 @@ def test_metadata_and_no_mesh(tmp_path, capsys, bvh):
     stage = Usd.Stage.Open(str(out))
     assert not [p for p in stage.Traverse() if p.IsA(UsdGeom.Mesh)]
     data = stage.GetRootLayer().customLayerData["motiongen"]
-    assert data["source_file"] == str(bvh) and data["source_units"] == "0.056444 m per unit"
-    assert data["source_frames"] == "0:3"
+    assert data["source_file"] == bvh.name and data["source_units"] == "0.056444 m per unit"
+    assert data["source_frames"] == "0:3" and data["source"] == bvh.name
+
+
+def test_the_same_take_in_any_folder_gives_the_same_bytes(tmp_path, capsys, bvh):
+    """An asset names its take by file name only: no folder of the machine that made it (CI's clone and a
+    user's checkout made different glb bytes when the absolute path went into the metadata)."""
+    import shutil
+
+    made = []
+    for folder in (tmp_path / "a", tmp_path / "deeper" / "b"):
+        folder.mkdir(parents=True)
+        take = shutil.copy(bvh, folder / bvh.name)
+        assert run([take, folder / "out.glb", "--end", "6"], capsys)[0] == 0
+        made.append((folder / "out.glb").read_bytes())
+    assert made[0] == made[1]
+    assert str(tmp_path).encode() not in made[0]
 
 
 def test_bvh_output_units(tmp_path, capsys, bvh):
