@@ -171,7 +171,68 @@ def load_rig(path: str | Path) -> Rig:
         else:
             rig = _load_usd(path)
         _check_rest(rig)
+        _rest_from_bind(rig)
     return rig
+
+
+#: a joint whose node rest turns more than this (degrees) from its bind pose makes the bind pose the rig's reference
+BIND_POSE_TURN_DEG = 1.0
+#: ... provided every bone keeps its length between the two (relative tolerance): a pose of the same skeleton
+BIND_POSE_LENGTH_TOL = 0.01
+
+
+def bind_world(rig: Rig) -> np.ndarray | None:
+    """(J, 4, 4) the joints' bind pose (column vectors, in the skeleton's own space: a constant transform from the
+    rig's world, which cancels in joint-to-joint transforms), or None where the file gives none for every joint:
+    glTF's first skin's inverse bind matrices inverted, USD's ``bindTransforms``."""
+    if rig.format == "usd":
+        return rig.extra.get("bind_world")
+    if rig.format != "gltf" or rig.doc is None or not rig.doc.skins or rig.doc.skins[0].inverseBindMatrices is None:
+        return None
+    from motiongen.mocap.gltf import gltf_accessor
+
+    ibm = gltf_accessor(rig.doc, rig.doc.skins[0].inverseBindMatrices, rig.path).astype(np.float64)
+    ibm = ibm.reshape(-1, 4, 4).transpose(0, 2, 1)[:len(rig.doc.skins[0].joints)]
+    slot = {n: k for k, n in enumerate(rig.doc.skins[0].joints)}
+    return np.linalg.inv(ibm[[slot[n] for n in rig.joint_nodes]])
+
+
+def _rest_from_bind(rig: Rig) -> None:
+    """Make the bind pose the rig's rest where the file's node rest is another pose of the same skeleton.
+
+    The bind pose is the one the mesh was modelled in; the node rest is whatever pose the joints were left in
+    when the file was written — Blender's USD exporter writes the current frame as ``restTransforms``, so a rig
+    exported mid-walk rests with a knee bent and a foot 8 cm up, and the retargeting, which takes the rest for
+    the character's standing pose and its flat feet, bent its leg 15° on every planted frame. The root keeps
+    its own rest (its placement in the file); each other joint gets its transform relative to its parent in the
+    bind pose. Nothing changes unless some joint turns more than :data:`BIND_POSE_TURN_DEG` and every bone keeps
+    its length within :data:`BIND_POSE_LENGTH_TOL` (bind matrices of another skeleton are not a pose of this
+    one; the root's children may move, as a hips joint under a root bone carries the root motion). Records
+    ``extra["reference_pose"] = "bind pose"``."""
+    B = bind_world(rig)
+    if B is None or len(B) != rig.num_joints or not np.isfinite(B).all():
+        return
+    child = np.nonzero(rig.parents >= 0)[0]
+    try:
+        local = np.linalg.inv(B[rig.parents[child]]) @ B[child]
+    except np.linalg.LinAlgError:
+        return
+    t, q, s = decompose(local)
+    # bones keep their lengths; the root's children may not (the hips under a root bone carry the root motion)
+    rigid = rig.parents[rig.parents[child]] >= 0
+    rest_len = np.linalg.norm(rig.rest_t[child], axis=-1)[rigid]
+    bind_len = np.linalg.norm(t, axis=-1)[rigid]
+    if not np.all(np.abs(bind_len - rest_len) <= BIND_POSE_LENGTH_TOL * np.maximum(rest_len, 1e-9) + 1e-9):
+        return
+    turn = np.degrees(2 * np.arccos(np.clip(np.abs(np.sum(q * rig.rest_q[child], axis=-1)), 0.0, 1.0)))
+    if turn.max(initial=0.0) <= BIND_POSE_TURN_DEG:
+        return
+    rig.rest_t, rig.rest_q, rig.rest_s = rig.rest_t.copy(), rig.rest_q.copy(), rig.rest_s.copy()
+    rig.rest_t[child], rig.rest_q[child], rig.rest_s[child] = t, q, s
+    for key in ("_rest_world", "_body_mesh"):
+        rig.extra.pop(key, None)
+    rig.extra["reference_pose"] = "bind pose"
+    _check_rest(rig)
 
 
 # ---- checks every format shares ---------------------------------------------------------------------
@@ -1417,8 +1478,10 @@ def _load_usd_quietly(path: Path, trap, probe: bool) -> Rig:
     if len(set(names)) != len(names):
         names = joints   # leaf names repeat: keep the full joint paths as names
     _check_usd_meshes(stage, skel, joints, path)
-    return Rig(tuple(names), np.array(parents), t, q, s, above, "usd", path, stage, joints,
-               {"skeleton_path": str(skel.GetPath())})
+    extra = {"skeleton_path": str(skel.GetPath())}
+    if bind is not None:
+        extra["bind_world"] = np.array(bind, dtype=np.float64).transpose(0, 2, 1)
+    return Rig(tuple(names), np.array(parents), t, q, s, above, "usd", path, stage, joints, extra)
 
 
 def _check_usd_meshes(stage, skel, joints: list[str], path: Path) -> None:

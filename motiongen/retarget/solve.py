@@ -285,10 +285,19 @@ def retarget_many(items, rig: Rig, mapping: JointMap, *, blend_s: float = PIN_BL
         rig_cum = np.where(np.arange(len(path)) <= k, rig_cum / max(r_neck, 1e-12) * f_neck,
                            f_neck + (rig_cum - r_neck) / max(1 - r_neck, 1e-12) * (1 - f_neck))
     pts = _polyline_points(src_curve, rig_cum, src_cum)            # (T, len(path), 3)
-    for i in range(1, len(path) - 1):
-        j = path[i]
+    # Each bone along its chord of the source curve, then the whole chain above the hips' own bone turned so that
+    # the head lies where the source's does from the hips: the chords of a bent spine added up at the rig's bone
+    # lengths swing a rig with a long chest bone's head 10-12 degrees off the source's (hips->head) where the capture
+    # bends its thorax one way and its neck the other. (Positions relative to the hips, in the rig's metres.)
+    chords = [pts[:, i + 1] - pts[:, i] for i in range(1, len(path) - 1)]
+    first = R.apply(R.multiply(Qw[:, h], R.inverse(Q_rest[h])[None]), np.broadcast_to(P_rest[path[1]] - P_rest[h], (T, 3)))
+    head_at = first + sum(rig_len[i] * c / np.maximum(np.linalg.norm(c, axis=-1, keepdims=True), 1e-12)
+                          for i, c in enumerate(chords, start=1))
+    size = rig_len.sum() / np.maximum(np.linalg.norm(np.diff(pts, axis=1), axis=-1).sum(axis=1), 1e-12)   # (T,)
+    turn = R.between_vectors(head_at - first, size[:, None] * (pts[:, -1] - pts[:, 0]) - first)
+    for i, chord in enumerate(chords, start=1):
         seg = int(np.clip(np.searchsorted(src_cum, rig_cum[i], side="right") - 1, 0, len(SOURCE_SPINE_TWIST) - 1))
-        bone_swing(j, SOURCE_SPINE_TWIST[seg], path[i + 1], pts[:, i + 1] - pts[:, i])
+        bone_swing(path[i], SOURCE_SPINE_TWIST[seg], path[i + 1], R.apply(turn, chord))
     # the head: the source head's turn
     Qw[:, head] = R.multiply(G[:, si["Head"]], Q_aligned[None, head])
     done[head] = True
@@ -395,12 +404,6 @@ def retarget_many(items, rig: Rig, mapping: JointMap, *, blend_s: float = PIN_BL
     # The body over its planted feet: the scaled source path puts a rig of other proportions (hip width, thigh to
     # shin) with its stance ankles drifting a few centimetres over a contact; moving the hips by the drift (smoothed)
     # lets the legs keep the source's directions where pinning the ankles alone would bend them.
-    ankles = fk_positions(rig, Qw, trans, scales)[:, [jm["LeftFoot"], jm["RightFoot"]]]
-    shift = _stance_shift(ankles, contacts_all[:, [0, 2]], bounds, motion.fps)
-    place(hips_target + shift)   # (every clip takes the same steps: its bits must not depend on its batch)
-    anim = RigAnimation(rig, local, trans, motion.fps, tuple(moving), motion.name, {})
-
-    # planted feet: two-bone IK of the rig's legs onto the scaled source ankles
     # Where the source has a heel (ankle) or toe on the floor, the rig's is at its rest height plus the source's
     # offset from its planted height, scaled down for a smaller rig but never up (a planted foot's centimetre of
     # noise is no bigger on a bigger character): the transferred leg directions alone leave the rig's foot up
@@ -413,6 +416,14 @@ def retarget_many(items, rig: Rig, mapping: JointMap, *, blend_s: float = PIN_BL
         np.where(on_floor_frames(feet_src, contacts_all, i),
                  rest[None] + shrink * np.maximum(feet_src[:, [i, 2 + i], 1] - planted[i], 0.0), np.nan)
         for i, rest in ((0, ankle_rest), (1, toe_rest)))
+    ankles = fk_positions(rig, Qw, trans, scales)[:, [jm["LeftFoot"], jm["RightFoot"]]]
+    # ... and up and down: a rig whose thigh-to-shin ratio is not the source's puts a bent leg's ankle higher or
+    # lower than the source's (a crouch, a landing); the hips take the difference so the legs keep their directions
+    shift = _stance_shift(ankles, contacts_all[:, [0, 2]], bounds, motion.fps, ankle_heights)
+    place(hips_target + shift)   # (every clip takes the same steps: its bits must not depend on its batch)
+    anim = RigAnimation(rig, local, trans, motion.fps, tuple(moving), motion.name, {})
+
+    # planted feet: two-bone IK of the rig's legs onto the scaled source ankles
     _plant_feet(anim, Qw, scales, jm, contacts_all, pin_blend_frames(blend_s, motion.fps), bounds, toe_heights, ankle_heights,
                 scale * feet_src[:, [1, 3]])
     meta = {"scale": float(scale), "lift_m": float(lift), "mapping": mapping.names(rig)}
@@ -573,14 +584,7 @@ def _plant_feet(anim: RigAnimation, Qw: np.ndarray, scales: np.ndarray, jm, cont
         # comes down by the few millimetres it needs instead of the foot floating — at the hips (a separate root
         # above them stays on the floor), only on the frames that need it (+0.0 elsewhere could turn a -0.0 and
         # break the bit-identity of retarget_many with retarget)
-        rows = np.nonzero(drop > 0)[0]
-        hips = jm["Hips"]
-        parent = int(rig.parents[hips])
-        fall = drop[rows, None] * np.array([0.0, -1.0, 0.0])
-        if parent < 0:
-            anim.translations[rows, hips] += _affine_vector(np.linalg.inv(rig.above), fall)
-        else:
-            anim.translations[rows, hips] += R.apply(R.inverse(Qw[rows, parent]), fall) / scales[parent]
+        _raise_hips(anim, Qw, scales, jm["Hips"], -drop)
         down = drop[:, None, None] * np.array([0.0, 1.0, 0.0])
         hip, knee, ankle = hip - down, knee - down, ankle - down     # the legs as they are now (targets stay)
     _leg_ik(anim, Qw, ups, legs, feet, hip, knee, ankle, target, w, l1, l2)
@@ -604,24 +608,28 @@ def _pitch(v: np.ndarray) -> np.ndarray:
 STANCE_SMOOTH_S = 0.2
 
 
-def _stance_shift(ankles: np.ndarray, heel: np.ndarray, bounds: np.ndarray, fps: float) -> np.ndarray:
-    """(T, 3) m, horizontal: how far to move the hips so that the planted ankles (``ankles`` (T, 2, 3), ``heel``
-    (T, 2) their contacts) stay where they are on average over each contact — the mean over the planted feet of
-    (contact mean - ankle), interpolated between contacts, smoothed over :data:`STANCE_SMOOTH_S`; per clip."""
+def _stance_shift(ankles: np.ndarray, heel: np.ndarray, bounds: np.ndarray, fps: float,
+                  heights: np.ndarray | None = None) -> np.ndarray:
+    """(T, 3) m: how far to move the hips so that the planted ankles (``ankles`` (T, 2, 3), ``heel`` (T, 2) their
+    contacts) stay where they are on average over each contact — the mean over the planted feet of (contact mean
+    - ankle), interpolated between contacts, smoothed over :data:`STANCE_SMOOTH_S`; per clip. With ``heights``
+    (T, 2) m (the ankles' floor heights where the heel is down, NaN elsewhere) the shift is vertical too: the mean
+    over the feet down of (height - ankle height); without, it is horizontal only."""
     hold = _contact_means(ankles, heel, bounds)
     err = np.where(heel[..., None], hold - ankles, np.nan)
+    err[..., 1] = np.nan if heights is None else heights - ankles[..., 1]
     out = np.zeros((len(ankles), 3))
     half = max(1, int(round(STANCE_SMOOTH_S * fps / 2)))
     for a, b in zip(bounds[:-1], bounds[1:]):
         e = err[a:b]
-        n = np.sum(np.isfinite(e[..., 0]), axis=1)
-        if not n.any():
-            continue
-        mean = np.where(n[:, None] > 0, np.nansum(np.nan_to_num(e, nan=0.0), axis=1) / np.maximum(n, 1)[:, None], np.nan)
         t = np.arange(b - a)
-        have = n > 0
-        for d in (0, 2):
-            filled = np.interp(t, t[have], mean[have, d])
+        for d in (0, 1, 2):
+            n = np.sum(np.isfinite(e[..., d]), axis=1)
+            have = n > 0
+            if not have.any():
+                continue
+            mean = np.nansum(np.nan_to_num(e[..., d], nan=0.0), axis=1) / np.maximum(n, 1)
+            filled = np.interp(t, t[have], mean[have])
             pad = np.pad(filled, half, mode="edge")
             out[a:b, d] = np.convolve(pad, np.ones(2 * half + 1) / (2 * half + 1), mode="valid")
     return out
@@ -799,7 +807,54 @@ def _keep_soles_up(anim: RigAnimation, Qw: np.ndarray, scales, jm, ups, legs, fe
             depth[a:b, k] = np.maximum(d, np.maximum(pad[:-2], pad[2:]) * 0.5)
     hip, knee, ankle = P[:, ups], P[:, legs], P[:, feet]
     target = ankle + depth[..., None] * np.array([0.0, 1.0, 0.0])
-    _leg_ik(anim, Qw, ups, legs, feet, hip, knee, ankle, target, (depth > 0).astype(np.float64), l1, l2)
+    # A straight leg cannot lift its foot by bending: 5 mm at the ankle takes some 15 degrees at the knee (a heel
+    # strike on CesiumMan bent its leg 17 degrees off the source's). Where a foot that must rise hangs from a near
+    # straight leg, the body rises instead (smoothed like the drop of :func:`_reach_drop`), and both legs reach
+    # the feet's targets from the raised hips: the feet stay where they were, raised by their own depth only.
+    # (The lift a leg may give: what bends it by at most LIFT_BEND_DEG more at the hip, as if its bones were equal.)
+    reach = np.clip(np.linalg.norm(ankle - hip, axis=-1) / (l1 + l2)[None], 0.0, 1.0)
+    bent = np.cos(np.minimum(np.arccos(reach) + np.radians(LIFT_BEND_DEG), np.pi / 2))
+    need = np.where(depth > 0, np.maximum(depth - (reach - bent) * (l1 + l2)[None], 0.0), 0.0).max(axis=1)
+    # ... no higher than the other leg can follow: a straight leg under a raised body would leave its foot in the air
+    slack = np.where(depth > 0, np.inf, np.maximum(1.0 - 1e-4 - reach, 0.0) * (l1 + l2)[None]).min(axis=1)
+    rise = np.zeros_like(need)
+    blend = 2
+    for a, b in zip(bounds[:-1], bounds[1:]):
+        x = need[a:b]
+        if not x.any():
+            continue
+        pad = np.pad(x, blend)
+        widest = np.max(np.stack([pad[k:k + len(x)] for k in range(2 * blend + 1)]), axis=0)
+        pad = np.pad(widest, blend)
+        rise[a:b] = np.mean(np.stack([pad[k:k + len(x)] for k in range(2 * blend + 1)]), axis=0)
+    rise = np.minimum(rise, slack)
+    weight = (depth > 0).astype(np.float64)
+    if rise.any():
+        _raise_hips(anim, Qw, scales, jm["Hips"], rise)
+        up = rise[:, None, None] * np.array([0.0, 1.0, 0.0])
+        hip, knee, ankle = hip + up, knee + up, ankle + up          # the legs as they are now; the targets stay
+        weight = np.where(rise[:, None] > 0, 1.0, weight)
+    _leg_ik(anim, Qw, ups, legs, feet, hip, knee, ankle, target, weight, l1, l2)
+
+
+#: the most a foot kept out of the floor may bend its leg (degrees at the hip); beyond, the body rises with it
+LIFT_BEND_DEG = 5.0
+
+
+def _raise_hips(anim: RigAnimation, Qw: np.ndarray, scales: np.ndarray, hips: int, dy: np.ndarray) -> None:
+    """Move the hips joint up by ``dy`` (T,) m (down where negative) on the frames where it is not 0, through its
+    translation (in its parent's frame, or above the root's); ``Qw`` holds only rotations and does not change.
+    Frames with 0 are not touched (+0.0 could turn a -0.0 and break retarget_many's bit-identity with retarget)."""
+    rig = anim.rig
+    rows = np.nonzero(dy != 0)[0]
+    if not len(rows):
+        return
+    parent = int(rig.parents[hips])
+    lift = dy[rows, None] * np.array([0.0, 1.0, 0.0])
+    if parent < 0:
+        anim.translations[rows, hips] += _affine_vector(np.linalg.inv(rig.above), lift)
+    else:
+        anim.translations[rows, hips] += R.apply(R.inverse(Qw[rows, parent]), lift) / scales[parent]
 
 
 def _ball_targets(anchor: np.ndarray, ball: np.ndarray, heel_w: np.ndarray, heel: np.ndarray, toe: np.ndarray,
