@@ -33,7 +33,7 @@ Scales of the rig's joints are kept (uniform scales assumed in rotations' compos
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -335,9 +335,11 @@ def retarget_many(items, rig: Rig, mapping: JointMap, *, blend_s: float = PIN_BL
         c = _detect_contacts(feet_src[a:b], m.fps) if c is None else np.asarray(c, dtype=bool)
         if c.shape != (b - a, 4):
             raise ValidationError(f"contacts must have shape ({b - a}, 4), got {c.shape}")
-        # where the source itself stays put: contacts that wander more than 2 cm are split, short ones dropped
-        # (the export's own foot cleanup does the same), so a pin never drags the rig's foot after a sliding source
-        per_clip.append(given_contacts(c, feet_src[a:b], IKConfig()))
+        # where the source itself stays put: contacts that wander more than RIG_CONTACT_DRIFT_M are split, short ones
+        # dropped, so a pin never drags the rig's foot after a sliding source. (Looser than the export's own 2 cm: a
+        # split gives two holds back to back, each the mean of the rig's own path over its part, and a rig of other
+        # proportions, whose planted ankle drifts more than the source's as its knees bend, stepped 5 cm in a frame.)
+        per_clip.append(given_contacts(c, feet_src[a:b], replace(IKConfig(), contact_max_drift_m=RIG_CONTACT_DRIFT_M)))
     contacts_all = np.concatenate(per_clip)
     # a foot that is down lies level on the floor: its turn keeps the source's direction (pitch and heading) but
     # not the source's roll about the foot's length, which IK cannot observe and which would dip a sole's edge
@@ -603,6 +605,9 @@ def _pitch(v: np.ndarray) -> np.ndarray:
     """Elevation (radians) of vectors (..., 3) above the floor plane."""
     return np.arctan2(v[..., 1], np.linalg.norm(v[..., [0, 2]], axis=-1))
 
+
+#: how far (m) the source's foot may wander over one contact before it counts as two (see retarget_many)
+RIG_CONTACT_DRIFT_M = 0.05
 
 #: seconds over which the stance shift of the hips (:func:`_stance_shift`) is smoothed
 STANCE_SMOOTH_S = 0.2
