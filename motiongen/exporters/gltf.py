@@ -553,6 +553,12 @@ def _normalized_skin_weights(gltf, builder: BufferBuilder, path: Path) -> None:
                     # float32 rounding: put what is left on each vertex's largest influence
                     big = np.argmax(w, axis=1)
                     w[np.arange(len(w)), big] += np.float32(1.0) - w.sum(axis=1, dtype=np.float32)
+                    # weights no sum can mend (one of 1e30 beside ones of 1e-30: float32 keeps only the rounding
+                    # error): the vertex follows its largest influence alone (found by benchmarks/rig_fuzz.py)
+                    odd = bad[:, 0] & (np.abs(w.sum(axis=1, dtype=np.float64) - 1.0) > 1e-6)
+                    if odd.any():
+                        w[odd] = 0.0
+                        w[np.nonzero(odd)[0], big[odd]] = 1.0
                     done[key] = tuple(gather_accessor(builder, w[:, 4 * k:4 * k + 4], FLOAT) for k in range(len(key)))
             for n, index in zip(names, done[key]):
                 setattr(attrs, n, index)
