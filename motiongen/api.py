@@ -16,7 +16,7 @@ from motiongen.core.motion import Motion
 
 def generate(model: str = "default", *, count: int = 8, seconds: float | None = None, seed: int = 0, clean_feet: bool = True,
              refine: bool = False, project: bool = True, kind=None, sequence=None, prompt: str | None = None,
-             loop: bool = False, in_place: bool = False, rig=None, rig_map=None, chunk_size: int = 16) -> list:
+             loop: bool = False, in_place: bool = False, rig=None, rig_map=None, path=None, chunk_size: int = 16) -> list:
     """Sample ``count`` clips and solve IK -> Motions on the 23-joint export skeleton (30 fps).
 
     ``model``: a registered generator (``motiongen.registry.MODELS``; "default" is the shipped default) or a
@@ -34,6 +34,10 @@ def generate(model: str = "default", *, count: int = 8, seconds: float | None = 
     ``rig``: a character file (skinned glTF/glb, UsdSkel USD, BVH) or a loaded ``Rig``: the clips come back
     as :class:`~motiongen.retarget.RigAnimation` on it (``rig_map``: a map file for names it cannot read);
     ``motiongen.export`` writes them into the rig's own file.
+    ``path``: a root path every clip follows: a JSON file (``{"points": [[x, z], ...], "speed": m/s}``,
+    metres on the floor), ``"stage.usda:/Prim/Path"`` (a curve in a USD stage) or that mapping as a dict;
+    without ``seconds`` a clip lasts what its kind's natural pace needs, with it the pace that arrives
+    then; each Motion's ``meta["path"]`` holds the path and how the clip followed it.
 
     Clip i uses seed ``seed + i`` and equals the clip ``motiongen export`` writes for the same model,
     seed and options. IK residuals are in each Motion's ``meta["ik"]``. The options are checked once,
@@ -46,12 +50,13 @@ def generate(model: str = "default", *, count: int = 8, seconds: float | None = 
         raise ValidationError(f"chunk_size must be a positive integer, got {chunk_size!r}")
     request = _request(model=model, count=count, seconds=seconds, seed=seed, clean_feet=clean_feet, refine=refine,
                        project=project, kind=kind, sequence=sequence, prompt=prompt, loop=loop, in_place=in_place, rig=rig,
-                       rig_map=rig_map)
+                       rig_map=rig_map, path=path)
     out = []
     for start in range(0, count, chunk_size):
         indices = list(range(start, min(start + chunk_size, count)))
         for clip in make_clips(request, [seed + i for i in indices], indices):
-            meta = {**clip.motion.meta, "ik": clip.residuals.model_dump()}
+            meta = {**clip.motion.meta, "ik": clip.residuals.model_dump(),
+                    **({"path": clip.metadata["path"]} if "path" in clip.metadata else {})}
             if clip.anim is not None:
                 clip.anim.meta = {**clip.anim.meta, **meta}
                 out.append(clip.anim)
@@ -60,7 +65,7 @@ def generate(model: str = "default", *, count: int = 8, seconds: float | None = 
     return out
 
 
-def _request(*, rig, rig_map, sequence, kind, **options):
+def _request(*, rig, rig_map, sequence, kind, path=None, **options):
     """The :class:`~motiongen.clips.ClipRequest` of :func:`generate`'s options (ValidationError naming the option)."""
     import dataclasses
 
@@ -78,7 +83,11 @@ def _request(*, rig, rig_map, sequence, kind, **options):
         sequence = sequence_text(sequence)
     loaded = isinstance(rig, Rig)
     try:
-        group = AssetGroup(kind=[kind] if isinstance(kind, str) else kind, sequence=sequence,
+        if path is not None and not isinstance(path, dict):
+            from motiongen.clips.paths import resolve_reference
+
+            path = resolve_reference(str(path), ".")
+        group = AssetGroup(kind=[kind] if isinstance(kind, str) else kind, sequence=sequence, path=path,
                            rig=None if (rig is None or loaded) else str(rig), rig_map=None if (rig_map is None or loaded) else str(rig_map),
                            ik={"refine": options.pop("refine"), "clean_feet": options.pop("clean_feet")}, **options)
         request = build_request(group)

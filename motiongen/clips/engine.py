@@ -83,8 +83,9 @@ class ClipStages:
 def sample_batch(request: ClipRequest, seeds: Sequence[int]) -> PositionBatch:
     """One clip per seed from the request's generator (projected onto real motion when ``request.project``)."""
     gen = generator_for(request.model)
+    extra = {} if request.path is None else {"path": request.path}   # a root path (generators that supports_path)
     batch = gen.sample_frames([int(s) for s in seeds], request.frames, request.seconds, kinds=request.kinds,
-                              segments=request.segments, loop=request.loop, device=request.device)
+                              segments=request.segments, loop=request.loop, device=request.device, **extra)
     if request.project:
         batch = generator_for(PROJECTOR_MODEL).project(batch)
     return batch
@@ -184,7 +185,10 @@ def _solve_clip(request: ClipRequest, batch: PositionBatch, k: int, index: int, 
     ckpt = str(batch.meta.get("checkpoint_sha256", ""))
     metadata = {"generator": batch.generator, "seed": seed, "checkpoint_sha256": ckpt, "model": request.label,
                 "clip_index": int(index)}
+    if request.path is not None:   # the path and how this clip followed it (the manifest, the asset's metadata)
+        metadata["path"] = path_record(request.path, motion)
     provenance = {**({"kind": list(request.kinds)} if request.kinds else {}),
+                  **({"path": metadata["path"]} if request.path is not None else {}),
                   **({"prompt": request.prompt} if request.prompt is not None else {}),
                   **(prompt_record(request.plan) if request.plan is not None else {}), **_provenance(batch, k)}
     return Clip(int(index), seed, motion, residuals, result, clip_contacts, metadata, provenance)
@@ -262,6 +266,22 @@ def segment_record(segments: list[dict], fps: float) -> dict:
     return out
 
 
+def path_record(plan, motion: Motion) -> dict:
+    """What a path clip records of its path: the path (:meth:`~motiongen.core.path.PathPlan.to_dict`: its
+    source, points, length, pace and arrival) and ``figures``, how the clip as written followed it
+    (:func:`~motiongen.core.path.path_figures`: mean/max distance of the hips from the rounded path, end
+    distance, backtrack, pelvis facing against the tangent, pace)."""
+    from motiongen.core.kinematics import positions as fk
+    from motiongen.core.path import heading_of, path_figures
+
+    P = fk(motion)
+    names = list(motion.skeleton.names)
+    across = P[:, names.index("LeftUpLeg")] - P[:, names.index("RightUpLeg")]
+    facing = heading_of(np.stack([-across[:, 2], across[:, 0]], axis=-1))   # up x the hips line
+    figures = path_figures(P[:, names.index("Hips")][:, [0, 2]], facing, plan.path.curve(), motion.fps)
+    return {**plan.to_dict(), "figures": {k: round(v, 4) for k, v in figures.items()}}
+
+
 def prompt_record(plan) -> dict:
     """What a prompt's clip records of it (its Motion's meta, the asset's metadata, the manifest's extra):
     ``prompt`` (the text) and ``prompt_plan`` (:meth:`~motiongen.text.PromptPlan.to_dict`: how each
@@ -287,4 +307,4 @@ def _provenance(batch: PositionBatch, k: int) -> dict:
 
 
 __all__ = ["Clip", "ClipStages", "make_clips", "sample_batch", "solve_batch", "export_skeleton", "loop_record", "loop_travel",
-           "segment_record", "prompt_record", "LOOP_CONVENTION"]
+           "segment_record", "prompt_record", "path_record", "LOOP_CONVENTION"]

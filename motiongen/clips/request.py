@@ -19,6 +19,10 @@ What :func:`build_request` checks, once, naming the group's field (``RequestErro
   a :class:`~motiongen.text.PromptPlan` whose parts become segments of the takes they matched; a prompt
   whose motion the bank lacks is refused naming every unmatched word and the nearest motions it has;
 * the rig: loaded, hashed and mapped once per process (:func:`rig_target`); an unmappable rig fails here;
+* the path (:func:`path_plan`): read once (:mod:`motiongen.clips.paths`), followed by a generator that
+  can; without ``seconds`` the clip lasts what the kind's natural pace (or the path's ``speed``) needs to
+  arrive, and a moment more; with ``seconds`` the pace that arrives then must lie in the kind's real speed
+  range; not with a loop or a sequence;
 * ``in_place`` needs ``loop``, ``rig_map`` needs ``rig``, ``seeds`` one per clip, formats unrepeated.
 """
 
@@ -83,6 +87,8 @@ class ClipRequest:
     the takes each matched (None for one stretch of ``kinds``); ``plan``: the prompt's
     :class:`~motiongen.text.PromptPlan` (how it was read, which takes each part matched and why), None
     without a prompt. ``rig``: the character to put the motion on, or None for the export skeleton.
+    ``path``: the :class:`~motiongen.core.path.PathPlan` every clip follows (the path, its pace and
+    arrival), or None.
     ``device`` samples, ``refine_device`` runs the IK refinement (neither changes what is made)."""
 
     model: str
@@ -107,6 +113,7 @@ class ClipRequest:
     rig: RigTarget | None = None
     device: str = "cpu"
     refine_device: str = "auto"
+    path: Any = None
 
     def ik_config(self):
         """The :class:`~motiongen.ik.IKConfig` of the request."""
@@ -130,6 +137,8 @@ class ClipRequest:
             "ik": {"refine": self.refine, "clean_feet": self.clean_feet},
             # a prompt's parse is written into every asset (the segments above hold its takes and lengths)
             **({"prompt": {"text": self.plan.text, "plan_sha256": plan_sha256(self.plan)}} if self.plan is not None else {}),
+            # only with a path, so the recipes (and bytes) of requests without one are as they were
+            **({"path": self.path.to_dict()} if self.path is not None else {}),
         }
 
 
@@ -280,6 +289,9 @@ def build_request(group, *, device: str = "cpu") -> ClipRequest:
                                f"{_capable_model('supports_loop' if name == 'loop' else 'supports_kinds')}")
 
     segments = plan = None
+    path = None
+    if group.path is not None:
+        path = load_request_path(group, cls, generator)
     if group.sequence is not None:
         try:
             segments = parse_sequence(group.sequence)
@@ -297,12 +309,20 @@ def build_request(group, *, device: str = "cpu") -> ClipRequest:
 
         plan = prompt_plan(group.model, group.prompt, group.seconds)
         segments = plan_segments(plan)
+        if path is not None:   # the parts share the path's length (their takes set its pace)
+            path = path_plan(group, path, segments=segments)
+            plan = prompt_plan(group.model, group.prompt, group.seconds if group.seconds is not None else _path_seconds(path))
+            segments = plan_segments(plan)
         if plan.seconds > MAX_CLIP_SECONDS + 1e-9:
             raise RequestError("prompt" if group.seconds is None else "seconds",
                                f"the prompt's parts last {plan.seconds:g} s, over the {MAX_CLIP_SECONDS:g}-s limit")
         seconds = plan.seconds if group.seconds is None else float(group.seconds)
     else:
+        if path is not None:
+            path = path_plan(group, path)
         seconds = DEFAULT_SECONDS if group.seconds is None else float(group.seconds)
+        if path is not None and group.seconds is None:
+            seconds = _path_seconds(path)
     limit = min(cls.max_seconds, _config_limit(group.model, generator))
     try:
         frames = clip_frames(seconds, TRAIN_FPS, max_seconds=limit, who=generator if limit < MAX_CLIP_SECONDS else "")
@@ -340,7 +360,70 @@ def build_request(group, *, device: str = "cpu") -> ClipRequest:
         seconds=seconds, frames=frames, fps=float(group.fps), project=project, projection_sha256=projection,
         kinds=kinds, segments=segments, sequence=group.sequence, prompt=group.prompt, plan=plan, loop=bool(group.loop),
         in_place=bool(group.in_place), refine=group.ik.refine, clean_feet=group.ik.clean_feet, mesh=bool(group.mesh),
-        rig=target, device=device)
+        rig=target, device=device, path=path)
+
+
+def load_request_path(group, cls, generator: str):
+    """The :class:`~motiongen.core.path.RootPath` of a group's ``path`` (RequestError naming ``path``): a
+    generator that can follow one, no loop, no sequence."""
+    from motiongen.clips.paths import load_path
+
+    if not cls.supports_path:
+        raise RequestError("path", f"{generator} cannot follow a path; use model {_capable_model('supports_path')}")
+    if group.loop:
+        raise RequestError("path", "a clip that follows a path does not loop; leave loop out")
+    if group.sequence is not None:
+        raise RequestError("path", "a sequence sets its own length; give a path with a kind or a prompt")
+    try:
+        return load_path(group.path)
+    except MotiongenError as e:
+        raise RequestError("path", str(e)) from None
+
+
+def path_plan(group, path, segments=None):
+    """The :class:`~motiongen.core.path.PathPlan` of a group's path: its pace from the takes the clips are made
+    of (``segments``' takes, else the group's kinds, else the whole bank): their natural pace, or the path's
+    ``speed``, or with ``seconds`` the pace that arrives then; a speed outside the takes' real range
+    (:meth:`GenMMGenerator.path_pace`) is refused naming the path, the speed needed and the range."""
+    import numpy as np
+
+    from motiongen.core.path import PathPlan
+
+    gen = generator_for(group.model)
+    try:
+        if segments is not None:
+            mask = np.zeros(int(gen.net.offsets.shape[0]) - 1, dtype=bool)
+            for seg in segments:
+                mask |= gen.take_trials(seg.takes) if seg.takes is not None else gen.kind_trials(seg.kinds)
+        else:
+            mask = gen.kind_trials(tuple(group.kind)) if group.kind else None
+        natural, low, high = gen.path_pace(mask)
+    except MotiongenError as e:
+        raise RequestError("path", f"{group.path if isinstance(group.path, str) else 'path'}: {e}") from None
+    where = group.path if isinstance(group.path, str) else "path"   # the file as given, for messages
+    what = "+".join(group.kind) if group.kind else ("the prompt's takes" if segments is not None else "the bank's takes")
+    length = path.curve().length
+    if group.seconds is not None:
+        if path.speed is not None:
+            raise RequestError("seconds", f"{where} sets a speed ({path.speed:g} m/s); give the speed or seconds, not both")
+        pace = PathPlan.pace_to_arrive(path, float(group.seconds))
+        if not low <= pace <= high:
+            raise RequestError("seconds", f"{where}: arriving at the end of the {length:.2f}-m path in {float(group.seconds):g} s "
+                               f"needs {pace:.2f} m/s, outside {what}'s real speed range {low:.2f}-{high:.2f} m/s")
+        return PathPlan(path, pace, float(group.seconds))
+    pace = natural if path.speed is None else float(path.speed)
+    if not low <= pace <= high:
+        raise RequestError("path", f"{where}: speed {pace:.2f} m/s is outside {what}'s real speed range "
+                           f"{low:.2f}-{high:.2f} m/s")
+    return PathPlan.at_pace(path, pace)
+
+
+def _path_seconds(plan) -> float:
+    """A path clip's length without ``seconds``: its arrival, then it stands a moment
+    (:data:`~motiongen.core.path.HOLD_SECONDS`), in whole frames at the models' rate."""
+    from motiongen.core.path import HOLD_SECONDS
+
+    return round((plan.arrive_s + HOLD_SECONDS) * TRAIN_FPS) / TRAIN_FPS
 
 
 def prompt_plan(model: str, text: str, seconds: float | None = None):

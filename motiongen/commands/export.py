@@ -24,6 +24,11 @@ from motiongen.registry import CHOICES
                    "(the clip lasts their total; boundaries are in the asset and the manifest).")
 @click.option("--prompt", default=None, metavar="TEXT", help=PROMPT_HELP)
 @click.option("--explain", is_flag=True, help=EXPLAIN_HELP)
+@click.option("--path", "path", default=None, metavar="PATH.json|STAGE.usda:/PRIM",
+              help="Follow a root path: a JSON file {\"points\": [[x, z], ...], \"speed\": m/s (optional)} in metres on the "
+                   "floor, or a curve in a USD stage (BasisCurves or any prim with points; the stage's units and up axis). "
+                   "The clip starts at the first point facing the second; without --seconds it lasts what the kind's natural "
+                   "pace needs, then stops; with --seconds it paces itself to arrive then.")
 @click.option("--loop", is_flag=True, help="seamless cyclic clips (the last frame leads into the first).")
 @click.option("--in-place", is_flag=True, help="With --loop: remove the root's travel (a treadmill cycle).")
 @click.option("--rig", type=click.Path(exists=True, dir_okay=False), default=None,
@@ -54,7 +59,7 @@ from motiongen.registry import CHOICES
 @click.option("--preview", type=click.Path(dir_okay=False, path_type=Path), default=None, help="Also write a PNG filmstrip grid of the clips.")
 @click.option("--gallery", is_flag=True, help="Also write the review page OUT/index.html (see `motiongen gallery --help`).")
 @click.option("--quiet", is_flag=True, help="No progress bar.")
-def command(formats, model, kinds, sequence, prompt, explain, loop, in_place, rig, rig_map, project, count, seconds, seed, out, name, fps, mesh, clean_feet, refine, on_change, overwrite, workers, shard,
+def command(formats, model, kinds, sequence, prompt, explain, path, loop, in_place, rig, rig_map, project, count, seconds, seed, out, name, fps, mesh, clean_feet, refine, on_change, overwrite, workers, shard,
             executor, ray_address, preview, gallery, quiet):
     """Generate COUNT clips and write them as USD, glTF or BVH assets, with a manifest.
 
@@ -71,6 +76,8 @@ def command(formats, model, kinds, sequence, prompt, explain, loop, in_place, ri
       motiongen export --format usd --sequence "walk:4,run:6,jump:2"
       motiongen export --format glb --prompt "a person walks slowly, then climbs stairs" --explain
       motiongen export --format glb --kind walk --rig hero.glb --count 20   # on the studio's character
+      motiongen export --format glb --kind walk --path examples/paths/l_turn.json --count 4
+      motiongen export --format usd --kind run --path layout.usda:/World/Paths/hero --seconds 4
       motiongen export --format glb --format usdz --count 64 --seconds 6 --seed 100 --out clips/
       motiongen export --format bvh --model wgan-gp --no-project   # the network's raw output
       motiongen export --format glb --count 2000 --shard 3/8     # one of 8 farm tasks
@@ -82,7 +89,10 @@ def command(formats, model, kinds, sequence, prompt, explain, loop, in_place, ri
     from motiongen.schemas.job import AssetGroup, IKOptions, Job
 
     with option_error():   # a bad value names its command-line option
+        from motiongen.clips.paths import resolve_reference
+
         group = AssetGroup(model=model, kind=list(kinds) or None, sequence=sequence, prompt=prompt, loop=loop, in_place=in_place,
+                           path=None if path is None else resolve_reference(path, "."),
                            rig=None if rig is None else str(Path(rig).resolve()),
                            rig_map=None if rig_map is None else str(Path(rig_map).resolve()),
                            project=project, count=count, seed=seed, formats=[f.lower() for f in formats], seconds=seconds,

@@ -76,6 +76,8 @@ class Generator:
     supports_kinds: ClassVar[bool] = False
     #: ``loop=True`` (seamless cyclic clips) is supported
     supports_loop: ClassVar[bool] = False
+    #: it can follow a root path (:class:`~motiongen.core.path.PathPlan`, ``sample_frames(path=)``)
+    supports_path: ClassVar[bool] = False
     #: its clips are made from real motion patches already: projection (``--project``) leaves them as they are
     example_based: ClassVar[bool] = False
     #: it can project another generator's clips onto real motion (``project(batch)``)
@@ -254,12 +256,14 @@ class Generator:
     def check_loop_frames(self, frames: int) -> None:
         """Refuse a loop too short for this generator (ValidationError); generators that loop override it."""
 
-    def _sample_request(self, seeds, frames, dev, kinds: tuple[str, ...], segments=None, loop: bool = False):
+    def _sample_request(self, seeds, frames, dev, kinds: tuple[str, ...], segments=None, loop: bool = False, path=None):
         extra = {"kinds": kinds} if kinds else {}
         if segments is not None:
             extra["segments"] = segments
         if loop:
             extra["loop"] = True
+        if path is not None:
+            extra["path"] = path
         return self._sample(seeds, frames, dev, **extra)
 
     @staticmethod
@@ -304,9 +308,10 @@ class Generator:
         return self.batch(z, seeds, seconds=float(seconds), device=str(dev), **self._request_meta(kinds, segments, loop))
 
     def sample_frames(self, seeds, frames: int, seconds: float, *, kinds: tuple[str, ...] = (), segments=None,
-                      loop: bool = False, device: str = "cpu") -> PositionBatch:
+                      loop: bool = False, device: str = "cpu", path=None) -> PositionBatch:
         """One clip of ``frames`` per seed, for a request the clip engine has validated already
-        (:mod:`motiongen.clips.request`: seeds, length, kinds, segments and loop are not checked again).
+        (:mod:`motiongen.clips.request`: seeds, length, kinds, segments, loop and ``path``, a
+        :class:`~motiongen.core.path.PathPlan` for generators that :attr:`supports_path`, are not checked again).
 
         A batch-independent generator samples the seeds together; a network one at a time on one
         thread, so a clip's bytes depend only on its seed (see :attr:`batch_independent`)."""
@@ -314,7 +319,7 @@ class Generator:
         meta = dict(seconds=float(seconds), device=str(dev), **self._request_meta(kinds, segments, loop))
         if self.batch_independent:
             with torch.no_grad(), reproducible(dev):
-                z = self._sample_request(list(seeds), int(frames), dev, kinds, segments, loop)
+                z = self._sample_request(list(seeds), int(frames), dev, kinds, segments, loop, path)
             return self.batch(z, seeds, **meta)
         threads = torch.get_num_threads()
         torch.set_num_threads(1)
@@ -322,7 +327,7 @@ class Generator:
             parts = []
             for s in seeds:
                 with torch.no_grad(), reproducible(dev):
-                    z = self._sample_request([int(s)], int(frames), dev, kinds, segments, loop)
+                    z = self._sample_request([int(s)], int(frames), dev, kinds, segments, loop, path)
                 parts.append(self.batch(z, [s], **meta))
         finally:
             torch.set_num_threads(threads)

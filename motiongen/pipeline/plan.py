@@ -100,11 +100,15 @@ def build_requests(job: Job) -> list[ClipRequest]:
 
 
 def resolve_rig_paths(job: Job, base_dir: str | Path) -> Job:
-    """The job with each group's rig and rig map as absolute paths (relative ones are relative to the job
+    """The job with each group's rig, rig map and path file as absolute paths (relative ones are relative to the job
     file's folder), so workers anywhere read the same files."""
     groups = []
     for g in job.assets:
         update = {k: str((Path(base_dir) / v).resolve()) for k in ("rig", "rig_map") if (v := getattr(g, k))}
+        if isinstance(g.path, str):   # a path file (and a USD prim path after it)
+            from motiongen.clips.paths import resolve_reference
+
+            update["path"] = resolve_reference(g.path, base_dir)
         groups.append(g.model_copy(update=update) if update else g)
     return job.model_copy(update={"assets": groups})
 

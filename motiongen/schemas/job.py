@@ -96,6 +96,11 @@ class AssetGroup(_Strict):
                             "skeleton, and in its own format its mesh and materials")
     rig_map: str | None = Field(default=None, max_length=MAX_TEXT, description="map file for a rig whose joint names are not "
                                 "recognised (schema: motiongen schema rig-map)")
+    path: str | dict | None = Field(default=None, description="a root path the clips follow: a JSON file {\"points\": [[x, z], "
+                                    "...], \"speed\": m/s (optional)} in metres on the floor (+Y up), or 'stage.usda:/Prim/Path' "
+                                    "(a BasisCurves prim, or any prim with points, in the stage's units and up axis), relative to "
+                                    "the job file; or the file's mapping inline. Without seconds the clip lasts what the kind's "
+                                    "natural pace needs, then stops; with seconds it paces itself to arrive then")
     project: bool = Field(default=True, description="generators that are not example-based: re-make each clip from real motion patches (manifold projection onto the example-based bank); example-based clips are made that way already")
     count: int = Field(default=8, ge=1, le=MAX_COUNT, description="number of clips")
     seconds: float | None = Field(default=None, description="clip length in seconds, more than 0 and at most "

@@ -79,6 +79,7 @@ class GenMMGenerator(Generator):
     example_based = True
     projects = True
     batch_independent = True
+    supports_path = True
 
     @classmethod
     def net_from_state(cls, config: GenMMConfig, state_dict: dict) -> BankModule:
@@ -255,6 +256,23 @@ class GenMMGenerator(Generator):
             mask = mask & ((speed <= median) if pace == "slow" else (speed >= median))
         return mask
 
+    def path_pace(self, trials: np.ndarray | None = None) -> tuple[float, float, float]:
+        """(natural pace, low, high) m/s of the bank trials ``trials`` (K,) bool (all for None): the median of
+        the travelling takes' median root speeds, and their 10th and 90th percentiles (the real speed range a
+        path clip may be paced in; :func:`~motiongen.models.genmm.path.pace_range`). Takes that travel move
+        at more than 0.3 m/s at the median; a set with none travels at none."""
+        from motiongen.models.genmm.path import pace_range
+
+        raw = self.net.features.detach().cpu().numpy()
+        offs = self.net.offsets.cpu().numpy()
+        speed = np.linalg.norm(raw[:, self.layout.slice("root_velocity_xz")].astype(np.float64), axis=1)
+        mask = np.ones(len(offs) - 1, dtype=bool) if trials is None else np.asarray(trials, dtype=bool)
+        medians = np.array([float(np.median(speed[a:b])) for k, (a, b) in enumerate(zip(offs[:-1], offs[1:])) if mask[k] and b > a])
+        moving = medians[medians > 0.3]
+        if moving.size == 0:
+            raise ValidationError("none of these takes travels (median root speed over 0.3 m/s), so no clip of them can follow a path")
+        return pace_range(moving)
+
     def schedule_for(self, segments) -> Schedule:
         """The synthesis schedule of a sequence of :class:`~motiongen.mocap.kinds.Segment`: a sequence's
         segments from their kinds; a prompt's parts (segments with ``takes``) from their takes, with the
@@ -271,24 +289,33 @@ class GenMMGenerator(Generator):
             return Schedule(ends, masks)
         return Schedule(ends, masks, per_segment=True, attempts=PROMPT_ATTEMPTS * self.config.attempts)
 
-    def _sample(self, seeds, frames, dev, kinds: tuple[str, ...] = (), segments=None, loop: bool = False):
+    def _sample(self, seeds, frames, dev, kinds: tuple[str, ...] = (), segments=None, loop: bool = False, path=None):
         syn = self.synthesizer
+        steer = None
+        if path is not None:   # root-path control (issue 24, path.py): longer for the pace warp, steered
+            from motiongen.models.genmm.path import Steering, synthesis_frames, with_stop
+
+            asked, frames = int(frames), synthesis_frames(int(frames))
+            steer = Steering.for_plan(path, frames, self.fps, self.layout, self.normalizer, self.weights)
         if segments is None:
             trials = self.kind_trials(kinds) if kinds else None
             schedule = Schedule((1.0,), (trials,))
         else:
             schedule = self.schedule_for(segments)
+        if path is not None:
+            schedule = with_stop(schedule, path, frames, self.fps)
         reject = self._is_copy if self.novelty_threshold_m is not None else None
         out, runs, sources = [], [], []
         with single_blas_thread():   # clip-sized products run faster on one BLAS thread (motiongen.core.threads)
             for s in range(0, len(seeds), SYNTH_CHUNK):
                 res = syn.run([np.random.default_rng(int(x)) for x in seeds[s:s + SYNTH_CHUNK]], int(frames), reject=reject,
-                              schedule=schedule, cyclic=loop)
+                              schedule=schedule, cyclic=loop, steer=steer)
                 out.append(res.X)
                 runs.append(res.runs)
                 sources += [self._source_summary(row) for row in res.trials]
         # handed to batch() with the clips (see Generator._sample_request): provenance of each clip
-        self._made = {"longest_source_run": [float(r) for r in np.concatenate(runs)], "sources": sources, "loop": loop}
+        self._made = {"longest_source_run": [float(r) for r in np.concatenate(runs)], "sources": sources, "loop": loop,
+                      "path": None if path is None else (path, asked)}
         return torch.from_numpy(np.concatenate(out) / self.weights)   # z-scores, float64
 
     def batch(self, normalized: torch.Tensor, seeds, **meta) -> PositionBatch:
@@ -301,6 +328,15 @@ class GenMMGenerator(Generator):
             contacts = raw[..., self.layout.slice(CONTACT_BLOCK)] > 0.5
             positions, travel = self._loop_positions(raw, contacts)
             meta = {**meta, "loop": True, "loop_root_travel_m": travel.tolist()}
+        elif made.get("path") is not None:   # played at its pace, then walked onto the path (path.py)
+            from motiongen.models.genmm.path import clip_travel, follow_path, warp_raw
+
+            plan, frames = made["path"]
+            travel = clip_travel(lock_root_to_contacts(self.to_positions(raw), raw[..., self.layout.slice(CONTACT_BLOCK)] > 0.5))
+            raw = warp_raw(raw, travel, plan, frames, self.fps, self.layout)
+            contacts = raw[..., self.layout.slice(CONTACT_BLOCK)] > 0.5
+            positions = follow_path(self._positions(raw, contacts), contacts, plan, self.fps)
+            meta = {**meta, "path": plan.to_dict()}
         else:
             contacts = raw[..., self.layout.slice(CONTACT_BLOCK)] > 0.5
             positions = self._positions(raw, contacts)

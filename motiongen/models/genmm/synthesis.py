@@ -577,7 +577,10 @@ class Synthesizer:
         return out
 
     # ---- step 3: match and blend -----------------------------------------------------------------
-    def _full_step(self, X: np.ndarray, schedule: Schedule, allowed: list, cyclic: bool) -> tuple[np.ndarray, np.ndarray]:
+    def _full_step(self, X: np.ndarray, schedule: Schedule, allowed: list, cyclic: bool, steer=None) -> tuple[np.ndarray, np.ndarray]:
+        """One pass at the coarsest level, every query searched in the whole bank (its segment's trials).
+        ``steer``: a path's :class:`~motiongen.models.genmm.path.Steering` (its targets are in X already):
+        a wider candidate pool and its weighted choice."""
         lev = self.levels[0]
         p = self.patch
         q = unfold_cyclic(X, p) if cyclic else unfold(X, p)
@@ -589,19 +592,24 @@ class Synthesizer:
         choice = np.empty(N * Q, dtype=np.int64)
         for s in np.unique(segs):
             rows = np.nonzero(segs == s)[0]
-            cand = code_search(lev, self.index, flat[rows], self.rerank, allowed=allowed[s])
-            choice[rows] = exact_choice(lev, flat[rows], cand)
+            if steer is None:
+                cand = code_search(lev, self.index, flat[rows], self.rerank, allowed=allowed[s])
+                choice[rows] = exact_choice(lev, flat[rows], cand)
+            else:   # root-path control (issue 24)
+                cand = code_search(lev, self.index, flat[rows], steer.pool(self.rerank), allowed=allowed[s])
+                choice[rows] = steer.choice(lev, flat[rows], cand)
         choice = choice.reshape(N, Q)
         patches = lev.gather(choice)
         return (fold_cyclic(patches) if cyclic else fold(patches, X.shape[1])), choice
 
     def _propagate_step(self, level: int, X: np.ndarray, trial: np.ndarray, local: np.ndarray,
-                        cyclic: bool = False, schedule: Schedule | None = None) -> tuple[np.ndarray, np.ndarray]:
+                        cyclic: bool = False, schedule: Schedule | None = None, steer=None) -> tuple[np.ndarray, np.ndarray]:
         """One pass at a finer level from the current sources (trial, local start) of every query (N, Q).
 
         ``schedule``: keep each query to the trials of its segment (by its centre frame) where one of its
         candidates is there (a prompt's parts: near a boundary, the neighbours' sources come from the
-        other part's takes); None lets the neighbourhood decide (kinds and sequences)."""
+        other part's takes); None lets the neighbourhood decide (kinds and sequences). ``steer``: a path's
+        steered choice among the candidates (root-path control)."""
         lev = self.levels[level]
         p = self.patch
         q = unfold_cyclic(X, p) if cyclic else unfold(X, p)
@@ -627,7 +635,8 @@ class Synthesizer:
             keep = inside.any(axis=-1, keepdims=True)
             cand = np.where(keep & ~inside, -1, cand)
         cand = cand.reshape(N * Q, -1)
-        choice = exact_choice(lev, q.reshape(N * Q, p, -1), cand).reshape(N, Q)
+        choose = exact_choice if steer is None else steer.choice
+        choice = choose(lev, q.reshape(N * Q, p, -1), cand).reshape(N, Q)
         patches = lev.gather(choice)
         return (fold_cyclic(patches) if cyclic else fold(patches, X.shape[1])), choice
 
@@ -651,7 +660,8 @@ class Synthesizer:
         return k, np.clip(f, 0, np.maximum(b.lengths[k] - self.patch, 0))
 
     def run(self, rngs: list[np.random.Generator], frames: int, init: np.ndarray | None = None, reject=None,
-            trials: np.ndarray | None = None, schedule: Schedule | None = None, cyclic: bool = False) -> SynthesisResult:
+            trials: np.ndarray | None = None, schedule: Schedule | None = None, cyclic: bool = False,
+            steer=None) -> SynthesisResult:
         """Clips of ``frames`` in the matching space (:class:`SynthesisResult`): one rng per clip (from its
         seed) for the collage, or ``init`` (N, T0, F) sequences that the coarsest level starts from
         instead (manifold projection).
@@ -667,6 +677,9 @@ class Synthesizer:
         generator's near-copy test), is made again from a new collage (its rng continues; the first
         segment, i.e. its activity, is kept), up to ``attempts`` times; the best attempt is kept (not
         flagged, then shortest run).
+
+        ``steer``: root-path control (:class:`~motiongen.models.genmm.path.Steering`, collage clips of
+        ``frames`` only): the coarse levels match towards the path's root targets.
         """
         if schedule is None:
             schedule = Schedule((1.0,), (None if trials is None else np.asarray(trials, dtype=bool),))
@@ -685,7 +698,7 @@ class Synthesizer:
         for attempt in range((schedule.attempts or self.attempts) if init is None else 1):
             X, runs, patch_trials, patch_local, firsts = self._run_once([rngs[i] for i in todo] if rngs else None, frames,
                                                            None if init is None else np.asarray(init)[todo], first,
-                                                           schedule, allowed, cyclic)
+                                                           schedule, allowed, cyclic, steer)
             copy = np.zeros(len(todo), dtype=bool) if (reject is None or init is not None) else np.asarray(reject(X), dtype=bool)
             better = (~copy & flagged[todo]) | ((copy == flagged[todo]) & (runs < best[todo]))
             out[todo[better]] = X[better]
@@ -715,7 +728,7 @@ class Synthesizer:
             raise ValidationError("the allowed bank trials are all too short for a patch at the coarsest level")
         return allowed
 
-    def _run_once(self, rngs, frames: int, init, first, schedule: Schedule, allowed: list, cyclic: bool):
+    def _run_once(self, rngs, frames: int, init, first, schedule: Schedule, allowed: list, cyclic: bool, steer=None):
         """One attempt: (X (N, frames, F), runs (N,), patch trials and their local starts (N, Q), first segments
         (N, 2) or None)."""
         lengths = self.lengths(frames, cyclic)
@@ -731,12 +744,15 @@ class Synthesizer:
                 X = resample(X, n)
                 Q = n if cyclic else n - self.patch + 1
                 trial, local = self._map_sources(level - 1, level, trial, local, Q, lengths[level - 1], n, cyclic)
+            steered = steer if (steer is not None and steer.active(level)) else None
             for _ in range(self.steps):
+                if steered is not None:   # root-path control: the path's root targets in the queries
+                    X = steered.apply(X)
                 if level == 0:
-                    X, choice = self._full_step(X, schedule, allowed, cyclic)
+                    X, choice = self._full_step(X, schedule, allowed, cyclic, steered)
                 else:
                     X, choice = self._propagate_step(level, X, trial, local, cyclic,
-                                                     schedule if schedule.per_segment else None)
+                                                     schedule if schedule.per_segment else None, steered)
                 trial, local = self._sources(level, choice)
         if schedule.per_segment:
             runs = self.segment_runs(trial, local, schedule, lengths[-1], cyclic, held=self.held_frames(schedule))
