@@ -217,13 +217,17 @@ def path_figures(root_xz: np.ndarray, heading: np.ndarray, curve: PathCurve, fps
     ``fps`` -> {mean_distance_m, max_distance_m, end_distance_m (last frame to the curve's end),
     max_backtrack_m (most the progress along the curve ever fell back from its best so far),
     facing_error_median_deg (pelvis heading vs the tangent at the nearest point, frames while moving
-    faster than 0.3 m/s), pace_mps (the curve's length over the time of arrival: the first frame within
-    0.25 m of the end, or the clip's length), arrival_s}."""
+    faster than 0.3 m/s), pace_mps (the median speed of those frames, over a centred 9-frame difference:
+    about half a run stride, so a gait's sway averages out), arrival_s (the first frame within 0.25 m of
+    the end, or the clip's length)}."""
     root_xz = np.asarray(root_xz, dtype=np.float64)
     s, d = curve.project(root_xz)
     best = np.maximum.accumulate(s)
     end = np.linalg.norm(root_xz - curve.samples[-1], axis=1)
-    speed = np.r_[0.0, np.linalg.norm(np.diff(root_xz, axis=0), axis=1) * fps]
+    span = min(9, len(root_xz))
+    h = (span - 1) // 2
+    speed = np.zeros(len(root_xz))
+    speed[h:h + len(root_xz) - span + 1] = np.linalg.norm(root_xz[span - 1:] - root_xz[:len(root_xz) - span + 1], axis=1) * fps / max(span - 1, 1)
     moving = speed > 0.3
     facing = np.abs(np.degrees(wrap_angle(np.asarray(heading) - curve.heading_at(s, window=0.1))))
     near_end = np.nonzero(end <= 0.25)[0]
@@ -231,7 +235,7 @@ def path_figures(root_xz: np.ndarray, heading: np.ndarray, curve: PathCurve, fps
     return {"mean_distance_m": float(d.mean()), "max_distance_m": float(d.max()), "end_distance_m": float(end[-1]),
             "max_backtrack_m": float((best - s).max()),
             "facing_error_median_deg": float(np.median(facing[moving])) if moving.any() else float(np.median(facing)),
-            "pace_mps": float(curve.length / max(arrival, 1.0 / fps)), "arrival_s": float(arrival)}
+            "pace_mps": float(np.median(speed[moving])) if moving.any() else 0.0, "arrival_s": float(arrival)}
 
 
 __all__ = ["RootPath", "PathCurve", "PathPlan", "STOP_SECONDS", "HOLD_SECONDS", "path_figures", "heading_of", "wrap_angle", "CORNER_ROUNDING_M"]

@@ -293,17 +293,15 @@ class GenMMGenerator(Generator):
         syn = self.synthesizer
         steer = None
         if path is not None:   # root-path control (issue 24, path.py): longer for the pace warp, steered
-            from motiongen.models.genmm.path import Steering, synthesis_frames, with_stop
+            from motiongen.models.genmm.path import Steering, synthesis_frames
 
             asked, frames = int(frames), synthesis_frames(int(frames))
-            steer = Steering.for_plan(path, frames, self.fps, self.layout, self.normalizer, self.weights)
+            steer = Steering.for_plan(path, frames, self.fps, self.layout, self.normalizer, self.weights, travel_of=self._travel)
         if segments is None:
             trials = self.kind_trials(kinds) if kinds else None
             schedule = Schedule((1.0,), (trials,))
         else:
             schedule = self.schedule_for(segments)
-        if path is not None:
-            schedule = with_stop(schedule, path, frames, self.fps)
         reject = self._is_copy if self.novelty_threshold_m is not None else None
         out, runs, sources = [], [], []
         with single_blas_thread():   # clip-sized products run faster on one BLAS thread (motiongen.core.threads)
@@ -317,6 +315,15 @@ class GenMMGenerator(Generator):
         self._made = {"longest_source_run": [float(r) for r in np.concatenate(runs)], "sources": sources, "loop": loop,
                       "path": None if path is None else (path, asked)}
         return torch.from_numpy(np.concatenate(out) / self.weights)   # z-scores, float64
+
+    def _travel(self, X: np.ndarray, fps: float) -> np.ndarray:
+        """(N, L) the distance (m) the root of matching-space clips (N, L, F) at ``fps`` covers by each frame,
+        integrated as decoding will (the root from the planted feet): what a path clip's steering reads."""
+        from motiongen.models.genmm.path import clip_travel
+        from motiongen.represent.features import decode
+
+        raw = self.normalizer.denormalize(X / self.weights)
+        return clip_travel(lock_root_to_contacts(decode(raw, fps, self.layout), raw[..., self.layout.slice(CONTACT_BLOCK)] > 0.5))
 
     def batch(self, normalized: torch.Tensor, seeds, **meta) -> PositionBatch:
         raw = self.denormalize(normalized)

@@ -19,7 +19,7 @@ Three steps, each kept apart from the rest of the synthesis:
    towards a point :data:`LOOKAHEAD_S` ahead on the curve (pure pursuit, at most
    :data:`MAX_CORRECTION` rad/s). Where a foot is planted the root's step is the one that keeps that
    foot where it is under the corrected heading, so a correction turns the body about the planted
-   foot, as a person turns, and never slides it.
+   foot (its toe when that is down: the ball of the foot, as people pivot), and never slides it.
 
 A clip's result depends only on its seed and the request (per-clip arithmetic, exact choices), so the
 bytes are the same in any batch, shard or worker.
@@ -36,6 +36,8 @@ from motiongen.errors import ValidationError
 STEER_LEVELS = 3
 #: how much more the steered root channels weigh in the exact choice than in plain matching
 STEER_WEIGHT = 6.0
+# (weighing the stop's zero speed more, 10 to 100 times, slowed walks to 0.2-0.3 m/s but blended standing
+# patches into walking ones: foot skating 0.0006 -> 0.018 of low foot frames; so the stop is not forced)
 #: candidates fetched by the coarse code search per query while steering (plain matching re-ranks 16)
 STEER_POOL = 64
 #: the heading of the path's tangent is read over this arc either side when it sets the yaw rate (m):
@@ -43,8 +45,10 @@ STEER_POOL = 64
 TURN_SPREAD_M = 0.4
 #: a clip is played at one rate within 1 +- this (and synthesised this much longer)
 WARP_LIMIT = 0.12
-#: pure pursuit: the point steered at lies this many seconds of the planned pace ahead (at least 0.4 m)
+#: pure pursuit: the point steered at lies this many seconds of the planned pace ahead, at least LOOKAHEAD_M
+#: (a run's shorter lookahead measured worse: the limited correction overshoots the turns)
 LOOKAHEAD_S = 0.45
+LOOKAHEAD_M = 0.4
 #: the heading correction's gain per frame and its limit (rad/s)
 CORRECTION_GAIN = 0.2
 MAX_CORRECTION = 2.0
@@ -62,46 +66,72 @@ def synthesis_frames(frames: int) -> int:
     return int(np.ceil((frames - 1) * (1.0 + WARP_LIMIT))) + 1
 
 
-def planned_root(plan: PathPlan, frames: int, fps: float) -> tuple[np.ndarray, np.ndarray]:
-    """(forward speed (frames,) m/s, yaw rate (frames,) rad/s) the plan asks of each frame."""
-    t = np.arange(frames) / fps
-    speed = plan.speed(t)
-    curve = plan.path.curve()
-    yaw = curve.curvature_at(plan.distance(t), window=TURN_SPREAD_M) * speed
-    return speed, yaw
-
-
 class Steering:
     """The path's targets for the root channels of the matching space, and the steered exact choice.
 
-    ``targets`` (T, 2): the matching-space values of (yaw rate, forward speed) per synthesised frame;
-    ``cols`` (2,) their columns."""
+    The targets follow the clip's own progress (closed loop, like motion matching's trajectory features):
+    before each steered match the distance each clip has covered by each frame is read off its current
+    forward-speed channel, and a frame is asked for the plan's pace until the clip is within the stopping
+    distance of the end (``pace * STOP_SECONDS / 2``), then for the speed of an even deceleration to zero
+    at the end (``pace * sqrt(remaining / stopping distance)``), and for the yaw rate ``curvature x speed``
+    at the point of the path it has reached. So a clip that matched slower walks than planned stops later,
+    at the end of the path, instead of short of it. ``cols`` (2,): the (yaw rate, forward speed) columns;
+    ``frames``: the clip's synthesised length at ``fps``. ``travel_of(X, fps) -> (N, L)``: the distance
+    clips of a level have covered by each frame as decoding will integrate it (the root from the planted
+    feet: a run's blended speed channel overstates that by about 9 %, and clips stopped 0.7 m short); None
+    reads it off the speed channel."""
 
-    def __init__(self, targets: np.ndarray, cols: np.ndarray, levels: int = STEER_LEVELS):
-        self.targets = np.asarray(targets, dtype=np.float64)
+    def __init__(self, plan: PathPlan, frames: int, fps: float, cols: np.ndarray, offset: np.ndarray, scale: np.ndarray,
+                 levels: int = STEER_LEVELS, travel_of=None):
+        self.plan, self.frames, self.fps = plan, int(frames), float(fps)
+        self.travel_of = travel_of
         self.cols = np.asarray(cols, dtype=np.int64)
+        # matching space <-> m/s and rad/s of the two columns: raw = z * scale + offset
+        self.offset, self.scale = np.asarray(offset, dtype=np.float64), np.asarray(scale, dtype=np.float64)
         self.levels = int(levels)
 
     @classmethod
-    def for_plan(cls, plan: PathPlan, frames: int, fps: float, layout, normalizer, weights: np.ndarray) -> "Steering":
-        """The steering of ``frames`` synthesised frames at ``fps`` (z-scored as the bank, times the block weights)."""
-        speed, yaw = planned_root(plan, frames, fps)
+    def for_plan(cls, plan: PathPlan, frames: int, fps: float, layout, normalizer, weights: np.ndarray,
+                 travel_of=None) -> "Steering":
+        """The steering of clips of ``frames`` synthesised frames at ``fps``, in the bank's matching space
+        (z-scored by ``normalizer``, times the block ``weights``)."""
         yaw_col = layout.slice("root_yaw_rate").start
         fwd_col = layout.slice("root_velocity_xz").start + 1   # (x: to the left, z: forward)
         cols = np.array([yaw_col, fwd_col])
         mean, std = np.asarray(normalizer.mean, dtype=np.float64), np.asarray(normalizer.std, dtype=np.float64)
-        raw = np.stack([yaw, speed], axis=1)
-        return cls((raw - mean[cols]) / std[cols] * np.asarray(weights, dtype=np.float64)[cols], cols)
+        return cls(plan, frames, fps, cols, mean[cols], std[cols] / np.asarray(weights, dtype=np.float64)[cols],
+                   travel_of=travel_of)
 
     def active(self, level: int) -> bool:
         return level < self.levels
 
-    def apply(self, X: np.ndarray) -> np.ndarray:
-        """Clips (N, L, F) of a level with their steered channels set to the targets (resampled to L)."""
-        from motiongen.models.genmm.synthesis import resample_linear
+    def level_fps(self, frames: int) -> float:
+        """The frame rate of a level of ``frames`` (every level spans the clip's duration)."""
+        return self.fps * (frames - 1) / max(self.frames - 1, 1)
 
+    def targets(self, covered: np.ndarray) -> np.ndarray:
+        """(N, L, 2) raw (yaw rate rad/s, forward speed m/s) targets of clips at a level of L frames that have
+        covered ``covered`` (N, L) m by each frame (see the class doc)."""
+        from motiongen.core.path import STOP_SECONDS
+
+        curve = self.plan.path.curve()
+        stopping = self.plan.pace * STOP_SECONDS / 2.0
+        remaining = np.maximum(curve.length - covered, 0.0)
+        speed = self.plan.pace * np.sqrt(np.clip(remaining / stopping, 0.0, 1.0))
+        yaw = curve.curvature_at(covered, window=TURN_SPREAD_M) * speed
+        return np.stack([yaw, speed], axis=-1)
+
+    def apply(self, X: np.ndarray) -> np.ndarray:
+        """Clips (N, L, F) of a level with their steered channels set to the targets of their progress."""
+        N, L = X.shape[:2]
+        fps = self.level_fps(L)
+        if self.travel_of is not None:
+            covered = self.travel_of(X, fps)
+        else:
+            speed_now = X[..., self.cols[1]] * self.scale[1] + self.offset[1]
+            covered = np.concatenate([np.zeros((N, 1)), np.cumsum(np.maximum(speed_now[:, :-1], 0.0), axis=1) / fps], axis=1)
         out = np.array(X, copy=True)
-        out[..., self.cols] = resample_linear(self.targets, X.shape[1])[None]
+        out[..., self.cols] = (self.targets(covered) - self.offset) / self.scale
         return out
 
     def pool(self, rerank: int) -> int:
@@ -141,23 +171,6 @@ def steered_choice(level, queries: np.ndarray, candidates: np.ndarray, cols: np.
     return out
 
 
-def with_stop(schedule, plan: PathPlan, frames: int, fps: float):
-    """The synthesis :class:`~motiongen.models.genmm.synthesis.Schedule` of a path clip of ``frames``
-    synthesised frames: the request's segments over the frames until half-way into the stop, then one
-    more of any take of the bank (a kind's takes are mostly trimmed mid-stride: 3 % of the walks' frames
-    are slower than 0.2 m/s), where the planned speed of zero finds a real stop. Unchanged when the stop
-    lies beyond the clip."""
-    from dataclasses import replace
-
-    from motiongen.core.path import STOP_SECONDS
-
-    cut = (plan.arrive_s - 0.5 * STOP_SECONDS) * fps / frames
-    if not 0.0 < cut < 0.95:
-        return schedule
-    ends = tuple(float(e) * cut for e in schedule.ends) + (1.0,)
-    return replace(schedule, ends=ends, trials=tuple(schedule.trials) + (None,))
-
-
 def clip_travel(positions: np.ndarray) -> np.ndarray:
     """(N, T) distance the root has travelled over the floor by each frame (m), of positions (N, T, 19, 3)."""
     steps = np.linalg.norm(np.diff(positions[:, :, 0][..., [0, 2]], axis=1), axis=-1)
@@ -167,8 +180,10 @@ def clip_travel(positions: np.ndarray) -> np.ndarray:
 def warp_raw(raw: np.ndarray, travel: np.ndarray, plan: PathPlan, frames: int, fps: float, layout) -> np.ndarray:
     """Raw clips (N, T_syn, F) and their decoded root travel (N, T_syn) m -> (N, frames, F), each played at
     the constant rate a in 1 +- WARP_LIMIT (frame t samples the clip at a t, linearly; the rates, yaw and
-    velocity, times a) whose travel best tracks the plan's distance over time (least squares over the
-    frames, a on a grid of 0.005)."""
+    velocity, times a) whose travel by the last frame is nearest the plan's (the path's length: the end
+    error is what a path clip is judged by), the plan's distance over time (least squares) breaking near
+    ties; a on a grid of 0.005. (Tracking the whole plan instead left walks that did not stop 0.5 m past
+    the end, median of 8.)"""
     yaw, vel = layout.slice("root_yaw_rate"), layout.slice("root_velocity_xz")
     t = np.arange(frames)
     planned = plan.distance(t / fps)
@@ -176,7 +191,11 @@ def warp_raw(raw: np.ndarray, travel: np.ndarray, plan: PathPlan, frames: int, f
     out = np.empty((raw.shape[0], frames, raw.shape[2]))
     for n, clip in enumerate(raw):
         travel_n = travel[n]
-        cost = [float(((np.interp(a * t, np.arange(len(travel_n)), travel_n) - planned) ** 2).sum()) for a in rates]
+        frame = np.arange(len(travel_n))
+        cost = []
+        for a in rates:
+            along = np.interp(a * t, frame, travel_n)
+            cost.append(float((along[-1] - planned[-1]) ** 2 + 0.01 * np.mean((along - planned) ** 2)))
         a = float(rates[int(np.argmin(cost))])
         u = np.minimum(a * t, len(clip) - 1.0)
         i0 = np.minimum(np.floor(u).astype(np.int64), len(clip) - 2)
@@ -198,7 +217,7 @@ def follow_path(positions: np.ndarray, contacts: np.ndarray, plan: PathPlan, fps
     P = np.asarray(positions, dtype=np.float64)
     N, T = P.shape[:2]
     curve = plan.path.curve()
-    lookahead = max(0.4, LOOKAHEAD_S * plan.pace)
+    lookahead = max(LOOKAHEAD_M, LOOKAHEAD_S * plan.pace)
     limit = MAX_CORRECTION / fps
     out = np.empty_like(P)
     for n in range(N):
@@ -210,6 +229,8 @@ def follow_path(positions: np.ndarray, contacts: np.ndarray, plan: PathPlan, fps
         turn = np.diff(theta)
         feet = local[:, FOOT_FEATURE_INDEX][..., [0, 2]]                        # (T, 4, 2)
         planted = contacts[n, :-1] & contacts[n, 1:]
+        # a foot whose toe is down turns on its toe (the ball of the foot), as people pivot; else on its ankle
+        planted[:, [0, 2]] &= ~planted[:, [1, 3]]
         p = np.empty((T, 2))
         h = np.empty(T)
         p[0] = curve.samples[0]
@@ -255,4 +276,4 @@ def _progress(curve, point: np.ndarray, last: float, back: float = 0.2, ahead: f
     return float(curve.s[lo + int(np.argmin(d))])
 
 
-__all__ = ["with_stop", "clip_travel", "Steering", "steered_choice", "warp_raw", "follow_path", "planned_root", "pace_range", "synthesis_frames"]
+__all__ = ["clip_travel", "Steering", "steered_choice", "warp_raw", "follow_path", "pace_range", "synthesis_frames"]
