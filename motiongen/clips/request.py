@@ -419,11 +419,10 @@ def path_plan(group, path, segments=None):
 
 
 def _path_seconds(plan) -> float:
-    """A path clip's length without ``seconds``: its arrival, then it stands a moment
-    (:data:`~motiongen.core.path.HOLD_SECONDS`), in whole frames at the models' rate."""
-    from motiongen.core.path import HOLD_SECONDS
-
-    return round((plan.arrive_s + HOLD_SECONDS) * TRAIN_FPS) / TRAIN_FPS
+    """A path clip's length without ``seconds``: until it arrives (it slows to a stop over its last
+    :data:`~motiongen.core.path.STOP_SECONDS`), in whole frames at the models' rate. (Standing half a second
+    more left runs, whose takes hardly ever stop, 0.5-1.1 m past the end.)"""
+    return max(round(plan.arrive_s * TRAIN_FPS), 2) / TRAIN_FPS
 
 
 def prompt_plan(model: str, text: str, seconds: float | None = None):

@@ -164,8 +164,6 @@ class PathCurve:
 
 #: a clip that follows a path slows to a stop over this long before it arrives (s)
 STOP_SECONDS = 1.0
-#: and, without ``--seconds``, stands this long at the end
-HOLD_SECONDS = 0.5
 
 
 @dataclass(frozen=True)
@@ -238,4 +236,4 @@ def path_figures(root_xz: np.ndarray, heading: np.ndarray, curve: PathCurve, fps
             "pace_mps": float(np.median(speed[moving])) if moving.any() else 0.0, "arrival_s": float(arrival)}
 
 
-__all__ = ["RootPath", "PathCurve", "PathPlan", "STOP_SECONDS", "HOLD_SECONDS", "path_figures", "heading_of", "wrap_angle", "CORNER_ROUNDING_M"]
+__all__ = ["RootPath", "PathCurve", "PathPlan", "STOP_SECONDS", "path_figures", "heading_of", "wrap_angle", "CORNER_ROUNDING_M"]

@@ -38,6 +38,9 @@ STEER_LEVELS = 3
 STEER_WEIGHT = 6.0
 # (weighing the stop's zero speed more, 10 to 100 times, slowed walks to 0.2-0.3 m/s but blended standing
 # patches into walking ones: foot skating 0.0006 -> 0.018 of low foot frames; so the stop is not forced)
+#: the yaw rate's extra weight: less (a kind has few turning takes, and blends of mismatched turns skated: runs on
+#: an L-turn 0.145 of low foot frames at 6, 0.046 at 1; the path follower does the rest of the turning)
+YAW_WEIGHT = 1.0
 #: candidates fetched by the coarse code search per query while steering (plain matching re-ranks 16)
 STEER_POOL = 64
 #: the heading of the path's tangent is read over this arc either side when it sets the yaw rate (m):
@@ -49,9 +52,13 @@ WARP_LIMIT = 0.12
 #: (a run's shorter lookahead measured worse: the limited correction overshoots the turns)
 LOOKAHEAD_S = 0.45
 LOOKAHEAD_M = 0.4
-#: the heading correction's gain per frame and its limit (rad/s)
+LOOKAHEAD_MAX_M = 1.0
+#: the heading correction's gain per frame and its limit (rad/s): in the air (no foot planted: a run's flight)
+#: a turn moves no foot, so it may be fast; on a planted foot the body pivots about it, which sweeps the
+#: rest of the foot over the floor, so it is kept slower (runs pivoting at up to 3.5 rad/s skated 3.8x)
 CORRECTION_GAIN = 0.2
-MAX_CORRECTION = 2.0
+MAX_CORRECTION = 6.0
+MAX_PLANTED_CORRECTION = 1.5
 
 
 def pace_range(speeds: np.ndarray, low: float = 10.0, high: float = 90.0) -> tuple[float, float, float]:
@@ -140,13 +147,13 @@ class Steering:
 
     def choice(self, level, queries: np.ndarray, candidates: np.ndarray) -> np.ndarray:
         """:func:`steered_choice` with this steering's columns and weight."""
-        return steered_choice(level, queries, candidates, self.cols, STEER_WEIGHT)
+        return steered_choice(level, queries, candidates, self.cols, np.array([YAW_WEIGHT, STEER_WEIGHT]))
 
 
-def steered_choice(level, queries: np.ndarray, candidates: np.ndarray, cols: np.ndarray, weight: float) -> np.ndarray:
+def steered_choice(level, queries: np.ndarray, candidates: np.ndarray, cols: np.ndarray, weight) -> np.ndarray:
     """For queries (M, p, F) and candidate patch indices (M, C) (-1 = none), the candidate (M,) nearest by
-    squared distance with the columns ``cols`` counted ``1 + weight`` times; ties go to the lowest patch
-    index. Per-pair elementwise sums, as :func:`~motiongen.models.genmm.synthesis.exact_choice`, so a
+    squared distance with the columns ``cols`` counted ``1 + weight`` times (``weight`` one per column);
+    ties go to the lowest patch index. Per-pair elementwise sums, as :func:`~motiongen.models.genmm.synthesis.exact_choice`, so a
     choice never depends on how many queries are solved together."""
     M, C = candidates.shape
     order = np.sort(candidates, axis=1)
@@ -159,7 +166,7 @@ def steered_choice(level, queries: np.ndarray, candidates: np.ndarray, cols: np.
     diff = level.gather(cand)
     diff -= queries.astype(np.float32)[rows]
     np.square(diff, out=diff)
-    d = diff.sum(axis=(-2, -1)) + np.float32(weight) * diff[..., cols].sum(axis=(-2, -1))
+    d = diff.sum(axis=(-2, -1)) + (diff[..., cols].sum(axis=-2) * np.asarray(weight, dtype=np.float32)).sum(axis=-1)
     # per query: smallest distance, then smallest index (rows ascend, cand ascends within a row)
     starts = np.flatnonzero(np.r_[True, rows[1:] != rows[:-1]])
     at_min = np.flatnonzero(d == np.repeat(np.fmin.reduceat(d, starts), np.diff(np.r_[starts, d.size])))
@@ -217,8 +224,7 @@ def follow_path(positions: np.ndarray, contacts: np.ndarray, plan: PathPlan, fps
     P = np.asarray(positions, dtype=np.float64)
     N, T = P.shape[:2]
     curve = plan.path.curve()
-    lookahead = max(LOOKAHEAD_M, LOOKAHEAD_S * plan.pace)
-    limit = MAX_CORRECTION / fps
+    lookahead = float(np.clip(LOOKAHEAD_S * plan.pace, LOOKAHEAD_M, LOOKAHEAD_MAX_M))
     out = np.empty_like(P)
     for n in range(N):
         clip = P[n]
@@ -242,6 +248,7 @@ def follow_path(positions: np.ndarray, contacts: np.ndarray, plan: PathPlan, fps
             natural = h[t] + turn[t]
             correction = 0.0
             if curve.length - s > 0.3 and np.linalg.norm(ahead - p[t]) > 1e-6:
+                limit = (MAX_PLANTED_CORRECTION if planted[t].any() else MAX_CORRECTION) / fps
                 correction = float(np.clip(CORRECTION_GAIN * wrap_angle(heading_of(ahead - p[t]) - natural), -limit, limit))
             h[t + 1] = natural + correction
             step = _rot(own_step[t], h[t])
