@@ -47,7 +47,7 @@ PAYLOAD_VERSION = 1
 PLAY_ORDER = ("glb", "gltf", "usdz", "usdc", "usd", "usda", "bvh")
 STATIC_FILES = ("three.bundle.js", "three-LICENSE.txt", "gallery.js", "gallery.css")
 # extra fields that are shown elsewhere on the tile, or too big to list
-_EXTRA_SHOWN = {"kind", "sources", "segments", "loop_root_travel_m", "rig", "rig_mapping", "projected_by"}
+_EXTRA_SHOWN = {"kind", "sources", "segments", "loop_root_travel_m", "rig", "rig_mapping", "projected_by", "path"}
 _EXTRA_TEXT_LIMIT = 400
 
 
@@ -181,6 +181,23 @@ def _job_sha256(out_dir: Path) -> str | None:
         return None
 
 
+def _path_tile(record) -> dict | None:
+    """What the page draws of a path clip's path (the manifest's ``extra["path"]``): the rounded curve the clip
+    followed as floor points [x, z] every 5 cm or so, its source, and how the clip followed it; None without one."""
+    from motiongen.core.path import RootPath
+
+    if not isinstance(record, dict) or not record.get("points"):
+        return None
+    try:
+        curve = RootPath(record["points"]).curve()
+    except (TypeError, ValueError):
+        return None
+    keep = np.unique(np.r_[np.arange(0, len(curve.s), 3), len(curve.s) - 1])
+    return {"source": str(record.get("source", "")), "length_m": round(curve.length, 3),
+            "curve": [[round(float(x), 3), round(float(z), 3)] for x, z in curve.samples[keep]],
+            "figures": dict(record.get("figures") or {})}
+
+
 def _tile(tile_id: int, recs: list, source) -> dict:
     """The tile of one clip: what the page shows and filters on (all values JSON, shown as text)."""
     from motiongen.mocap.kinds import kinds_of
@@ -218,7 +235,7 @@ def _tile(tile_id: int, recs: list, source) -> dict:
         "ik_max_mm": round(ik.max_position_error_m * 1000, 2), "ik_mean_mm": round(ik.mean_position_error_m * 1000, 3),
         "skating": None if ik.foot_skating_after is None else round(ik.foot_skating_after, 4),
         "skating_before": None if ik.foot_skating_before is None else round(ik.foot_skating_before, 4),
-        "loop": "loop_root_travel_m" in extra, "segments": segments, "rig": extra.get("rig"),
+        "loop": "loop_root_travel_m" in extra, "segments": segments, "rig": extra.get("rig"), "path": _path_tile(extra.get("path")),
         "sources": [{"trial": s.get("trial"), "tags": s.get("tags"), "share": s.get("share")} for s in sources[:4]],
         "extra": others,
     }

@@ -259,6 +259,16 @@ def test_path_jobs_are_byte_identical_across_shards_and_workers_and_the_manifest
     assert set(rec["figures"]) >= {"mean_distance_m", "max_distance_m", "end_distance_m", "max_backtrack_m",
                                    "facing_error_median_deg", "pace_mps"}
     assert rec["figures"]["max_distance_m"] <= 0.5
+    # the review page draws the path on the floor: each tile carries the rounded curve and the figures
+    from motiongen.gallery import write_gallery
+    from motiongen.gallery.build import read_data
+
+    write_gallery(tmp_path / "whole")
+    tile = read_data(tmp_path / "whole")["tiles"][0]
+    assert tile["path"]["source"] == "l.json" and tile["path"]["figures"] == rec["figures"]
+    curve = np.array(tile["path"]["curve"])
+    assert curve[0].tolist() == [0.0, 0.0] and curve[-1].tolist() == [1.5, 2.0] and len(curve) > 20
+    assert "path" not in dict(tile["extra"])
 
 
 @pytest.mark.slow

@@ -587,6 +587,15 @@
     pathGroup.clear();
     const line = new THREE.Line(new THREE.BufferGeometry().setFromPoints(pts), new THREE.LineBasicMaterial({ color: 0xffb347 }));
     pathGroup.add(line);
+    if (v.tile.path) {
+      // the path the clip was asked to follow (corners rounded as it followed them), under the root's own
+      const asked = v.tile.path.curve.map(([x, z]) => new THREE.Vector3(x, 0.005, z));
+      asked.forEach((p) => box.expandByPoint(p));
+      pathGroup.add(new THREE.Line(new THREE.BufferGeometry().setFromPoints(asked), new THREE.LineBasicMaterial({ color: 0x5ab4ff })));
+      const end = new THREE.Mesh(new THREE.RingGeometry(0.06, 0.1, 20).rotateX(-Math.PI / 2), new THREE.MeshBasicMaterial({ color: 0x5ab4ff }));
+      end.position.copy(asked[asked.length - 1]);
+      pathGroup.add(end);
+    }
     const start = new THREE.Mesh(new THREE.RingGeometry(0.06, 0.1, 20).rotateX(-Math.PI / 2), new THREE.MeshBasicMaterial({ color: 0x7cd67c }));
     start.position.copy(pts[0]);
     pathGroup.add(start);
@@ -646,6 +655,13 @@
       ["foot skating", fmt(t.skating_before, 3) + " → " + fmt(t.skating, 3)],
     ];
     if (t.rig) rows.push(["rig", t.rig]);
+    if (t.path) {
+      const f = t.path.figures || {};
+      rows.push(["path", t.path.source + " · " + fmt(t.path.length_m, 2) + " m (blue; the root's own in orange)"]);
+      rows.push(["off the path", fmt(f.mean_distance_m, 3) + " m mean, " + fmt(f.max_distance_m, 2) + " m max, end " +
+                 fmt(f.end_distance_m, 2) + " m"]);
+      rows.push(["facing vs path", fmt(f.facing_error_median_deg, 1) + "° median · pace " + fmt(f.pace_mps, 2) + " m/s"]);
+    }
     for (const s of t.segments) rows.push(["segment " + s.name, fmt(s.start_s, 2) + "–" + fmt(s.end_s, 2) + " s"]);
     for (const s of t.sources) rows.push(["take " + s.trial, (s.tags || "") + " · " + Math.round((s.share || 0) * 100) + " %"]);
     for (const [k, value] of t.extra) rows.push([k, value]);
