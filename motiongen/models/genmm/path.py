@@ -47,7 +47,7 @@ STEER_POOL = 64
 #: a body turns over a step or two, not at a point
 TURN_SPREAD_M = 0.4
 #: a clip is played at one rate within 1 +- this (and synthesised this much longer)
-WARP_LIMIT = 0.12
+WARP_LIMIT = 0.2
 #: pure pursuit: the point steered at lies this many seconds of the planned pace ahead, at least LOOKAHEAD_M
 #: (a run's shorter lookahead measured worse: the limited correction overshoots the turns)
 LOOKAHEAD_S = 0.45
