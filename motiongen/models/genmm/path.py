@@ -6,14 +6,15 @@ Three steps, each kept apart from the rest of the synthesis:
    ``p`` frames, at the coarsest level about a second of the clip, and its root channels (yaw rate and
    forward speed, in the body's own heading frame) describe the trajectory of the frames ahead relative
    to the patch's first frame, as motion matching's trajectory features do. Before every match at a
-   steered level those channels of the clip are set to what the path asks at that time (the planned
-   speed, :meth:`~motiongen.core.path.PathPlan.speed`, and the yaw rate ``curvature x speed``), the
-   candidate pool is widened (:data:`STEER_POOL`) and the exact choice weighs them :data:`STEER_WEIGHT`
-   times more (:func:`steered_choice`): patches that turn and move as the path does win. Finer levels
-   keep the chosen structure and refine the detail as without a path.
+   steered level those channels of the clip are set to what the path asks where the clip has got to
+   (closed loop on its own progress: the plan's pace, slowing to zero at the end of the path, and the
+   yaw rate ``curvature x speed`` there), the candidate pool is widened (:data:`STEER_POOL`) and the
+   exact choice weighs them more (:data:`STEER_WEIGHT`, :data:`YAW_WEIGHT`; :func:`steered_choice`):
+   patches that move and turn as the path does win. Finer levels keep the chosen structure and refine
+   the detail as without a path.
 2. **Pace** (:func:`warp_raw`). Clips are synthesised :data:`WARP_LIMIT` longer than asked; each is
-   then played at one constant rate in ``[1 - WARP_LIMIT, 1 + WARP_LIMIT]`` (the one whose travel best
-   tracks the planned distance), so it arrives when planned. A time warp moves no planted foot.
+   then played at one constant rate in ``[1 - WARP_LIMIT, 1 + WARP_LIMIT]``, the one that ends it at the
+   end of the path, so it arrives when planned. A time warp moves no planted foot.
 3. **Onto the path** (:func:`follow_path`, after the root lock of decoding). The root is integrated
    again, frame by frame, from the clip's own steps and turns, with a heading correction that steers
    towards a point :data:`LOOKAHEAD_S` ahead on the curve (pure pursuit, at most
@@ -55,7 +56,8 @@ LOOKAHEAD_M = 0.4
 LOOKAHEAD_MAX_M = 1.0
 #: the heading correction's gain per frame and its limit (rad/s): in the air (no foot planted: a run's flight)
 #: a turn moves no foot, so it may be fast; on a planted foot the body pivots about it, which sweeps the
-#: rest of the foot over the floor, so it is kept slower (runs pivoting at up to 3.5 rad/s skated 3.8x)
+#: rest of the foot over the floor, so it is kept slower (a run's 0.5-m-radius corner needs the fast turns:
+#: a 2 rad/s limit left runs on the S-curve 0.19 m off the path on average)
 CORRECTION_GAIN = 0.2
 MAX_CORRECTION = 6.0
 MAX_PLANTED_CORRECTION = 1.5
