@@ -57,10 +57,14 @@ LOOKAHEAD_MAX_M = 1.0
 #: the heading correction's gain per frame and its limit (rad/s): in the air (no foot planted: a run's flight)
 #: a turn moves no foot, so it may be fast; on a planted foot the body pivots about it, which sweeps the
 #: rest of the foot over the floor, so it is kept slower (a run's 0.5-m-radius corner needs the fast turns:
-#: a 2 rad/s limit left runs on the S-curve 0.19 m off the path on average)
+#: a 2 rad/s limit left runs on the S-curve 0.19 m off the path on average; 1.5 on a planted foot left
+#: the worst of 20 walks 0.53 m off, 2.5 0.30 m, with the same skating)
 CORRECTION_GAIN = 0.2
+#: the frames whose travel sets off along the path, and the most the start's heading may differ from the tangent
+OPENING_FRAMES = 10
+START_OFFSET = np.radians(30.0)
 MAX_CORRECTION = 6.0
-MAX_PLANTED_CORRECTION = 1.5
+MAX_PLANTED_CORRECTION = 2.5
 
 
 def pace_range(speeds: np.ndarray, low: float = 10.0, high: float = 90.0) -> tuple[float, float, float]:
@@ -242,7 +246,13 @@ def follow_path(positions: np.ndarray, contacts: np.ndarray, plan: PathPlan, fps
         p = np.empty((T, 2))
         h = np.empty(T)
         p[0] = curve.samples[0]
-        h[0] = curve.heading_at(0.0, window=0.1)
+        # it sets off along the path: its heading at the start is the tangent's, less the angle its own first
+        # third of a second travels off its heading (a take that opens drifting sideways: a run that did drifted
+        # 0.7 m off before the correction caught it), at most START_OFFSET
+        early = min(OPENING_FRAMES, T - 1)
+        drift = own_step[:early].sum(axis=0)
+        offset = float(np.arctan2(drift[0], drift[1])) if np.linalg.norm(drift) > 0.05 else 0.0
+        h[0] = curve.heading_at(0.0, window=0.1) - float(np.clip(offset, -START_OFFSET, START_OFFSET))
         s = 0.0
         for t in range(T - 1):
             s = _progress(curve, p[t], s)
