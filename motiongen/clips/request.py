@@ -20,9 +20,9 @@ What :func:`build_request` checks, once, naming the group's field (``RequestErro
   whose motion the bank lacks is refused naming every unmatched word and the nearest motions it has;
 * the rig: loaded, hashed and mapped once per process (:func:`rig_target`); an unmappable rig fails here;
 * the path (:func:`path_plan`): read once (:mod:`motiongen.clips.paths`), followed by a generator that
-  can; without ``seconds`` the clip lasts what the kind's natural pace (or the path's ``speed``) needs to
-  arrive, and a moment more; with ``seconds`` the pace that arrives then must lie in the kind's real speed
-  range; not with a loop or a sequence;
+  can; without ``seconds`` the clip lasts until the kind's natural pace (or the path's ``speed``) arrives,
+  which must lie in the kind's real speed range, as must the pace that arrives at ``seconds``; not with a
+  loop or a sequence;
 * ``in_place`` needs ``loop``, ``rig_map`` needs ``rig``, ``seeds`` one per clip, formats unrepeated.
 """
 
