@@ -82,7 +82,11 @@ def main(argv=None):
     ap.add_argument("--data", type=Path, default=ROOT / "data" / "cmu30.npz", help="prepared dataset (the kind classifier)")
     ap.add_argument("--no-classify", action="store_true")
     ap.add_argument("--no-throughput", action="store_true")
+    ap.add_argument("--throughput-only", action="store_true", help="only the end-to-end rate (with and without the path)")
     args = ap.parse_args(argv)
+    if args.throughput_only:
+        throughput([])
+        return 0
 
     from motiongen.clips.request import generator_for
 
@@ -143,21 +147,33 @@ def main(argv=None):
             failures.append("--seconds 8: end > 0.5 m")
 
     if not args.no_throughput:
+        throughput(failures)
+    print("\nshort of the acceptance bounds: " + ("; ".join(failures) if failures else "none"))
+    return 0
+
+
+def throughput(failures: list, n: int = 48) -> None:
+    """Clips/s of ``motiongen export --format glb --no-mesh --workers 2`` (process start included): walks along
+    the 8-m straight path, then as many walks of the same length without a path."""
+    from motiongen.clips import build_request
+    from motiongen.schemas.job import AssetGroup
+
+    path = ROOT / "examples" / "paths" / "straight.json"
+    seconds = build_request(AssetGroup(kind=["walk"], path=str(path))).seconds
+    rates = {}
+    for label, extra in (("path", ["--path", str(path)]), ("no path", ["--seconds", f"{seconds:g}"])):
         with tempfile.TemporaryDirectory() as tmp:
-            n = 48
-            cmd = [sys.executable, "-m", "motiongen.cli", "export", "--kind", "walk", "--path",
-                   str(ROOT / "examples" / "paths" / "straight.json"), "--count", str(n), "--format", "glb", "--workers", "2",
-                   "--out", tmp, "--quiet", "--no-mesh"]
+            cmd = [sys.executable, "-m", "motiongen.cli", "export", "--kind", "walk", *extra, "--count", str(n), "--format", "glb",
+                   "--workers", "2", "--out", tmp, "--quiet", "--no-mesh"]
             t0 = time.perf_counter()
             subprocess.run(cmd, check=True, capture_output=True, cwd=ROOT)
             wall = time.perf_counter() - t0
-            manifest = json.loads((Path(tmp) / "manifest.json").read_text())
-            print(f"\nend to end: {len(manifest['assets'])} walks along the 8-m straight path (glb, no mesh), --workers 2: "
-                  f"{wall:.1f} s, {len(manifest['assets']) / wall:.2f} clips/s (process start included)")
-            if len(manifest["assets"]) / wall < 10:
-                failures.append("throughput < 10 clips/s")
-    print("\nshort of the acceptance bounds: " + ("; ".join(failures) if failures else "none"))
-    return 0
+            made = len(json.loads((Path(tmp) / "manifest.json").read_text())["assets"])
+            rates[label] = made / wall
+            print(f"\nend to end, {label}: {made} walks of {seconds:.2f} s{' along the 8-m straight path' if label == 'path' else ''} "
+                  f"(glb, no mesh), --workers 2: {wall:.1f} s, {rates[label]:.2f} clips/s (process start included)")
+    if rates["path"] < 10:
+        failures.append(f"throughput {rates['path']:.2f} < 10 clips/s")
 
 
 if __name__ == "__main__":
