@@ -69,7 +69,8 @@ class RootPath:
 
     def to_dict(self) -> dict:
         """What the manifest and the recipe record of the path."""
-        return {"source": self.source, "points": [[float(x), float(z)] for x, z in self.points],
+        # to the micrometre (a USD prim's transform leaves 1e-16s), and no negative zeros
+        return {"source": self.source, "points": [[round(float(x), 6) + 0.0, round(float(z), 6) + 0.0] for x, z in self.points],
                 "speed_mps": None if self.speed is None else float(self.speed),
                 "length_m": round(self.curve().length, 6), "corner_rounding_m": CORNER_ROUNDING_M}
 
