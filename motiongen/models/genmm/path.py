@@ -199,7 +199,9 @@ def warp_raw(raw: np.ndarray, travel: np.ndarray, plan: PathPlan, frames: int, f
     the end, median of 8.)"""
     yaw, vel = layout.slice("root_yaw_rate"), layout.slice("root_velocity_xz")
     t = np.arange(frames)
-    planned = plan.distance(t / fps)
+    # the follower cuts the corners (it steers at a point ahead), so the root travels the route, a little
+    # less than the path (runs on the S-curve ran 0.3-0.6 m past the end before this)
+    planned = plan.distance(t / fps) * route_length(plan) / plan.path.curve().length
     rates = np.round(np.arange(1.0 - WARP_LIMIT, 1.0 + WARP_LIMIT + 1e-9, 0.005), 6)
     out = np.empty((raw.shape[0], frames, raw.shape[2]))
     for n, clip in enumerate(raw):
@@ -220,6 +222,33 @@ def warp_raw(raw: np.ndarray, travel: np.ndarray, plan: PathPlan, frames: int, f
     return out
 
 
+def lookahead_m(plan: PathPlan) -> float:
+    """How far ahead on the curve :func:`follow_path` steers at (m)."""
+    return float(np.clip(LOOKAHEAD_S * plan.pace, LOOKAHEAD_M, LOOKAHEAD_MAX_M))
+
+
+def route_length(plan: PathPlan) -> float:
+    """About how far the root travels following the plan's curve (m): the length of the curve averaged
+    over the lookahead either side (the corners cut as the pursuit cuts them; half that window left runs
+    on the S-curve 0.54 m past the end at worst, this 0.29 m)."""
+    from motiongen.core.path import CURVE_STEP_M
+
+    curve = plan.path.curve()
+    half = max(1, int(round(lookahead_m(plan) / CURVE_STEP_M)))
+    # extended straight on past both ends, so the ends are not pulled in (a straight path keeps its length)
+    steps = np.arange(half, 0, -1)[:, None] * CURVE_STEP_M
+    first = curve.samples[0] - steps * _unit(curve.samples[1] - curve.samples[0])
+    last = curve.samples[-1] + steps[::-1] * _unit(curve.samples[-1] - curve.samples[-2])
+    padded = np.concatenate([first, curve.samples, last])
+    c = np.concatenate([np.zeros((1, 2)), np.cumsum(padded, axis=0)])
+    smooth = (c[2 * half + 1:] - c[:-2 * half - 1]) / (2 * half + 1)
+    return float(np.linalg.norm(np.diff(smooth, axis=0), axis=1).sum())
+
+
+def _unit(v: np.ndarray) -> np.ndarray:
+    return v / max(float(np.linalg.norm(v)), 1e-12)
+
+
 def follow_path(positions: np.ndarray, contacts: np.ndarray, plan: PathPlan, fps: float) -> np.ndarray:
     """Feature positions (N, T, 19, 3) of clips that start at the origin facing +Z, and their contacts
     (N, T, 4) -> the clips walked along the plan's curve from its first point, facing along it (see the
@@ -230,7 +259,7 @@ def follow_path(positions: np.ndarray, contacts: np.ndarray, plan: PathPlan, fps
     P = np.asarray(positions, dtype=np.float64)
     N, T = P.shape[:2]
     curve = plan.path.curve()
-    lookahead = float(np.clip(LOOKAHEAD_S * plan.pace, LOOKAHEAD_M, LOOKAHEAD_MAX_M))
+    lookahead = lookahead_m(plan)
     out = np.empty_like(P)
     for n in range(N):
         clip = P[n]
