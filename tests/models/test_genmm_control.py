@@ -94,6 +94,70 @@ def test_loops_continue_from_the_last_frame_into_the_first(genmm):
         load("wgan-gp").sample(1, 4.0, seed=0, loop=True)
 
 
+def test_exported_loop_seams_stay_within_the_clips_own_p95_at_every_joint():
+    """Issue 23: the seam step (last frame -> first, the travel taken out) and the velocity change either side of it
+    within the clip's own 95th percentiles at all 23 export joints, through IK solved as a ring (first 8 seeds; over
+    100 loops per kind benchmarks/clip_health.py --only seams measures 96-98 %)."""
+    from motiongen.clips import build_request, make_clips
+    from motiongen.clips.engine import loop_travel
+    from motiongen.core.kinematics import positions as fk
+    from motiongen.eval.metrics import loop_seam
+    from motiongen.schemas.job import AssetGroup
+
+    clips = make_clips(build_request(AssetGroup(kind=["walk"], seconds=3.0, loop=True)), list(range(8)))
+    for c in clips:
+        r = loop_seam(fk(c.motion), loop_travel(c.motion.meta["loop"]))
+        assert r["within"], (c.seed, r["pose"] / r["pose_p95"], r["velocity"] / r["velocity_p95"])
+
+
+def test_a_loop_is_cut_at_its_calmest_frame_away_from_foot_changes():
+    from motiongen.models.genmm.generator import CUT_CONTACT_CLEARANCE, calmest_cut
+
+    T = 60
+    t = np.arange(T) / T
+    ang = 2 * np.pi * t + 0.3 * np.sin(2 * np.pi * t)      # round a circle, slowest at frame 30
+    P = np.zeros((T, 2, 3))
+    P[:, 0, 0], P[:, 0, 2] = np.cos(ang), np.sin(ang)
+    P[10, 1, 1] = 0.05                                     # a pop at frame 10 of another joint
+    c = calmest_cut(P, np.zeros(3))
+    assert abs(c - 30) <= 3
+    contacts = np.zeros((T, 4), dtype=bool)
+    contacts[27:34, 0] = True                             # a foot lands and lifts around frame 30
+    c2 = calmest_cut(P, np.zeros(3), contacts)
+    assert min(abs(c2 - 27), abs(c2 - 33)) > CUT_CONTACT_CLEARANCE and abs(c2 - 10) > 2
+    assert calmest_cut(P, np.zeros(3), contacts) == c2   # deterministic
+
+
+def test_ring_margin_keeps_contacts_whole_and_close_ring_spreads_a_difference():
+    from motiongen.core.motion import Motion
+    from motiongen.ik.loop import LOOP_MARGIN, close_ring, ring_margin
+    from motiongen.mocap.canonical import default_export_skeleton
+
+    T = 40
+    c = np.zeros((T, 4), dtype=bool)
+    c[30:40, 0] = c[0:8, 0] = True                         # a contact across the seam, 18 frames long
+    c[:, 1] = True                                         # a foot down all cycle is left out
+    m = ring_margin(c, 4)
+    assert m >= 4 and not c[(T - m) % T, 0] and not c[(m - 1) % T, 0]
+    assert ring_margin(np.zeros((T, 4), dtype=bool)) == LOOP_MARGIN
+    # a strip whose two copies of the cycle's last frames differ by 3 cm at the root (the earlier one runs into frame 0): closed, the seam is an ordinary step
+    sk = default_export_skeleton()
+    m = 10
+    n = T + 2 * m
+    root = np.zeros((n, 3))
+    root[:, 0] = 0.01 * np.arange(n) - 0.01 * m            # 1 cm per frame; travel per cycle 0.4 m
+    i = np.arange(n)
+    root[:, 0] += 0.03 * np.clip((i - (m + T - 20)) / 10, 0, 1)   # the main copy's last frames solved 3 cm off
+    rot = np.tile(np.array([0.0, 0.0, 0.0, 1.0]), (n, sk.num_joints, 1))
+    strip = Motion(sk, 30.0, rot, root)
+    motion, err = close_ring(strip, np.zeros(n), T, m, np.array([0.01 * T, 0.0, 0.0]))
+    x = np.concatenate([motion.root_positions[:, 0], motion.root_positions[:1, 0] + 0.01 * T])
+    steps = np.diff(x)
+    assert abs(steps[-1] - 0.01) < 1e-9                    # last -> first is the strip's own step
+    assert np.all(np.abs(steps - 0.01) < 0.03 / 5)         # the 3 cm spread over the window, no frame takes it whole
+    assert motion.num_frames == T and err.shape == (T,)
+
+
 def test_cyclic_helpers_wrap():
     x = np.random.default_rng(0).normal(size=(2, 9, 3))
     np.testing.assert_allclose(S.fold_cyclic(S.unfold_cyclic(x, 4)), x)

@@ -51,6 +51,41 @@ def remove_net_turn(raw: np.ndarray, layout, fps: float) -> np.ndarray:
     return out
 
 
+#: a loop is not cut within this many frames of a foot landing or lifting (the foot cleanup's pin blends in there
+#: and the leg re-solve moves the knee: those frames are the least ordinary of a walk after IK)
+CUT_CONTACT_CLEARANCE = 5
+
+
+def calmest_cut(positions: np.ndarray, travel, contacts: np.ndarray | None = None) -> int:
+    """Where to cut a loop's ring (positions (T, J, 3) m, frame T = frame 0 moved by ``travel`` (3,)): the frame c
+    whose seam (c-1 -> c) has the smallest pose and velocity change against the ring's own 95th percentiles, at
+    its worst joint (the largest of step / p95 and of both frames' |second difference| / p95). A loop of a walk
+    cut mid-swing has its seam among its fastest frames; cut at the calmest one, the seam is the ring's
+    ordinary step where it is least noticed. With ``contacts`` (T, 4) bool, only frames at least
+    :data:`CUT_CONTACT_CLEARANCE` frames from a contact's start or end are cut (where there are any). Ties: the
+    earliest frame (deterministic)."""
+    P = np.asarray(positions, dtype=np.float64)
+    T = P.shape[0]
+    off = np.asarray(travel, dtype=np.float64).reshape(1, 1, 3)
+    nxt = np.concatenate([P[1:], P[:1] + off])                 # frame t+1 around the ring
+    prv = np.concatenate([P[-1:] - off, P[:-1]])               # frame t-1
+    step = np.linalg.norm(nxt - P, axis=-1)                    # (T, J): t -> t+1
+    acc = np.linalg.norm(nxt - 2 * P + prv, axis=-1)           # (T, J): at t
+    eps = 1e-4
+    rs = step / (np.percentile(step, 95, axis=0) + eps)
+    ra = acc / (np.percentile(acc, 95, axis=0) + eps)
+    # cut c: seam step is step[c-1], the velocity changes either side are acc[c-1] and acc[c]
+    score = np.maximum(np.maximum(np.roll(rs, 1, axis=0), np.roll(ra, 1, axis=0)), ra).max(axis=1)
+    if contacts is not None:
+        c = np.asarray(contacts, dtype=bool)
+        steady = np.ones(T, dtype=bool)
+        for d in range(-CUT_CONTACT_CLEARANCE, CUT_CONTACT_CLEARANCE + 1):
+            steady &= (np.roll(c, d, axis=0) == c).all(axis=1)
+        if steady.any():
+            score = np.where(steady, score, np.inf)
+    return int(np.argmin(score))
+
+
 class BankModule(torch.nn.Module):
     """The exemplar bank as buffers, so it rides in the checkpoint's ``state_dict``.
 
@@ -300,6 +335,12 @@ class GenMMGenerator(Generator):
             raw = remove_net_turn(raw, self.layout, self.fps)
             contacts = raw[..., self.layout.slice(CONTACT_BLOCK)] > 0.5
             positions, travel = self._loop_positions(raw, contacts)
+            if not meta.get("segments"):   # a ring has no start of its own: cut it where it is calmest (a sequence keeps its order)
+                cut = np.array([calmest_cut(P, t, c) for P, t, c in zip(positions, travel, contacts)])
+                if cut.any():
+                    raw = np.stack([np.roll(r, -c, axis=0) for r, c in zip(raw, cut)])
+                    contacts = raw[..., self.layout.slice(CONTACT_BLOCK)] > 0.5
+                    positions, travel = self._loop_positions(raw, contacts)
             meta = {**meta, "loop": True, "loop_root_travel_m": travel.tolist()}
         else:
             contacts = raw[..., self.layout.slice(CONTACT_BLOCK)] > 0.5
@@ -338,7 +379,13 @@ class GenMMGenerator(Generator):
             clip = _rotate_y(clip - origin, np.full(clip.shape[:2], -theta))
             out.append(clip[m:m + T])
             travel.append((clip[m + T, 0] - clip[m, 0]) * np.array([1.0, 0.0, 1.0]))
-        return np.stack(out), np.stack(travel)
+        out, travel = np.stack(out), np.stack(travel)
+        # a foot down for the whole cycle cannot travel: the root's drift over the cycle (a few mm of blending) is
+        # spread over its frames and the loop stays where it is (else IK pins that foot once and it jumps at the seam)
+        still = contacts.all(axis=1).any(axis=-1)
+        out[still] -= (np.arange(T) / T)[None, :, None, None] * travel[still][:, None, None, :]
+        travel[still] = 0.0
+        return out, travel
 
     def _source_summary(self, trial_per_patch: np.ndarray) -> list[dict]:
         """The training trials a clip was made from: [{"trial", "tags", "share"}], largest share first."""
