@@ -174,6 +174,39 @@ def test_integer_code_search_is_exact_and_batch_independent():
     assert {0, twins} <= set(first[first >= 0])
 
 
+def test_listed_search_matches_the_exhaustive_search_and_is_batch_independent(monkeypatch):
+    """A large bank's clustered search (issue 23, a bank that scales): with every list probed it returns the
+    exhaustive search's sets; with the default probing most of them, the same exact choice nearly always; a
+    query's set never depends on the queries asked with it; the lists are the same when built again."""
+    rng = np.random.default_rng(3)
+    lev, index = _toy_level(rng, trials=12, frames=400, width=4, patch=5, duplicate=True)
+    B = lev.num_patches
+    trial = lev.patch_trial(np.arange(B))
+    pick = np.arange(0, B, 23)
+    q = lev.gather(pick) + 0.05 * rng.standard_normal((len(pick), 5, 4)).astype(np.float32)
+    excl = trial[pick]
+    allowed = (trial % 3) != 1
+    exhaustive = [S.code_search(lev, index, q, 6, exclude_trial=excl), S.code_search(lev, index, q, 6, allowed=allowed)]
+    lists = S.build_lists(index.augmented, trial, n_lists=24)
+    again = S.build_lists(index.augmented, trial, n_lists=24)
+    assert np.array_equal(lists.members, again.members) and np.array_equal(lists.centroids, again.centroids)
+    assert np.array_equal(np.sort(lists.members), np.arange(B))
+    index.lists = lists
+    monkeypatch.setattr(S, "LIST_PROBE", 24)   # every list: the same sets as the exhaustive search
+    full = [S.code_search(lev, index, q, 6, exclude_trial=excl), S.code_search(lev, index, q, 6, allowed=allowed)]
+    for a, b in zip(exhaustive, full):
+        for x, y in zip(a, b):
+            assert set(x[x >= 0]) == set(y[y >= 0])
+    monkeypatch.setattr(S, "LIST_PROBE", 6)    # a quarter of the lists (random codes: no clusters to help)
+    part = S.code_search(lev, index, q, 6, exclude_trial=excl)
+    assert np.all(trial[np.where(part >= 0, part, 0)][part >= 0] != np.repeat(excl, part.shape[1]).reshape(part.shape)[part >= 0])
+    same = np.mean(S.exact_choice(lev, q, part) == S.exact_choice(lev, q, exhaustive[0]))
+    assert same >= 0.9
+    for m in range(0, len(q), 5):   # alone, the same set
+        alone = S.code_search(lev, index, q[m:m + 1], 6, exclude_trial=excl[m:m + 1])[0]
+        assert set(alone[alone >= 0]) == set(part[m][part[m] >= 0])
+
+
 def test_exact_choice_prefers_the_nearest_then_the_lowest_index():
     rng = np.random.default_rng(1)
     lev, _ = _toy_level(rng, duplicate=True)

@@ -149,6 +149,7 @@ class CodeIndex:
     basis: np.ndarray     # (p·F, D) float64, orthonormal columns
     scale: float          # code = round((patch - mean) @ basis * scale), clipped to +-CODE_LIMIT
     augmented: np.ndarray     # (B, D+1) float32 integers: the codes and -|code|^2, for the score matmul
+    lists: "CodeLists | None" = None   # a large bank's clusters of codes (:func:`build_lists`); None: exhaustive search
 
     def encode(self, patches: np.ndarray) -> np.ndarray:
         """(M, p·F) float64 -> (M, D) integer-valued float64 codes."""
@@ -183,6 +184,108 @@ def build_codes(level: Level, mean: np.ndarray, basis: np.ndarray) -> CodeIndex:
     codes = np.clip(np.rint(raw * scale), -CODE_LIMIT, CODE_LIMIT)
     augmented = np.concatenate([codes, -(codes.astype(np.int64) ** 2).sum(1, keepdims=True)], axis=1)
     return CodeIndex(mean, basis, scale, np.ascontiguousarray(augmented, dtype=np.float32))
+
+
+#: coarsest-level patches up to which the full search stays exhaustive (the shipped bank has ~19,000); a larger bank's
+#: codes are clustered (:func:`build_lists`) and searched list by list (:func:`_listed_search`)
+EXHAUSTIVE_MAX = 65536
+#: lists probed per query at least (the nearest centroids first), and more until the probed lists hold
+#: LIST_FACTOR times the candidates asked for (after the kind and trial exclusions)
+LIST_PROBE = 12
+LIST_FACTOR = 8
+
+
+@dataclass
+class CodeLists:
+    """A large bank's integer codes clustered around integer centroids (k-means in exact arithmetic).
+
+    centroids: (C, D+1) float32: the integer centroids and -|c|^2 (scores 2 q.c - |c|^2 exact, as the codes');
+    members: (B,) patch indices sorted by list (ascending within each); starts (C+1,) each list's first slot."""
+
+    centroids: np.ndarray
+    members: np.ndarray
+    starts: np.ndarray
+    codes: np.ndarray        # (B, D+1) the augmented codes in list order (a list is one contiguous block)
+    trials: np.ndarray       # (B,) each member's trial, in list order
+
+
+def _nearest_centroid(codes: np.ndarray, cent_aug: np.ndarray, block: int = 16384) -> np.ndarray:
+    """(B,) the centroid of the best exact score for integer codes (B, D) (ties: the lowest centroid)."""
+    out = np.empty(codes.shape[0], dtype=np.int64)
+    for s in range(0, codes.shape[0], block):
+        q = codes[s:s + block]
+        qa = np.concatenate([2.0 * q, np.ones((len(q), 1), dtype=np.float32)], axis=1)
+        out[s:s + block] = np.argmax(qa @ cent_aug.T, axis=1)     # exact integers: the first maximum is the lowest index
+    return out
+
+
+def _augment(cent: np.ndarray) -> np.ndarray:
+    return np.concatenate([cent, -(cent.astype(np.int64) ** 2).sum(1, keepdims=True)], axis=1).astype(np.float32)
+
+
+def build_lists(augmented: np.ndarray, patch_trial: np.ndarray, n_lists: int | None = None, iterations: int = 6,
+                sample: int = 65536) -> CodeLists:
+    """:class:`CodeLists` of integer codes (B, D) float32: about sqrt(B) lists, k-means from evenly spaced codes on
+    an evenly spaced sample (integer centroids: every score is an exact integer, so the lists are the same on any
+    BLAS and thread count), then every code in its nearest list."""
+    codes = np.ascontiguousarray(augmented[:, :-1], dtype=np.float32)
+    B, D = codes.shape
+    C = int(n_lists or np.clip(round(np.sqrt(B)), 16, 4096))
+    C = max(1, min(C, B))
+    cent = codes[np.linspace(0, B - 1, C).astype(np.int64)].astype(np.float64)
+    train = codes[np.linspace(0, B - 1, min(B, sample)).astype(np.int64)]
+    for _ in range(iterations):
+        a = _nearest_centroid(train, _augment(cent))
+        order = np.argsort(a, kind="stable")
+        used, first = np.unique(a[order], return_index=True)
+        sums = np.add.reduceat(train[order].astype(np.float64), first, axis=0)     # integer sums: exact
+        cent[used] = np.rint(sums / np.diff(np.r_[first, len(order)])[:, None])
+    a = _nearest_centroid(codes, _augment(cent))
+    members = np.argsort(a, kind="stable")
+    starts = np.searchsorted(a[members], np.arange(C + 1))
+    return CodeLists(_augment(cent), members.astype(np.int64), starts.astype(np.int64),
+                     np.ascontiguousarray(augmented[members], dtype=np.float32), np.asarray(patch_trial)[members])
+
+
+def _listed_search(qa: np.ndarray, index: CodeIndex, B: int, k: int, kk: int, trials, excl, barred) -> np.ndarray:
+    """:func:`code_search` over a clustered bank: per query, the lists of the nearest centroids (at least
+    :data:`LIST_PROBE`, and until they hold LIST_FACTOR * kk usable patches, or all of them), their usable
+    patches scored exactly, and the set every patch scoring at least the k-th best among them (ties by the
+    lower index where more than ``kk`` tie). Per query, so a result never depends on the others asked with it."""
+    L = index.lists
+    C = L.centroids.shape[0]
+    usable = np.ones(B, dtype=bool) if barred is None else ~barred[L.members]      # in list order
+    per_list = np.add.reduceat(usable.astype(np.int64), L.starts[:-1]) * (np.diff(L.starts) > 0)
+    cs = (qa @ L.centroids.T).astype(np.float64) * C - np.arange(C)[None, :]       # exact: distinct keys
+    ranks = np.argsort(-cs, axis=1)
+    need = LIST_FACTOR * kk
+    enough = np.cumsum(per_list[ranks], axis=1) >= need
+    probes = np.maximum(LIST_PROBE, np.where(enough.any(axis=1), enough.argmax(axis=1) + 1, C))
+    slot = np.arange(B)
+    out = np.full((qa.shape[0], kk), -1, dtype=np.int64)
+    for m in range(qa.shape[0]):
+        n = int(probes[m])
+        while True:
+            rows = np.concatenate([slot[L.starts[c]:L.starts[c + 1]] for c in ranks[m, :n]])
+            ok = usable[rows]
+            if trials is not None:
+                ok &= L.trials[rows] != excl[m]
+            rows = rows[ok]
+            if len(rows) >= need or n >= C:
+                break
+            n = min(C, 2 * n)
+        if rows.size == 0:
+            continue
+        score = L.codes[rows] @ qa[m]                                               # exact integers
+        cand = L.members[rows]
+        key = score.astype(np.float64) * B - cand
+        top = np.argpartition(-key, kk - 1)[:kk] if len(key) > kk else np.arange(len(key))
+        top = top[np.argsort(-key[top])]
+        sel, sc = cand[top], score[top]
+        kq = min(k, len(sel))
+        keep = (np.arange(len(sel)) < kq) | (sc >= sc[kq - 1])
+        out[m, :len(sel)] = np.where(keep, sel, -1)
+    return out
 
 
 def exact_choice(level: Level, queries: np.ndarray, candidates: np.ndarray) -> np.ndarray:
@@ -230,6 +333,8 @@ def code_search(level: Level, index: CodeIndex, queries: np.ndarray, k: int, exc
     to meet equal scores); a tie group too large for the margin is redone with the bank index as
     tie-breaker. ``exclude_trial`` (M,): a trial whose patches query m must not use (-1: none);
     ``allowed`` (B,) bool: the only patches any query may use (the requested kinds), None for all.
+    A bank with :class:`CodeLists` (over :data:`EXHAUSTIVE_MAX` patches) is searched list by list instead
+    (:func:`_listed_search`: the same scores, over the lists nearest each query).
     """
     M = queries.shape[0]
     q = index.encode(queries.reshape(M, -1))
@@ -241,6 +346,9 @@ def code_search(level: Level, index: CodeIndex, queries: np.ndarray, k: int, exc
         trials = level.patch_trial(np.arange(B))
         excl = np.asarray(exclude_trial, dtype=np.int64)
     barred = None if allowed is None else ~np.asarray(allowed, dtype=bool)
+    if index.lists is not None:
+        return _listed_search(qa, index, B, k, kk, trials if exclude_trial is not None else None,
+                              excl if exclude_trial is not None else None, barred)
     vals, idxs = [], []
     for s in range(0, B, block):
         e = min(B, s + block)
@@ -370,6 +478,9 @@ class Synthesizer:
         if self.levels[0].num_patches == 0:
             raise ValidationError(f"no exemplar trial is long enough for a {patch}-frame patch at the coarsest level")
         self.index = build_codes(self.levels[0], coarse_mean, coarse_basis)
+        if self.levels[0].num_patches > EXHAUSTIVE_MAX:   # a large bank: searched by lists (the shipped one stays exhaustive)
+            lev = self.levels[0]
+            self.index.lists = build_lists(self.index.augmented, lev.patch_trial(np.arange(lev.num_patches)))
         self.rerank, self.radius, self.jitter, self.steps = int(rerank), int(radius), int(jitter), int(steps)
         self.segment_frames = float(segment_frames)
         self.transition_candidates = int(transition_candidates)
