@@ -191,8 +191,8 @@ def build_codes(level: Level, mean: np.ndarray, basis: np.ndarray) -> CodeIndex:
 EXHAUSTIVE_MAX = 65536
 #: lists probed per query at least (the nearest centroids first), and more until the probed lists hold
 #: LIST_FACTOR times the candidates asked for (after the kind and trial exclusions)
-LIST_PROBE = 12
-LIST_FACTOR = 8
+LIST_PROBE = 6
+LIST_FACTOR = 4
 
 
 @dataclass
@@ -261,23 +261,22 @@ def _listed_search(qa: np.ndarray, index: CodeIndex, B: int, k: int, kk: int, tr
     need = LIST_FACTOR * kk
     enough = np.cumsum(per_list[ranks], axis=1) >= need
     probes = np.maximum(LIST_PROBE, np.where(enough.any(axis=1), enough.argmax(axis=1) + 1, C))
-    slot = np.arange(B)
+    starts = L.starts.tolist()
     out = np.full((qa.shape[0], kk), -1, dtype=np.int64)
     for m in range(qa.shape[0]):
         n = int(probes[m])
         while True:
-            rows = np.concatenate([slot[L.starts[c]:L.starts[c + 1]] for c in ranks[m, :n]])
-            ok = usable[rows]
+            spans = [(starts[c], starts[c + 1]) for c in ranks[m, :n].tolist()]
+            ok = np.concatenate([usable[a:b] for a, b in spans])
             if trials is not None:
-                ok &= L.trials[rows] != excl[m]
-            rows = rows[ok]
-            if len(rows) >= need or n >= C:
+                ok &= np.concatenate([L.trials[a:b] for a, b in spans]) != excl[m]
+            if int(ok.sum()) >= need or n >= C:
                 break
             n = min(C, 2 * n)
-        if rows.size == 0:
+        score = np.concatenate([L.codes[a:b] @ qa[m] for a, b in spans])[ok]       # exact integers
+        if score.size == 0:
             continue
-        score = L.codes[rows] @ qa[m]                                               # exact integers
-        cand = L.members[rows]
+        cand = np.concatenate([L.members[a:b] for a, b in spans])[ok]
         key = score.astype(np.float64) * B - cand
         top = np.argpartition(-key, kk - 1)[:kk] if len(key) > kk else np.arange(len(key))
         top = top[np.argsort(-key[top])]
