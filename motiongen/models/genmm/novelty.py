@@ -27,6 +27,8 @@ CLIP_HOP = 120     # a longer clip is checked window by window (back to back, an
 # clip has one close window, and remaking a whole long clip for it made 16-s clips 4x slower and no
 # better (benchmarks/genmm_synthesis.py).
 MAX_CHECKED = 240
+#: the frame stride of pose_sequence_vectors (its default): the bank windows' vectors keep every STRIDE-th frame
+STRIDE = 4
 
 
 class NoveltyIndex:
@@ -56,10 +58,12 @@ class NoveltyIndex:
                                 for part in np.array_split(np.arange(len(starts)), max(1, len(starts) // 2048))])
 
     def _vectors(self, idx: np.ndarray, chunk: int = 2048) -> np.ndarray:
+        # only the frames the vectors keep (every STRIDE-th, the first included) are gathered: the same vectors as
+        # pose_sequence_vectors of the whole windows, at a quarter of the copying (a 16x bank's first use)
         out = []
         for s in range(0, len(idx), chunk):
-            w = np.stack([self.positions[self.trial[i]][self.start[i]:self.start[i] + self.window] for i in idx[s:s + chunk]])
-            out.append(pose_sequence_vectors(w))
+            w = np.stack([self.positions[self.trial[i]][self.start[i]:self.start[i] + self.window:STRIDE] for i in idx[s:s + chunk]])
+            out.append(pose_sequence_vectors(w, stride=1))
         return np.concatenate(out)
 
     def nearest(self, clips: np.ndarray, threshold: float, exclude_trial: np.ndarray | None = None) -> np.ndarray:
