@@ -116,14 +116,13 @@ def main(argv=None):
         print("  genmm clips by the kind of their largest source:", dict(made.most_common()))
         parts = []
         s = args.seed
-        supported = set(gen.meta.get("kinds_available", [])) if gen.meta.get("kinds_available") else None
         for k, c in mix.most_common():
             m = int(round(args.n * c / len(kinds)))
             if m == 0:
                 continue
             try:
                 parts.append(gen.sample(m, seconds, seed=s, kinds=[k]).positions if k else gen.sample(m, seconds, seed=s).positions)
-            except Exception as e:  # a kind the bank cannot make alone
+            except Exception as e:  # noqa: BLE001 - a kind the bank cannot make alone (too little of it)
                 print(f"  ({k}: {e}; any motion instead)")
                 parts.append(gen.sample(m, seconds, seed=s).positions)
             s += m
