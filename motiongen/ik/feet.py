@@ -158,6 +158,17 @@ def ground_offset(feet: np.ndarray, contact: np.ndarray, config) -> float:
     return float(np.clip(np.median(gap), -config.ground_max_shift_m, config.ground_max_shift_m))
 
 
+#: soft-IK zone (m) below a straight leg where the foot cleanup eases the pin's change of reach (0: off)
+SOFT_REACH_M = 0.03
+
+
+def _soft_reach(D: np.ndarray, L: float) -> np.ndarray:
+    """Reach D (m) eased within SOFT_REACH_M of the leg's length L: unchanged below, approaching L without reaching it."""
+    s = SOFT_REACH_M
+    a = L - s
+    return np.where(D > a, a + s * (1.0 - np.exp(-(D - a) / s)), D)
+
+
 def clean_feet(motion: Motion, config, contacts: np.ndarray | None = None) -> tuple[Motion, dict]:
     """Pin the feet of an export-skeleton motion during contacts and re-solve the legs (see module doc).
 
@@ -216,6 +227,11 @@ def clean_feet(motion: Motion, config, contacts: np.ndarray | None = None) -> tu
         # two-bone analytic IK, knee kept in its bend plane
         reach = ankle_t - hip
         D = np.linalg.norm(reach, axis=-1)
+        if SOFT_REACH_M > 0:
+            # near a straight leg the knee swings far for a few mm of reach: the pin's change of reach is eased
+            # there (soft IK on the increment, so a frame whose pin does not move the ankle keeps its knee)
+            D0 = np.linalg.norm(X[:, foot] - hip, axis=-1)
+            D = D0 + _soft_reach(D, l1 + l2) - _soft_reach(D0, l1 + l2)
         D_c = np.clip(D, abs(l1 - l2) + 1e-6, (l1 + l2) * (1 - 1e-9))
         u = reach / np.maximum(D, 1e-9)[:, None]
         kv = knee - hip

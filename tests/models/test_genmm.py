@@ -240,6 +240,18 @@ def test_limbs_keep_their_length_through_the_blend(clips, genmm):
             assert np.abs(length - np.linalg.norm(rest[ib] - rest[ia])).max() < 1e-6, (a, b)
 
 
+def test_the_foot_cleanup_keeps_the_knees_near_their_targets():
+    """Issue 23: pinning an ankle a few mm off a nearly straight leg swung the knee by up to 65 mm (2.1 % of the
+    frames of 24 default clips missed a target by over 3 cm, the worst by 85 mm); the pin's change of reach is
+    eased near full extension (ik/feet.py: SOFT_REACH_M): 0.28 %, 37 mm."""
+    from motiongen.eval import health as H
+
+    clips = H.make_kind_clips(None, 24, 4.0, 0)
+    e = np.concatenate([H.ik_frame_errors([c]) for c in clips])
+    assert np.mean(e > 0.03) <= 0.01
+    assert e.max() <= 0.06
+
+
 def test_ik_meets_every_generated_joint_without_the_foot_cleanup(clips):
     """Rigid bones and a rigid thorax (the neck and both shoulders at their distances from one thorax point): IK
     meets the generated joints exactly; what the export's IK error still shows is the foot cleanup's own moves.
