@@ -228,10 +228,11 @@ def clean_feet(motion: Motion, config, contacts: np.ndarray | None = None) -> tu
         reach = ankle_t - hip
         D = np.linalg.norm(reach, axis=-1)
         if SOFT_REACH_M > 0:
-            # near a straight leg the knee swings far for a few mm of reach: the pin's change of reach is eased
-            # there (soft IK on the increment, so a frame whose pin does not move the ankle keeps its knee)
+            # near a straight leg the knee swings far for a few mm more reach: a pin that pulls the ankle farther
+            # from the hip has that increase eased there (soft IK on the increment, so a frame whose pin does not
+            # move the ankle keeps its knee); a pin that brings it nearer (the floor lifting a foot) is met in full
             D0 = np.linalg.norm(X[:, foot] - hip, axis=-1)
-            D = D0 + _soft_reach(D, l1 + l2) - _soft_reach(D0, l1 + l2)
+            D = np.where(D > D0, D0 + _soft_reach(D, l1 + l2) - _soft_reach(D0, l1 + l2), D)
         D_c = np.clip(D, abs(l1 - l2) + 1e-6, (l1 + l2) * (1 - 1e-9))
         u = reach / np.maximum(D, 1e-9)[:, None]
         kv = knee - hip

@@ -243,7 +243,7 @@ def test_limbs_keep_their_length_through_the_blend(clips, genmm):
 def test_the_foot_cleanup_keeps_the_knees_near_their_targets():
     """Issue 23: pinning an ankle a few mm off a nearly straight leg swung the knee by up to 65 mm (2.1 % of the
     frames of 24 default clips missed a target by over 3 cm, the worst by 85 mm); the pin's change of reach is
-    eased near full extension (ik/feet.py: SOFT_REACH_M): 0.28 %, 37 mm."""
+    eased near full extension where it pulls the ankle farther (ik/feet.py: SOFT_REACH_M): 0.35 %, 37 mm."""
     from motiongen.eval import health as H
 
     clips = H.make_kind_clips(None, 24, 4.0, 0)
