@@ -83,9 +83,10 @@ def main(argv=None):
     ap.add_argument("--no-classify", action="store_true")
     ap.add_argument("--no-throughput", action="store_true")
     ap.add_argument("--throughput-only", action="store_true", help="only the end-to-end rate (with and without the path)")
+    ap.add_argument("--throughput-clips", type=int, default=48, help="clips per end-to-end run (more: less of the start)")
     args = ap.parse_args(argv)
     if args.throughput_only:
-        throughput([])
+        throughput([], args.throughput_clips)
         return 0
 
     from motiongen.clips.request import generator_for
@@ -147,7 +148,7 @@ def main(argv=None):
             failures.append("--seconds 8: end > 0.5 m")
 
     if not args.no_throughput:
-        throughput(failures)
+        throughput(failures, args.throughput_clips)
     print("\nshort of the acceptance bounds: " + ("; ".join(failures) if failures else "none"))
     return 0
 
