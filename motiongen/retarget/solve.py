@@ -619,7 +619,7 @@ def _stance_shift(ankles: np.ndarray, heel: np.ndarray, bounds: np.ndarray, fps:
     contacts) stay where they are on average over each contact — the mean over the planted feet of (contact mean
     - ankle), interpolated between contacts, smoothed over :data:`STANCE_SMOOTH_S`; per clip. With ``heights``
     (T, 2) m (the ankles' floor heights where the heel is down, NaN elsewhere) the shift is vertical too: the mean
-    over the feet down of (height - ankle height); without, it is horizontal only."""
+    over the feet down of (height - ankle height), downwards only; without, it is horizontal only."""
     hold = _contact_means(ankles, heel, bounds)
     err = np.where(heel[..., None], hold - ankles, np.nan)
     err[..., 1] = np.nan if heights is None else heights - ankles[..., 1]
@@ -637,6 +637,9 @@ def _stance_shift(ankles: np.ndarray, heel: np.ndarray, bounds: np.ndarray, fps:
             filled = np.interp(t, t[have], mean[have])
             pad = np.pad(filled, half, mode="edge")
             out[a:b, d] = np.convolve(pad, np.ones(2 * half + 1) / (2 * half + 1), mode="valid")
+    # the body may come down to its planted ankles, never up: raised hips would lift a foot on its toes (push-off)
+    # off the floor, where the heel heights say nothing
+    out[:, 1] = np.minimum(out[:, 1], 0.0)
     return out
 
 

@@ -67,9 +67,7 @@ def test_feet_on_a_real_characters_mesh(name, clips):
         q = rig_quality(clip.motion, anim, mapping, clip.contacts, body)
         assert q["mesh_below_1cm_share"] <= 0.02 and q["mesh_lowest_m"] >= -0.02, (kind, q)
         assert q["angle_median_deg"] <= 2.0 and q["angle_max_deg"] <= 10.0, (kind, q)
-        # pitch median: the issue asks <= 5; the rigify boxing clip measures 5.02 since the hips follow the planted
-        # ankles' height (benchmarks/real_rigs.py): the bound records where it stands
-        assert q["foot_pitch_median_deg"] <= 5.5 and q["foot_pitch_max_deg"] <= 20.0, (kind, q)
+        assert q["foot_pitch_median_deg"] <= 5.0 and q["foot_pitch_max_deg"] <= 20.0, (kind, q)
         assert q["skating_rig_mps"] <= 1.1 * q["skating_source_mps"] + 0.01, (kind, q)
         bends.append(np.degrees(2 * np.arccos(np.clip(np.abs(np.sum(anim.rotations[:, toe] * rig.rest_q[toe], -1)), 0, 1))))
     bends = np.concatenate(bends)
