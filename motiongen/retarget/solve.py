@@ -506,6 +506,12 @@ def _reach_drop(reach: np.ndarray, length: np.ndarray, active: np.ndarray, blend
     horizontal = reach[..., 0] ** 2 + reach[..., 2] ** 2
     room = np.sqrt(np.maximum(length[None, :] ** 2 - horizontal, 0.0))
     need = np.where(active & (horizontal < length[None, :] ** 2), np.maximum(-reach[..., 1] - room, 0.0), 0.0).max(axis=1)
+    return _eased_need(need, blend, bounds)
+
+
+def _eased_need(need: np.ndarray, blend: int, bounds: np.ndarray) -> np.ndarray:
+    """(T,) a per-frame need (m, ≥ 0) spread over ``blend`` frames either side, per clip: a running maximum, then a
+    mean of the same width, which never falls below the need, so the body eases into and out of it."""
     out = np.zeros_like(need)
     for a, b in zip(bounds[:-1], bounds[1:]):
         x = need[a:b]
@@ -825,17 +831,7 @@ def _keep_soles_up(anim: RigAnimation, Qw: np.ndarray, scales, jm, ups, legs, fe
     need = np.where(depth > 0, np.maximum(depth - (reach - bent) * (l1 + l2)[None], 0.0), 0.0).max(axis=1)
     # ... no higher than the other leg can follow: a straight leg under a raised body would leave its foot in the air
     slack = np.where(depth > 0, np.inf, np.maximum(1.0 - 1e-4 - reach, 0.0) * (l1 + l2)[None]).min(axis=1)
-    rise = np.zeros_like(need)
-    blend = 2
-    for a, b in zip(bounds[:-1], bounds[1:]):
-        x = need[a:b]
-        if not x.any():
-            continue
-        pad = np.pad(x, blend)
-        widest = np.max(np.stack([pad[k:k + len(x)] for k in range(2 * blend + 1)]), axis=0)
-        pad = np.pad(widest, blend)
-        rise[a:b] = np.mean(np.stack([pad[k:k + len(x)] for k in range(2 * blend + 1)]), axis=0)
-    rise = np.minimum(rise, slack)
+    rise = np.minimum(_eased_need(need, 2, bounds), slack)
     weight = (depth > 0).astype(np.float64)
     if rise.any():
         _raise_hips(anim, Qw, scales, jm["Hips"], rise)

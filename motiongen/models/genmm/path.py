@@ -32,6 +32,7 @@ import numpy as np
 
 from motiongen.core.path import PathPlan, heading_of, wrap_angle
 from motiongen.errors import ValidationError
+from motiongen.models.genmm.synthesis import nearest_per_query
 
 #: the levels of the pyramid that are steered (0 = coarsest): the ones that set the clip's structure
 STEER_LEVELS = 3
@@ -173,15 +174,7 @@ def steered_choice(level, queries: np.ndarray, candidates: np.ndarray, cols: np.
     diff -= queries.astype(np.float32)[rows]
     np.square(diff, out=diff)
     d = diff.sum(axis=(-2, -1)) + (diff[..., cols].sum(axis=-2) * np.asarray(weight, dtype=np.float32)).sum(axis=-1)
-    # per query: smallest distance, then smallest index (rows ascend, cand ascends within a row)
-    starts = np.flatnonzero(np.r_[True, rows[1:] != rows[:-1]])
-    at_min = np.flatnonzero(d == np.repeat(np.fmin.reduceat(d, starts), np.diff(np.r_[starts, d.size])))
-    first = at_min[np.r_[True, rows[at_min][1:] != rows[at_min][:-1]]]
-    out = np.full(M, -1, dtype=np.int64)
-    out[rows[first]] = cand[first]
-    if np.any(out < 0):
-        raise ValidationError("no valid candidate patch for some query")
-    return out
+    return nearest_per_query(M, rows, cand, d)
 
 
 def clip_travel(positions: np.ndarray) -> np.ndarray:

@@ -306,10 +306,16 @@ def exact_choice(level: Level, queries: np.ndarray, candidates: np.ndarray) -> n
     diff -= queries.astype(np.float32)[rows]
     np.square(diff, out=diff)
     d = diff.sum(axis=(-2, -1))
-    # per query: smallest distance, then smallest index. rows ascend (np.nonzero's row-major order) and
-    # cand ascends within a row, so the first frame of a row at its minimum is the lowest index there
+    return nearest_per_query(M, rows, cand, d)
+
+
+def nearest_per_query(M: int, rows: np.ndarray, cand: np.ndarray, d: np.ndarray) -> np.ndarray:
+    """(M,) per query the candidate with the smallest distance, then the smallest index: ``rows`` (K,) the query
+    of each (query, candidate) pair, ascending, ``cand`` (K,) the candidate, ascending within a row, ``d`` (K,)
+    its distance. rows ascend (np.nonzero's row-major order) and cand within a row, so the first pair of a row
+    at its minimum is the lowest index there; fmin: a NaN never wins."""
     starts = np.flatnonzero(np.r_[True, rows[1:] != rows[:-1]])
-    at_min = np.flatnonzero(d == np.repeat(np.fmin.reduceat(d, starts), np.diff(np.r_[starts, d.size])))   # fmin: a NaN never wins
+    at_min = np.flatnonzero(d == np.repeat(np.fmin.reduceat(d, starts), np.diff(np.r_[starts, d.size])))
     first = at_min[np.r_[True, rows[at_min][1:] != rows[at_min][:-1]]]
     out = np.full(M, -1, dtype=np.int64)
     out[rows[first]] = cand[first]
