@@ -423,10 +423,8 @@ def t_truncate(data, rng):
 
 
 def t_flip(data, rng):
-    b = bytearray(data)
-    for _ in range(rng.randint(1, 8)):
-        b[rng.randrange(len(b))] = rng.randrange(256)
-    return bytes(b)
+    """Random bytes anywhere in a text rig, as :func:`g_flip` does to a glb."""
+    return g_flip(data, rng)
 
 
 def t_flip_syntax(data, rng):

@@ -232,27 +232,32 @@ def test_a_prompt_follows_a_path_with_its_parts_sharing_the_length():
 
 # ---- jobs: determinism and the manifest --------------------------------------------------------------
 
+def _path_job(path_file, out):
+    """Three walks along ``path_file`` as a job writing glb (no mesh) to ``out``, two clips a chunk."""
+    from motiongen.schemas.job import Job
+
+    return Job.model_validate({"output": str(out), "chunk_size": 2, "assets": [
+        {"kind": "walk", "path": path_file, "count": 3, "seed": 11, "formats": ["glb"], "mesh": False}]})
+
+
+def _glb_digests(folder) -> dict[str, str]:
+    """SHA-256 of each glb in ``folder``, by file name."""
+    return {p.name: hashlib.sha256(p.read_bytes()).hexdigest() for p in sorted(folder.glob("*.glb"))}
+
+
 def test_path_jobs_are_byte_identical_across_shards_and_workers_and_the_manifest_carries_the_path(tmp_path):
     from motiongen.pipeline.run import run_job
-    from motiongen.schemas.job import Job
 
     path_file = _write(tmp_path, {"points": [[0, 0], [0, 2], [1.5, 2]]}, "l.json")
 
-    def job(out):
-        return Job.model_validate({"output": str(out), "chunk_size": 2, "assets": [
-            {"kind": "walk", "path": path_file, "count": 3, "seed": 11, "formats": ["glb"], "mesh": False}]})
-
-    def assets(folder):
-        return {p.name: hashlib.sha256(p.read_bytes()).hexdigest() for p in sorted(folder.glob("*.glb"))}
-
-    run_job(job(tmp_path / "whole"), progress=False)
-    whole = assets(tmp_path / "whole")
+    run_job(_path_job(path_file, tmp_path / "whole"), progress=False)
+    whole = _glb_digests(tmp_path / "whole")
     assert len(whole) == 3
     for i in range(2):
-        run_job(job(tmp_path / "shards"), shard=(i, 2), progress=False)
-    assert assets(tmp_path / "shards") == whole
-    run_job(job(tmp_path / "workers"), workers=2, progress=False)
-    assert assets(tmp_path / "workers") == whole
+        run_job(_path_job(path_file, tmp_path / "shards"), shard=(i, 2), progress=False)
+    assert _glb_digests(tmp_path / "shards") == whole
+    run_job(_path_job(path_file, tmp_path / "workers"), workers=2, progress=False)
+    assert _glb_digests(tmp_path / "workers") == whole
     manifest = json.loads((tmp_path / "whole" / "manifest.json").read_text())
     rec = manifest["assets"][0]["extra"]["path"]
     assert rec["source"] == "l.json" and rec["points"] == [[0.0, 0.0], [0.0, 2.0], [1.5, 2.0]]
@@ -274,25 +279,17 @@ def test_path_jobs_are_byte_identical_across_shards_and_workers_and_the_manifest
 @pytest.mark.slow
 def test_path_jobs_are_byte_identical_on_ray(tmp_path):
     from motiongen.pipeline.run import run_job
-    from motiongen.schemas.job import Job
 
     ray = pytest.importorskip("ray")
     path_file = _write(tmp_path, {"points": [[0, 0], [0, 2], [1.5, 2]]}, "l.json")
 
-    def job(out):
-        return Job.model_validate({"output": str(out), "chunk_size": 2, "assets": [
-            {"kind": "walk", "path": path_file, "count": 3, "seed": 11, "formats": ["glb"], "mesh": False}]})
-
-    def assets(folder):
-        return {p.name: hashlib.sha256(p.read_bytes()).hexdigest() for p in sorted(folder.glob("*.glb"))}
-
-    run_job(job(tmp_path / "whole"), progress=False)
+    run_job(_path_job(path_file, tmp_path / "whole"), progress=False)
     ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False, runtime_env={"env_vars": {"PYTHONPATH": str(REPO)}})
     try:
-        run_job(job(tmp_path / "ray"), executor="ray", progress=False)
+        run_job(_path_job(path_file, tmp_path / "ray"), executor="ray", progress=False)
     finally:
         ray.shutdown()
-    assert assets(tmp_path / "ray") == assets(tmp_path / "whole")
+    assert _glb_digests(tmp_path / "ray") == _glb_digests(tmp_path / "whole")
 
 
 def test_the_cli_and_the_api_take_a_path(tmp_path):

@@ -14,6 +14,18 @@ import numpy as np
 from motiongen.blender import bpy_python
 
 
+def run_cli(args, capsys) -> tuple[int, str, str]:
+    """Run the console entry point in-process; returns (exit code, stdout, stderr)."""
+    import pytest
+
+    from motiongen.cli import main
+
+    with pytest.raises(SystemExit) as e:
+        main([str(a) for a in args])
+    out, err = capsys.readouterr()
+    return e.value.code, out, err
+
+
 def _fbx2json_script() -> str:
     python, _ = bpy_python()
     code = "import os, bpy, io_scene_fbx; print(os.path.join(os.path.dirname(io_scene_fbx.__file__), 'fbx2json.py'))"

@@ -8,20 +8,12 @@ import sys
 import numpy as np
 import pytest
 
-from motiongen.cli import main
 from motiongen.exporters.readback import read_asset
 from motiongen.retarget import load_rig, map_joints
 from tests.fbx import assimp_read
-from tests.fbx.fbx_helpers import UE_LIMBS, limb_angles
+from tests.fbx.fbx_helpers import UE_LIMBS, limb_angles, run_cli as _cli
 
 pytestmark = pytest.mark.fbx
-
-
-def _cli(args, capsys):
-    with pytest.raises(SystemExit) as e:
-        main([str(a) for a in args])
-    out, err = capsys.readouterr()
-    return e.value.code, out, err
 
 
 def test_an_fbx_character_loads_with_its_joint_names(rigs, tmp_path, assimp):

@@ -7,20 +7,12 @@ import json
 import numpy as np
 import pytest
 
-from motiongen.cli import main
 from motiongen.exporters import export
 from motiongen.exporters.readback import read_fbx, read_gltf
 from tests.fbx import assimp_read
-from tests.fbx.fbx_helpers import figure_height, fitted_error, fbx_facts
+from tests.fbx.fbx_helpers import figure_height, fitted_error, fbx_facts, run_cli as _cli
 
 pytestmark = pytest.mark.fbx
-
-
-def _cli(args, capsys):
-    with pytest.raises(SystemExit) as e:
-        main([str(a) for a in args])
-    out, err = capsys.readouterr()
-    return e.value.code, out, err
 
 
 def _compare(fbx, glb, workdir, frames, fps):
