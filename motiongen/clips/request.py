@@ -382,7 +382,7 @@ def load_request_path(group, cls, generator: str):
 
 def path_plan(group, path, segments=None):
     """The :class:`~motiongen.core.path.PathPlan` of a group's path: its pace from the takes the clips are made
-    of (``segments``' takes, else the group's kinds, else the whole bank): their natural pace, or the path's
+    of (``segments``' takes, else the group's kinds' takes that name no other kind (:meth:`GenMMGenerator.path_trials`), else the whole bank): their natural pace, or the path's
     ``speed``, or with ``seconds`` the pace that arrives then; a speed outside the takes' real range
     (:meth:`GenMMGenerator.path_pace`) is refused naming the path, the speed needed and the range."""
     import numpy as np
@@ -396,7 +396,7 @@ def path_plan(group, path, segments=None):
             for seg in segments:
                 mask |= gen.take_trials(seg.takes) if seg.takes is not None else gen.kind_trials(seg.kinds)
         else:
-            mask = gen.kind_trials(tuple(group.kind)) if group.kind else None
+            mask = gen.path_trials(tuple(group.kind)) if group.kind else None
         natural, low, high = gen.path_pace(mask)
     except MotiongenError as e:
         raise RequestError("path", f"{group.path if isinstance(group.path, str) else 'path'}: {e}") from None

@@ -262,6 +262,20 @@ class GenMMGenerator(Generator):
                                   "see `motiongen kinds`")
         return mask
 
+    def path_trials(self, kinds) -> np.ndarray:
+        """(K,) bool: the bank trials a path clip of ``kinds`` is made of: those of the kinds whose tags name no
+        other kind, where they hold enough motion (:data:`~motiongen.mocap.kinds.MIN_KIND_SECONDS`), else all
+        of the kinds (:meth:`kind_trials`). A "run, duck underneath" or "run, dive over roll" take crouches and
+        rolls on the floor between its strides: steered to the path's pace, 2 of 60 runs along a straight path
+        ducked, lost 2.8 m and ended 0.8 m off the line."""
+        from motiongen.mocap.kinds import MIN_KIND_SECONDS, kinds_of
+
+        mask = self.kind_trials(kinds)
+        tags = self.meta.get("trial_tags") or []
+        pure = mask & np.array([kinds_of(t) <= set(kinds) for t in tags], dtype=bool)
+        offs = self.net.offsets.cpu().numpy()
+        return pure if float(np.diff(offs)[pure].sum() / self.fps) >= MIN_KIND_SECONDS else mask
+
     def trial_speeds(self) -> np.ndarray:
         """(K,) mean joint speed (m/s, world) of each bank trial: what "slow" and "fast" sort by."""
         if getattr(self, "_speeds", None) is None:
@@ -333,7 +347,7 @@ class GenMMGenerator(Generator):
             asked, frames = int(frames), synthesis_frames(int(frames))
             steer = Steering.for_plan(path, frames, self.fps, self.layout, self.normalizer, self.weights, travel_of=self._travel)
         if segments is None:
-            trials = self.kind_trials(kinds) if kinds else None
+            trials = (self.path_trials(kinds) if path is not None else self.kind_trials(kinds)) if kinds else None
             schedule = Schedule((1.0,), (trials,))
         else:
             schedule = self.schedule_for(segments)

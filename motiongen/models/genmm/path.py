@@ -28,6 +28,9 @@ bytes are the same in any batch, shard or worker.
 
 from __future__ import annotations
 
+import bisect
+import math
+
 import numpy as np
 
 from motiongen.core.path import PathPlan, heading_of, wrap_angle
@@ -43,8 +46,16 @@ STEER_WEIGHT = 6.0
 #: the yaw rate's extra weight: less (a kind has few turning takes, and blends of mismatched turns skated: runs on
 #: an L-turn 0.145 of low foot frames at 6, 0.046 at 1; the path follower does the rest of the turning)
 YAW_WEIGHT = 1.0
+#: the sideways speed's extra weight (its target is zero: the path asks the body to travel the way it faces; a run
+#: take that opens facing 53 deg off its travel won the opening without it, and the follower, told to face the
+#: tangent, ran 0.6 m off the S-curve)
+LATERAL_WEIGHT = 6.0
 #: candidates fetched by the coarse code search per query while steering (plain matching re-ranks 16)
 STEER_POOL = 64
+#: of those, the ones the exact steered choice compares: the nearest by the integer code distance plus the
+#: exact steered-column term (:func:`steered_shortlist`; the exact distances over every channel of 72 patches
+#: were a third of a path clip's time)
+STEER_SHORTLIST = 8
 #: the heading of the path's tangent is read over this arc either side when it sets the yaw rate (m):
 #: a body turns over a step or two, not at a point
 TURN_SPREAD_M = 0.4
@@ -89,7 +100,7 @@ class Steering:
     distance of the end (``pace * STOP_SECONDS / 2``), then for the speed of an even deceleration to zero
     at the end (``pace * sqrt(remaining / stopping distance)``), and for the yaw rate ``curvature x speed``
     at the point of the path it has reached. So a clip that matched slower walks than planned stops later,
-    at the end of the path, instead of short of it. ``cols`` (2,): the (yaw rate, forward speed) columns;
+    at the end of the path, instead of short of it. ``cols`` (3,): the (yaw rate, forward speed, sideways speed) columns;
     ``frames``: the clip's synthesised length at ``fps``. ``travel_of(X, fps) -> (N, L)``: the distance
     clips of a level have covered by each frame as decoding will integrate it (the root from the planted
     feet: a run's blended speed channel overstates that by about 9 %, and clips stopped 0.7 m short); None
@@ -110,8 +121,8 @@ class Steering:
         """The steering of clips of ``frames`` synthesised frames at ``fps``, in the bank's matching space
         (z-scored by ``normalizer``, times the block ``weights``)."""
         yaw_col = layout.slice("root_yaw_rate").start
-        fwd_col = layout.slice("root_velocity_xz").start + 1   # (x: to the left, z: forward)
-        cols = np.array([yaw_col, fwd_col])
+        side_col = layout.slice("root_velocity_xz").start      # (x: to the left, z: forward)
+        cols = np.array([yaw_col, side_col + 1, side_col])
         mean, std = np.asarray(normalizer.mean, dtype=np.float64), np.asarray(normalizer.std, dtype=np.float64)
         return cls(plan, frames, fps, cols, mean[cols], std[cols] / np.asarray(weights, dtype=np.float64)[cols],
                    travel_of=travel_of)
@@ -124,7 +135,7 @@ class Steering:
         return self.fps * (frames - 1) / max(self.frames - 1, 1)
 
     def targets(self, covered: np.ndarray) -> np.ndarray:
-        """(N, L, 2) raw (yaw rate rad/s, forward speed m/s) targets of clips at a level of L frames that have
+        """(N, L, 3) raw (yaw rate rad/s, forward speed m/s, sideways speed m/s: 0) targets of clips at a level of L frames that have
         covered ``covered`` (N, L) m by each frame (see the class doc)."""
         from motiongen.core.path import STOP_SECONDS
 
@@ -133,7 +144,7 @@ class Steering:
         remaining = np.maximum(curve.length - covered, 0.0)
         speed = self.plan.pace * np.sqrt(np.clip(remaining / stopping, 0.0, 1.0))
         yaw = curve.curvature_at(covered, window=TURN_SPREAD_M) * speed
-        return np.stack([yaw, speed], axis=-1)
+        return np.stack([yaw, speed, np.zeros_like(speed)], axis=-1)
 
     def apply(self, X: np.ndarray) -> np.ndarray:
         """Clips (N, L, F) of a level with their steered channels set to the targets of their progress."""
@@ -152,9 +163,43 @@ class Steering:
         """Candidates the coarse code search fetches per query while steering."""
         return max(int(rerank), STEER_POOL)
 
-    def choice(self, level, queries: np.ndarray, candidates: np.ndarray) -> np.ndarray:
-        """:func:`steered_choice` with this steering's columns and weight."""
-        return steered_choice(level, queries, candidates, self.cols, np.array([YAW_WEIGHT, STEER_WEIGHT]))
+    def choice(self, level, queries: np.ndarray, candidates: np.ndarray, index=None) -> np.ndarray:
+        """:func:`steered_choice` with this steering's columns and weight; given the level's code ``index``
+        (the coarsest level's wide pool), among the :data:`STEER_SHORTLIST` of :func:`steered_shortlist`."""
+        weight = np.array([YAW_WEIGHT, STEER_WEIGHT, LATERAL_WEIGHT])
+        if index is not None and candidates.shape[1] > STEER_SHORTLIST:
+            candidates = steered_shortlist(level, index, queries, candidates, self.cols, weight, STEER_SHORTLIST)
+        return steered_choice(level, queries, candidates, self.cols, weight)
+
+
+def steered_shortlist(level, index, queries: np.ndarray, candidates: np.ndarray, cols: np.ndarray, weight,
+                      keep: int) -> np.ndarray:
+    """Candidate patch indices (M, C) (-1 = none) of queries (M, p, F) -> (M, keep), -1 filled: per query the
+    ``keep`` distinct candidates nearest by the squared distance of their integer codes (``index``, a
+    :class:`~motiongen.models.genmm.synthesis.CodeIndex`: the distance plain matching ranks its pool by, in
+    matching-space units) plus the steered columns' exact extra term (``cols`` counted ``weight`` more, as
+    :func:`steered_choice` counts them); ties to the lower patch index. Per-pair arithmetic (the codes' dot
+    products are exact integers), so a query's shortlist never depends on the others solved with it."""
+    M, C = candidates.shape
+    order = np.sort(candidates, axis=1)
+    valid = order >= 0
+    valid[:, 1:] &= order[:, 1:] != order[:, :-1]
+    safe = np.where(valid, order, 0)
+    # code distance |q - b|^2 = |q|^2 - (2 q.b - |b|^2): the bank's augmented codes hold (b, -|b|^2), and every
+    # partial sum is an integer below 2^24, exact in float32 in any order (as code_search's score)
+    q = index.encode(queries.reshape(M, -1).astype(np.float64))                          # (M, D) integers
+    qa = np.concatenate([2.0 * q, np.ones((M, 1))], axis=1).astype(np.float32)
+    score = np.einsum("mcd,md->mc", index.augmented[safe], qa)
+    code_d = ((q * q).sum(axis=1)[:, None] - score.astype(np.float64)) / index.scale ** 2
+    root = _root_frames(level, cols)[level.patch_start_frame(safe)[..., None] + np.arange(level.patch)]   # (M, C, p, c)
+    root -= queries[:, None, :, cols].astype(np.float32)
+    np.square(root, out=root)
+    extra = root.sum(axis=-2).astype(np.float64)                                          # (M, C, c)
+    key = np.where(valid, code_d + (extra * np.asarray(weight, dtype=np.float64)).sum(axis=-1), np.inf)
+    pick = np.argsort(key, axis=1, kind="stable")[:, :keep]                              # order ascends: ties -> lower index
+    out = np.take_along_axis(order, pick, axis=1)
+    out[~np.isfinite(np.take_along_axis(key, pick, axis=1))] = -1
+    return out
 
 
 def steered_choice(level, queries: np.ndarray, candidates: np.ndarray, cols: np.ndarray, weight) -> np.ndarray:
@@ -175,6 +220,15 @@ def steered_choice(level, queries: np.ndarray, candidates: np.ndarray, cols: np.
     np.square(diff, out=diff)
     d = diff.sum(axis=(-2, -1)) + (diff[..., cols].sum(axis=-2) * np.asarray(weight, dtype=np.float32)).sum(axis=-1)
     return nearest_per_query(M, rows, cand, d)
+
+
+def _root_frames(level, cols: np.ndarray) -> np.ndarray:
+    """(Nf, len(cols)) float32: the level's frames' steered columns, contiguous (kept on the level: one copy)."""
+    key = tuple(int(c) for c in cols)
+    cache = level.__dict__.setdefault("_steer_columns", {})
+    if key not in cache:
+        cache[key] = np.ascontiguousarray(level.frames[:, list(key)])
+    return cache[key]
 
 
 def clip_travel(positions: np.ndarray) -> np.ndarray:
@@ -275,25 +329,38 @@ def follow_path(positions: np.ndarray, contacts: np.ndarray, plan: PathPlan, fps
         drift = own_step[:early].sum(axis=0)
         offset = float(np.arctan2(drift[0], drift[1])) if np.linalg.norm(drift) > 0.05 else 0.0
         h[0] = curve.heading_at(0.0, window=0.1) - float(np.clip(offset, -START_OFFSET, START_OFFSET))
+        # the walk itself in plain floats (math, not numpy: a path clip spent a sixth of its time in the call
+        # overheads of this loop); per clip, so a clip's bits never depend on the batch
+        walk = _Walker(curve)
+        px, pz = float(p[0, 0]), float(p[0, 1])
         s = 0.0
+        any_planted = planted.any(axis=1).tolist()
+        steps, turns = own_step.tolist(), turn.tolist()
         for t in range(T - 1):
-            s = _progress(curve, p[t], s)
-            ahead = curve.point_at(s + lookahead)
-            natural = h[t] + turn[t]
+            s = walk.progress(px, pz, s)
+            ax, az = walk.point_at(s + lookahead)
+            natural = float(h[t]) + turns[t]
             correction = 0.0
-            if curve.length - s > 0.3 and np.linalg.norm(ahead - p[t]) > 1e-6:
-                limit = (MAX_PLANTED_CORRECTION if planted[t].any() else MAX_CORRECTION) / fps
-                correction = float(np.clip(CORRECTION_GAIN * wrap_angle(heading_of(ahead - p[t]) - natural), -limit, limit))
+            if walk.length - s > 0.3 and math.hypot(ax - px, az - pz) > 1e-6:
+                limit = (MAX_PLANTED_CORRECTION if any_planted[t] else MAX_CORRECTION) / fps
+                correction = min(max(CORRECTION_GAIN * _wrap(math.atan2(ax - px, az - pz) - natural), -limit), limit)
             h[t + 1] = natural + correction
-            step = _rot(own_step[t], h[t])
-            if planted[t].any() and correction != 0.0:
+            sx, sz = _rot2(steps[t][0], steps[t][1], float(h[t]))
+            if any_planted[t] and correction != 0.0:
                 # the planted feet stay where they are: the step that keeps them under the corrected heading,
                 # less the one that kept them under the natural heading (the clip's own step already holds that)
-                k = planted[t]
-                kept_new = _rot(feet[t + 1, k], h[t + 1])
-                kept_natural = _rot(feet[t + 1, k], natural)
-                step = step + (kept_natural - kept_new).mean(axis=0)
-            p[t + 1] = p[t] + step
+                kept = [f for f, down in zip(feet[t + 1].tolist(), planted[t].tolist()) if down]
+                dx = dz = 0.0
+                for fx, fz in kept:
+                    nx, nz = _rot2(fx, fz, natural)
+                    cx, cz = _rot2(fx, fz, float(h[t + 1]))
+                    dx += nx - cx
+                    dz += nz - cz
+                sx += dx / len(kept)
+                sz += dz / len(kept)
+            px += sx
+            pz += sz
+            p[t + 1] = (px, pz)
         moved = _rotate_y(local, h[:, None])
         moved[..., 0] += p[:, None, 0]
         moved[..., 2] += p[:, None, 1]
@@ -301,20 +368,44 @@ def follow_path(positions: np.ndarray, contacts: np.ndarray, plan: PathPlan, fps
     return out
 
 
-def _rot(v: np.ndarray, angle: float) -> np.ndarray:
-    """Floor vectors (..., 2) in (x, z) turned by a heading angle (about +Y, as _rotate_y)."""
-    c, s = np.cos(angle), np.sin(angle)
-    v = np.asarray(v, dtype=np.float64)
-    return np.stack([c * v[..., 0] + s * v[..., 1], -s * v[..., 0] + c * v[..., 1]], axis=-1)
+def _rot2(x: float, z: float, angle: float) -> tuple[float, float]:
+    """The floor vector (x, z) turned by a heading angle (about +Y, as _rotate_y), in plain floats."""
+    c, s = math.cos(angle), math.sin(angle)
+    return c * x + s * z, -s * x + c * z
 
 
-def _progress(curve, point: np.ndarray, last: float, back: float = 0.2, ahead: float = 1.0) -> float:
-    """Arc length of the curve's sample nearest ``point`` within [last - back, last + ahead] (a path that
-    crosses itself is followed in order)."""
-    lo = np.searchsorted(curve.s, last - back)
-    hi = max(lo + 1, np.searchsorted(curve.s, last + ahead, side="right"))
-    d = ((curve.samples[lo:hi] - point) ** 2).sum(axis=1)
-    return float(curve.s[lo + int(np.argmin(d))])
+def _wrap(a: float) -> float:
+    """An angle wrapped to [-pi, pi) (as core.path.wrap_angle), in plain floats."""
+    return (a + math.pi) % (2 * math.pi) - math.pi
 
 
-__all__ = ["clip_travel", "Steering", "steered_choice", "warp_raw", "follow_path", "pace_range", "synthesis_frames"]
+class _Walker:
+    """A :class:`~motiongen.core.path.PathCurve` read point by point in plain floats (:func:`follow_path`)."""
+
+    def __init__(self, curve):
+        self.curve = curve
+        self.s = curve.s.tolist()
+        self.x, self.z = curve.samples[:, 0].tolist(), curve.samples[:, 1].tolist()
+        self.length = float(curve.length)
+
+    def point_at(self, s: float) -> tuple[float, float]:
+        """The point at arc length ``s`` (clamped), linear between samples (as PathCurve.point_at)."""
+        S = self.s
+        if s <= 0.0:
+            return self.x[0], self.z[0]
+        if s >= S[-1]:
+            return self.x[-1], self.z[-1]
+        i = bisect.bisect_right(S, s) - 1
+        w = (s - S[i]) / (S[i + 1] - S[i])
+        return self.x[i] + w * (self.x[i + 1] - self.x[i]), self.z[i] + w * (self.z[i + 1] - self.z[i])
+
+    def progress(self, x: float, z: float, last: float, back: float = 0.2, ahead: float = 1.0) -> float:
+        """Arc length of the curve's sample nearest (x, z) within [last - back, last + ahead] (a path that
+        crosses itself is followed in order)."""
+        lo = bisect.bisect_left(self.s, last - back)
+        hi = max(lo + 1, bisect.bisect_right(self.s, last + ahead))
+        d = (self.curve.samples[lo:hi, 0] - x) ** 2 + (self.curve.samples[lo:hi, 1] - z) ** 2
+        return self.s[lo + int(np.argmin(d))]
+
+
+__all__ = ["clip_travel", "Steering", "steered_choice", "steered_shortlist", "warp_raw", "follow_path", "pace_range", "synthesis_frames"]

@@ -713,7 +713,7 @@ class Synthesizer:
                 choice[rows] = exact_choice(lev, flat[rows], cand)
             else:   # root-path control (issue 24)
                 cand = code_search(lev, self.index, flat[rows], steer.pool(self.rerank), allowed=allowed[s])
-                choice[rows] = steer.choice(lev, flat[rows], cand)
+                choice[rows] = steer.choice(lev, flat[rows], cand, index=self.index)
         choice = choice.reshape(N, Q)
         patches = lev.gather(choice)
         return (fold_cyclic(patches) if cyclic else fold(patches, X.shape[1])), choice
