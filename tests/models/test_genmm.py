@@ -53,6 +53,38 @@ def test_train_builds_a_bank_that_loads_and_samples(dataset_file, tmp_path):
     assert np.all(np.isfinite(batch.positions)) and np.allclose(np.linalg.norm(batch.hands, axis=-1), 1.0)
 
 
+def test_a_stored_search_index_gives_the_clips_a_built_one_gives(dataset_file, tmp_path, monkeypatch):
+    """Issue 23, a bank that scales: a bank searched by lists stores its built index beside the checkpoint
+    (``motiongen train`` writes it; read without pickle), and a process that loads it makes the same clips, bit for
+    bit, as one that builds the index; a stale or foreign file is ignored and rebuilt. (The tiny bank is made to
+    search by lists by lowering EXHAUSTIVE_MAX.)"""
+    from motiongen.models.genmm import stored_index as SI
+
+    monkeypatch.setattr(S, "EXHAUSTIVE_MAX", 200)
+    model = Path(train("genmm", data=dataset_file, out=tmp_path / "run", progress=False, log=lambda m: None)["model"])
+    path = SI.index_path(model)
+    assert path.name == "model.index.npz" and path.is_file()
+    with np.load(path, allow_pickle=False) as z:
+        assert {"key", "synth.codes", "synth.members", "novelty.codes"} <= set(z.files)
+    built = load(model)
+    built.use_stored_index = False
+    stored = load(model)
+    assert built.synthesizer.index.lists is not None and not built.synthesizer.index_stored
+    assert stored.synthesizer.index_stored and stored.novelty_index().codes_stored
+    for a, b in [(built.synthesizer.index.augmented, stored.synthesizer.index.augmented),
+                 (built.synthesizer.index.lists.codes, stored.synthesizer.index.lists.codes),
+                 (built.novelty_index().codes.numpy(), stored.novelty_index().codes.numpy())]:
+        assert a.dtype == b.dtype and np.array_equal(a, b)
+    x, y = built.sample(4, 3.0, seed=7), stored.sample(4, 3.0, seed=7)
+    assert np.array_equal(x.positions, y.positions) and np.array_equal(x.contacts, y.contacts)
+    # another checkpoint's (or an older code's) index: ignored, built again and rewritten with this key
+    SI.write_index(path, SI.index_key("0" * 64), {"synth.codes": np.zeros((3, 2), dtype=np.int16)})
+    again = load(model)
+    assert not again.synthesizer.index_stored
+    assert np.array_equal(again.sample(4, 3.0, seed=7).positions, x.positions)
+    assert SI.read_index(path, SI.index_key(again.sha256), "synth.") is not None
+
+
 def test_train_refuses_epoch_options(dataset_file, tmp_path):
     res = CliRunner().invoke(cli, ["train", "genmm", "--data", str(dataset_file), "--out", str(tmp_path / "r"), "--epochs", "5"])
     assert isinstance(res.exception, ValidationError) and "no training epochs" in str(res.exception)

@@ -128,11 +128,51 @@ class GenMMGenerator(Generator):
             raise ValidationError(f"genmm bank tensors are inconsistent: features {tuple(f.shape)}, offsets {tuple(o.shape)}")
         return net
 
+    @classmethod
+    def from_checkpoint(cls, ckpt: dict) -> "GenMMGenerator":
+        gen = super().from_checkpoint(ckpt)
+        gen.checkpoint_path = ckpt.get("path")      # where a large bank's stored index lives (stored_index.py)
+        return gen
+
     def __init__(self, config, net, **kwargs):
         super().__init__(config, net, **kwargs)
         self._synth: Synthesizer | None = None
         self._novelty = None
         self.weights = matching_weights(config, self.layout)
+        #: the checkpoint file this bank was loaded from (None: built in memory, no stored index)
+        self.checkpoint_path: str | None = None
+        #: read and write the bank's stored search index (genmm/stored_index.py); False: always build it
+        self.use_stored_index = True
+
+    # ---- the stored search index (a large bank's codes, lists and novelty codes; stored_index.py) ----------
+    def _index_store(self):
+        """(path, key) of this checkpoint's stored index, or None (not loaded from a file, or switched off)."""
+        from motiongen.models.genmm.stored_index import index_key, index_path
+
+        if not self.use_stored_index or not self.checkpoint_path or not self.sha256:
+            return None
+        return index_path(self.checkpoint_path), index_key(self.sha256)
+
+    def _stored(self, prefix: str) -> dict | None:
+        from motiongen.models.genmm.stored_index import read_index
+
+        store = self._index_store()
+        return None if store is None else read_index(*store, prefix)
+
+    def write_index(self, path=None):
+        """Store the bank's built search index (building what is not built yet) beside the checkpoint, or at
+        ``path``; returns the file written, or None where there is no checkpoint or the folder is read-only.
+        ``motiongen train`` calls it for a bank searched by lists; the first process to build such a bank's index
+        without a stored one calls it too."""
+        from motiongen.models.genmm.stored_index import index_key, index_path, write_index
+        from motiongen.models.genmm.synthesis import index_arrays
+
+        if not self.sha256 or (path is None and not self.checkpoint_path):
+            return None
+        arrays = {"synth." + k: v for k, v in index_arrays(self.synthesizer.index).items()}
+        if "novelty_basis" in dict(self.net.named_buffers()):
+            arrays["novelty.codes"] = self.novelty_index().codes.numpy()
+        return write_index(path or index_path(self.checkpoint_path), index_key(self.sha256), arrays)
 
     # ---- the synthesizer (built on first use: ~1 s) ----------------------------------------------
     @property
@@ -150,7 +190,9 @@ class GenMMGenerator(Generator):
                 radius=cfg.propagate_radius, jitter=cfg.propagate_jitter, steps=cfg.steps_per_level,
                 segment_frames=cfg.segment_seconds * self.fps, transition_candidates=cfg.transition_candidates,
                 max_run=cfg.max_run, attempts=cfg.attempts, guide_weight=cfg.guide_weight,
-                guide_choices=cfg.guide_choices, openable=self._openable(raw, offs))
+                guide_choices=cfg.guide_choices, openable=self._openable(raw, offs), stored_index=self._stored("synth."))
+            if self._synth.index.lists is not None and not self._synth.index_stored and self._index_store() is not None:
+                self.write_index()     # a large bank built here: the next process loads it in a second
         return self._synth
 
     def _openable(self, raw: np.ndarray, offs: np.ndarray) -> list[np.ndarray]:
@@ -215,8 +257,10 @@ class GenMMGenerator(Generator):
 
             sd = dict(self.net.named_buffers())
             fitted = "novelty_basis" in sd
+            stored = self._stored("novelty.") if fitted else None
             self._novelty = NoveltyIndex(self.bank_positions(), mean=sd["novelty_mean"].numpy() if fitted else None,
-                                         basis=sd["novelty_basis"].numpy() if fitted else None)
+                                         basis=sd["novelty_basis"].numpy() if fitted else None,
+                                         codes=None if stored is None else stored.get("codes"))
         return self._novelty
 
     def bank_positions(self) -> list[np.ndarray]:

@@ -35,8 +35,11 @@ class NoveltyIndex:
     """Pose-sequence vectors of the bank's windows, PCA-coded for the screen."""
 
     def __init__(self, trial_positions: list[np.ndarray], *, window: int = WINDOW, hop: int = HOP, dims: int = 96,
-                 mean: np.ndarray | None = None, basis: np.ndarray | None = None):
-        """``mean``/``basis``: the PCA of a previous build (the checkpoint keeps it), else fitted here."""
+                 mean: np.ndarray | None = None, basis: np.ndarray | None = None, codes: np.ndarray | None = None):
+        """``mean``/``basis``: the PCA of a previous build (the checkpoint keeps it), else fitted here; ``codes``
+        (windows, dims) float32: the windows' codes a previous build with that PCA stored (genmm/stored_index.py),
+        used where they fit (``codes_stored`` says whether they were), else computed (the same numbers)."""
+        self.codes_stored = False
         self.window = int(window)
         starts = [(k, s) for k, p in enumerate(trial_positions) for s in range(0, len(p) - window + 1, hop)]
         self.trial = np.array([k for k, _ in starts], dtype=np.int64)
@@ -47,6 +50,7 @@ class NoveltyIndex:
             self.basis = np.zeros((1, 0))
             self.codes = torch.zeros((0, 0))
             return
+        fitted = basis is not None      # stored codes are of the given PCA only
         if basis is None:
             pick = np.linspace(0, len(starts) - 1, min(len(starts), 6000)).astype(np.int64)
             x = self._vectors(pick)
@@ -54,6 +58,10 @@ class NoveltyIndex:
             _, _, vt = np.linalg.svd(x - mean, full_matrices=False)
             basis = vt[:dims].T                                    # (D, dims) orthonormal columns
         self.mean, self.basis = np.asarray(mean, dtype=np.float64), np.asarray(basis, dtype=np.float64)
+        if fitted and codes is not None and codes.shape == (len(starts), self.basis.shape[1]) and codes.dtype == np.float32:
+            self.codes = torch.from_numpy(np.ascontiguousarray(codes))
+            self.codes_stored = True
+            return
         self.codes = torch.cat([torch.from_numpy(((self._vectors(part) - self.mean) @ self.basis).astype(np.float32))
                                 for part in np.array_split(np.arange(len(starts)), max(1, len(starts) // 2048))])
 

@@ -247,6 +247,42 @@ def build_lists(augmented: np.ndarray, patch_trial: np.ndarray, n_lists: int | N
                      np.ascontiguousarray(augmented[members], dtype=np.float32), np.asarray(patch_trial)[members])
 
 
+def index_arrays(index: CodeIndex) -> dict[str, np.ndarray]:
+    """The built parts of a coarse index as plain integer arrays (the stored index, genmm/stored_index.py):
+    ``codes`` (B, D) int16 (|code| <= CODE_LIMIT), ``scale`` () float64; a clustered bank's ``centroids`` (C, D)
+    int16, ``members`` (B,) and ``starts`` (C+1,) int64. :func:`index_from_arrays` rebuilds the same index."""
+    out = {"codes": index.augmented[:, :-1].astype(np.int16), "scale": np.array(index.scale, dtype=np.float64)}
+    if index.lists is not None:
+        L = index.lists
+        out.update(centroids=L.centroids[:, :-1].astype(np.int16), members=L.members, starts=L.starts)
+    return out
+
+
+def index_from_arrays(arrays: dict[str, np.ndarray], mean: np.ndarray, basis: np.ndarray, patch_trial: np.ndarray,
+                      listed: bool) -> CodeIndex:
+    """The :class:`CodeIndex` of :func:`index_arrays`' output for the level whose patches' trials are ``patch_trial``
+    (B,); ``listed``: whether this bank is searched by lists (over EXHAUSTIVE_MAX patches). The same float32
+    arrays as :func:`build_codes` and :func:`build_lists` give (integers, exact); ValidationError where the arrays do
+    not fit the level (the caller builds the index instead)."""
+    codes = np.asarray(arrays.get("codes"))
+    B, D = len(patch_trial), basis.shape[1]
+    if codes.shape != (B, D) or codes.dtype != np.int16 or np.abs(codes.astype(np.int32)).max(initial=0) > CODE_LIMIT:
+        raise ValidationError(f"stored coarse codes {codes.shape} {codes.dtype} do not fit the bank's ({B}, {D}) patches")
+    index = CodeIndex(mean, basis, float(arrays["scale"]), _augment(codes))
+    if listed != ("members" in arrays):
+        raise ValidationError("the stored index and the bank disagree on searching by lists")
+    if listed:
+        cent, members, starts = (np.asarray(arrays[k]) for k in ("centroids", "members", "starts"))
+        if (cent.ndim != 2 or cent.shape[1] != D or members.shape != (B,) or starts.shape != (cent.shape[0] + 1,)
+                or starts[0] != 0 or starts[-1] != B or np.any(np.diff(starts) < 0)
+                or not np.array_equal(np.sort(members), np.arange(B))):
+            raise ValidationError("the stored index's lists do not fit the bank's patches")
+        members = members.astype(np.int64)
+        index.lists = CodeLists(_augment(cent), members, starts.astype(np.int64),
+                                np.ascontiguousarray(index.augmented[members]), np.asarray(patch_trial)[members])
+    return index
+
+
 def _listed_search(qa: np.ndarray, index: CodeIndex, B: int, k: int, kk: int, trials, excl, barred) -> np.ndarray:
     """:func:`code_search` over a clustered bank: per query, the lists of the nearest centroids (at least
     :data:`LIST_PROBE`, and until they hold LIST_FACTOR * kk usable patches, or all of them), their usable
@@ -474,7 +510,9 @@ class Synthesizer:
                  coarse_basis: np.ndarray, rerank: int, radius: int, jitter: int, steps: int,
                  segment_frames: float, transition_candidates: int, max_run: float = 1.0,
                  attempts: int = 1, guide_weight: float = 1.0, guide_choices: int = 1,
-                 openable: list[np.ndarray] | None = None):
+                 openable: list[np.ndarray] | None = None, stored_index: dict[str, np.ndarray] | None = None):
+        """``stored_index``: :func:`index_arrays` of this bank's coarse index from a previous build (used where it
+        fits, else the index is built; ``index_stored`` says which)."""
         if not trials:
             raise ValidationError("the exemplar bank is empty")
         self.patch = int(patch)
@@ -482,10 +520,20 @@ class Synthesizer:
         self.levels = [build_level(trials, f, self.patch) for f in self.factors]
         if self.levels[0].num_patches == 0:
             raise ValidationError(f"no exemplar trial is long enough for a {patch}-frame patch at the coarsest level")
-        self.index = build_codes(self.levels[0], coarse_mean, coarse_basis)
-        if self.levels[0].num_patches > EXHAUSTIVE_MAX:   # a large bank: searched by lists (the shipped one stays exhaustive)
-            lev = self.levels[0]
-            self.index.lists = build_lists(self.index.augmented, lev.patch_trial(np.arange(lev.num_patches)))
+        lev = self.levels[0]
+        listed = lev.num_patches > EXHAUSTIVE_MAX     # a large bank: searched by lists (the shipped one stays exhaustive)
+        patch_trial = lev.patch_trial(np.arange(lev.num_patches))
+        self.index = None
+        if stored_index is not None:     # the arrays a previous build stored (genmm/stored_index.py): the same index
+            try:
+                self.index = index_from_arrays(stored_index, coarse_mean, coarse_basis, patch_trial, listed)
+            except (ValidationError, KeyError, ValueError, TypeError):
+                self.index = None
+        self.index_stored = self.index is not None
+        if self.index is None:
+            self.index = build_codes(lev, coarse_mean, coarse_basis)
+            if listed:
+                self.index.lists = build_lists(self.index.augmented, patch_trial)
         self.rerank, self.radius, self.jitter, self.steps = int(rerank), int(radius), int(jitter), int(steps)
         self.segment_frames = float(segment_frames)
         self.transition_candidates = int(transition_candidates)

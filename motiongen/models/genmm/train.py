@@ -1,7 +1,9 @@
 """``motiongen train genmm``: build the exemplar bank (seconds, no epochs) and write the checkpoint.
 
 The run folder gets ``model.pt`` (the shippable bank, loadable with ``motiongen sample RUN/model.pt``)
-and ``bank.json`` (what went in: trials, their retarget scale and residual, frames, contact shares).
+and ``bank.json`` (what went in: trials, their retarget scale and residual, frames, contact shares); a bank
+searched by lists (over ``synthesis.EXHAUSTIVE_MAX`` coarse patches, about 3x the shipped half hour) also gets
+``model.index.npz``, its built search index (:mod:`motiongen.models.genmm.stored_index`).
 """
 
 from __future__ import annotations
@@ -27,7 +29,7 @@ def build_checkpoint(*, data: str | Path, out: str | Path, overrides: tuple[str,
     from motiongen.mocap.canonical import default_export_skeleton, feature_skeleton_from
     from motiongen.models.checkpoint import save_checkpoint
     from motiongen.models.genmm.bank import BANK_LAYOUT, CONTACT_BLOCK, build_bank, fit_normalizer, matching_weights
-    from motiongen.models.genmm.synthesis import build_level, fit_basis, level_factors
+    from motiongen.models.genmm.synthesis import EXHAUSTIVE_MAX, build_level, fit_basis, level_factors
     from motiongen.represent.dataset import Dataset
     from motiongen.fileio import atomic_write_bytes
 
@@ -43,7 +45,8 @@ def build_checkpoint(*, data: str | Path, out: str | Path, overrides: tuple[str,
     weights = matching_weights(config, BANK_LAYOUT)
     trials = [norm.normalize(t) * weights for t in bank.trials()]
     factors = level_factors(config.coarse_ratio, config.pyramid_factor)
-    mean, basis = fit_basis(build_level(trials, factors[0], config.patch_size), config.code_dims)
+    coarse = build_level(trials, factors[0], config.patch_size)
+    mean, basis = fit_basis(coarse, config.code_dims)
     from motiongen.models.genmm.novelty import NoveltyIndex
     from motiongen.represent.features import decode
 
@@ -64,6 +67,14 @@ def build_checkpoint(*, data: str | Path, out: str | Path, overrides: tuple[str,
     model = out / "model.pt"
     save_checkpoint(model, generator=NAME, config=config.to_dict(), skeleton=feature_skeleton_from(default_export_skeleton()).to_dict(),
                     layout=BANK_LAYOUT.to_dict(), normalizer=norm.to_dict(), state_dict=state, meta=meta)
+    stored = None
+    if coarse.num_patches > EXHAUSTIVE_MAX:   # searched by lists: store its index, so a process starts in seconds
+        from motiongen.models import load
+
+        t1 = time.perf_counter()
+        stored = load(model).write_index()
+        log(f"genmm: stored the search index of {coarse.num_patches:,} coarse patches in {time.perf_counter() - t1:.1f} s"
+            + (f" ({stored.name})" if stored else " (not written: the folder is read-only)"))
     report = {"trials": [{"id": t, "subject": s, "tags": g, "frames": int(b - a), "retarget_scale": float(sc),
                           "retarget_residual_mm": float(e) * 1000}
                          for t, s, g, a, b, sc, e in zip(bank.trial_ids, bank.subjects, bank.tags, bank.offsets[:-1],
