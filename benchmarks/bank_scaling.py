@@ -12,7 +12,9 @@ threshold back, so its clips are screened as the shipped bank's are (the timing 
 realistic).
 
 Printed per bank: trials, frames (and the ratio to the shipped bank), build seconds, first use (building
-the synthesizer and the novelty index), and seconds per 4-s clip (COUNT clips, sampled in the generator's
+the synthesizer and the novelty index), first use from the stored index (a bank searched by lists:
+``model.index.npz``, which ``motiongen train`` writes beside the checkpoint; genmm/stored_index.py) and whether
+4 clips made from it equal those of the built index bit for bit, and seconds per 4-s clip (COUNT clips, sampled in the generator's
 own chunks, one process, BLAS on one thread as the clip engine runs it), also with one attempt and no
 novelty screen (the search alone: the copies make clips that are remade more often); then ``motiongen export --format
 glb --seconds 4 --workers 2`` of E2E clips with the 1x and the 16x checkpoint: clips/s with the process
@@ -177,7 +179,7 @@ def main(argv=None):
     print(f"shipped bank as loaded: first use {fu:.2f} s, {per_clip(shipped, args.count):.3f} s per 4-s clip"
           + (f" ({un:.3f} with one attempt, no novelty screen)" if un is not None else ""))
     print(f"{'bank':>5s} {'trials':>7s} {'frames':>10s} {'x shipped':>9s} {'minutes':>8s} {'build s':>8s} {'first use s':>11s} "
-          f"{'s per 4-s clip':>14s} {'clips/s (1 core)':>16s} {'s/clip, 1 attempt, no screen':>28s}")
+          f"{'stored index':>13s} {'same clips':>13s} {'s per 4-s clip':>14s} {'clips/s (1 core)':>16s} {'s/clip, 1 attempt, no screen':>28s}")
     ckpts = {}
     try:
         for scale in scales:
@@ -197,12 +199,25 @@ def main(argv=None):
                 gen.meta["novelty_threshold_m"] = threshold     # screened as the shipped bank's clips are
             frames = int(gen.net.features.shape[0]) if hasattr(gen, "net") else 0
             ntrials = len(gen.meta.get("trial_ids") or [])
+            if hasattr(gen, "use_stored_index"):
+                gen.use_stored_index = False         # first use as built (the stored index's gain is the next column)
             fu = first_use(gen)
+            stored_fu, same = "-", "-"
+            if hasattr(gen, "write_index") and gen.synthesizer.index.lists is not None:
+                gen.write_index()                    # what `motiongen train` writes for a bank searched by lists
+                ref = gen.sample(4, 4.0, seed=77)
+                again = load(str(ckpt))
+                if threshold is not None and "novelty_threshold_m" in again.meta:
+                    again.meta["novelty_threshold_m"] = threshold
+                stored_fu = f"{first_use(again):.2f}"
+                mine = again.sample(4, 4.0, seed=77)
+                same = "yes" if (np.array_equal(ref.positions, mine.positions) and np.array_equal(ref.contacts, mine.contacts)) else "NO"
+                del again
             s = per_clip(gen, args.count)
             un = per_clip_unscreened(gen, args.count)
             ckpts[scale] = ckpt
             print(f"{scale:4d}x {ntrials:7d} {frames:10,d} {frames / base_frames:9.2f} {frames / gen.fps / 60:8.1f} {build:8.1f} {fu:11.2f} "
-                  f"{s:14.3f} {1 / s:16.1f} {('%.3f' % un) if un is not None else '-':>28s}", flush=True)
+                  f"{stored_fu:>13s} {same:>13s} {s:14.3f} {1 / s:16.1f} {('%.3f' % un) if un is not None else '-':>28s}", flush=True)
             del gen
         if args.e2e > 0:
             print(f"\nend to end: motiongen export --format glb --seconds 4 --workers 2 --count {args.e2e} (2 cores, body mesh, "

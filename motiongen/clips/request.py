@@ -199,18 +199,27 @@ def take_index(model: str):
 
 
 def checkpoint_facts(model: str) -> tuple[str, str]:
-    """(generator name, checkpoint SHA-256) of a model reference, without building the generator."""
+    """(generator name, checkpoint SHA-256) of a model reference: a registered model's from its weights' hash, without
+    building the generator; a checkpoint file's from the file, whose generator is kept for :func:`generator_for`
+    (a big bank's checkpoint is read and hashed once per process, not twice)."""
     from motiongen.models import load_checkpoint, weights_path
     from motiongen.fileio import sha256_file
     from motiongen.registry import MODELS
 
     key = model_key(model)
+    if key not in _FACTS and key in _GENERATORS and _GENERATORS[key].sha256:
+        _FACTS[key] = (_GENERATORS[key].name, str(_GENERATORS[key].sha256))
     if key not in _FACTS:
         if key in MODELS:
             _FACTS[key] = (key, sha256_file(weights_path(key)))
         else:
             ckpt = load_checkpoint(key)
             _FACTS[key] = (str(ckpt["generator"]), str(ckpt["sha256"]))
+            if key not in _GENERATORS and ckpt["generator"] in MODELS:
+                # kept from the file just read: generator_for (which a request asks next) would read and hash it again
+                from motiongen.models import from_checkpoint
+
+                _GENERATORS[key] = from_checkpoint(ckpt)
     return _FACTS[key]
 
 

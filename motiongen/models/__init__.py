@@ -65,10 +65,14 @@ def load(model_or_ckpt: str | Path, *, device: str = "cpu") -> Generator:
         path = Path(key)
         if not path.is_file():
             raise CheckpointError(f"{key}: neither a registered generator ({', '.join(REGISTRY)}) nor a checkpoint file")
-    ckpt = load_checkpoint(path)
+    return from_checkpoint(load_checkpoint(path), device=device)
+
+
+def from_checkpoint(ckpt: dict, *, device: str = "cpu") -> Generator:
+    """The Generator of a checkpoint dict already read by :func:`load_checkpoint`."""
     name = ckpt["generator"]
     if name not in REGISTRY:
-        raise CheckpointError(f"{path}: checkpoint of unknown generator {name!r}; available: {', '.join(REGISTRY)}")
+        raise CheckpointError(f"{ckpt.get('path')}: checkpoint of unknown generator {name!r}; available: {', '.join(REGISTRY)}")
     gen = generator_class(name).from_checkpoint(ckpt)
     gen._device(device)
     return gen

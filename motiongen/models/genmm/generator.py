@@ -180,7 +180,10 @@ class GenMMGenerator(Generator):
         if self._synth is None:
             cfg = self.config
             raw = self.net.features.detach().cpu().numpy().astype(np.float64)
-            z = self.normalizer.normalize(raw) * self.weights
+            # normalize(raw) * weights, in place: the same numbers, without two more bank-sized arrays (a 16x bank's start)
+            z = raw - self.normalizer.mean
+            z /= self.normalizer.std
+            z *= self.weights
             offs = self.net.offsets.cpu().numpy()
             trials = [z[a:b] for a, b in zip(offs[:-1], offs[1:]) if b > a]
             self._synth = Synthesizer(

@@ -134,9 +134,13 @@ class Level:
 
 def build_level(trials: list[np.ndarray], factor: float, patch: int) -> Level:
     lengths = np.array([max(1, int(round(len(t) * factor))) for t in trials], dtype=np.int64)
-    # float32: the exact distances are memory-bound, and matching needs no more precision
-    frames = np.concatenate([resample_linear(t, int(n)) for t, n in zip(trials, lengths)]).astype(np.float32)
     offsets = np.concatenate([[0], np.cumsum(lengths)])
+    # float32: the exact distances are memory-bound, and matching needs no more precision. Each trial is resampled
+    # in float64 and cast straight into its rows (the numbers of concatenating, then casting; a 16x bank's start
+    # spent 1.5 s on that copy)
+    frames = np.empty((int(offsets[-1]), trials[0].shape[1]), dtype=np.float32)
+    for t, a, b in zip(trials, offsets[:-1], offsets[1:]):
+        frames[a:b] = t if b - a == len(t) else resample_linear(t, int(b - a))
     npatch = np.maximum(lengths - patch + 1, 0)
     return Level(factor, frames, offsets, lengths, np.concatenate([[0], np.cumsum(npatch)]), patch)
 
