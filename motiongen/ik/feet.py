@@ -169,6 +169,42 @@ def _soft_reach(D: np.ndarray, L: float) -> np.ndarray:
     return np.where(D > a, a + s * (1.0 - np.exp(-(D - a) / s)), D)
 
 
+#: the farthest (m) the leg re-solve moves a knee from where the solved motion had it, unless the ankle then misses its
+#: pin by more (0: off). Near a straight leg a few mm less reach swing the knee far (a bend of height h over the
+#: hip-ankle line needs sqrt(l * dD)): a 6 mm lift from the floor moved a knee 45 mm, 22 mm of a pin at a clip's first
+#: frame 87 mm (issue 23: 0.5 % of default frames over 3 cm, nine in ten of them knees). The reach is then taken
+#: only as far as keeps the knee within this, or within the ankle's remaining miss where that is larger (the max of
+#: the two as small as it can be): a foot 1-2 cm off its pin for a frame or two instead of a knee popping 5-9 cm.
+#: A foot the floor lifts by more than FLOOR_FULL_M is still lifted in full.
+KNEE_MOVE_M = 0.025
+#: a foot target more than this (m) under the floor minimum (the lowest real planted heights) is lifted in full even
+#: where the knee must swing for it: that far down it would go into the floor; nearer, it is within real feet's spread
+FLOOR_FULL_M = 0.03
+
+
+def _knee_at(hip: np.ndarray, u: np.ndarray, perp: np.ndarray, D: np.ndarray, l1: float, l2: float) -> np.ndarray:
+    """(T, 3) the knee of a two-bone leg from ``hip`` (T, 3) along unit ``u`` (T, 3) to reach D (T,) m, bent towards
+    unit ``perp`` (T, 3) (perpendicular to u): the law of cosines, thigh l1 and shin l2 (m)."""
+    cos_a = np.clip((l1 * l1 + D * D - l2 * l2) / (2 * l1 * D), -1.0, 1.0)
+    return hip + l1 * (cos_a[:, None] * u + np.sqrt(1 - cos_a**2)[:, None] * perp)
+
+
+def _capped_reach(hip, knee, u, perp, D_from, D_to, l1, l2, cap: float, iterations: int = 24) -> np.ndarray:
+    """(T,) the reach on the way from ``D_from`` (the leg's own) to ``D_to`` (what the pin asks) nearest D_to at
+    which the re-solved knee (:func:`_knee_at`) lies within max(``cap``, |D_to - reach|) of ``knee`` (T, 3), the
+    knee before the cleanup. The knee's move grows and the ankle's miss shrinks along the way, so the frames that
+    can be met within the cap are met exactly and the rest found by bisection (vectorised, deterministic)."""
+    def fits(D):
+        return np.linalg.norm(_knee_at(hip, u, perp, D, l1, l2) - knee, axis=-1) <= np.maximum(cap, np.abs(D_to - D))
+
+    lo, hi = np.zeros(len(D_to)), np.ones(len(D_to))
+    for _ in range(iterations):
+        mid = 0.5 * (lo + hi)
+        ok = fits(D_from + mid * (D_to - D_from))
+        lo, hi = np.where(ok, mid, lo), np.where(ok, hi, mid)
+    return np.where(fits(D_to), D_to, D_from + lo * (D_to - D_from))
+
+
 def clean_feet(motion: Motion, config, contacts: np.ndarray | None = None) -> tuple[Motion, dict]:
     """Pin the feet of an export-skeleton motion during contacts and re-solve the legs (see module doc).
 
@@ -197,12 +233,14 @@ def clean_feet(motion: Motion, config, contacts: np.ndarray | None = None) -> tu
     blend = max(1, int(round(config.contact_blend_s * fps)))
     targets, weights = pinned_targets(feet, contact, blend)
     floored = 0
+    deep = np.zeros(targets.shape[:2], dtype=bool)
     if config.floor_min_m is not None:
         # no foot joint below the floor: where one dips under its lowest real planted height, its target
         # is lifted to it (the leg re-solve below then keeps it there)
         h_ankle, h_toe = config.floor_min_m
         low = np.array([h_ankle, h_toe, h_ankle, h_toe])
         under = targets[..., 1] < low[None, :]
+        deep = targets[..., 1] < low[None, :] - FLOOR_FULL_M
         floored = int(under.any(axis=1).sum())
         targets[..., 1] = np.maximum(targets[..., 1], low[None, :])
         weights = np.where(under, 1.0, weights)
@@ -233,16 +271,20 @@ def clean_feet(motion: Motion, config, contacts: np.ndarray | None = None) -> tu
             # move the ankle keeps its knee); a pin that brings it nearer (the floor lifting a foot) is met in full
             D0 = np.linalg.norm(X[:, foot] - hip, axis=-1)
             D = np.where(D > D0, D0 + _soft_reach(D, l1 + l2) - _soft_reach(D0, l1 + l2), D)
-        D_c = np.clip(D, abs(l1 - l2) + 1e-6, (l1 + l2) * (1 - 1e-9))
-        u = reach / np.maximum(D, 1e-9)[:, None]
+        lo_reach, hi_reach = abs(l1 - l2) + 1e-6, (l1 + l2) * (1 - 1e-9)
+        D_c = np.clip(D, lo_reach, hi_reach)
+        u = reach / np.maximum(np.linalg.norm(reach, axis=-1), 1e-9)[:, None]
         kv = knee - hip
         perp = kv - np.sum(kv * u, axis=-1, keepdims=True) * u
         pn = np.linalg.norm(perp, axis=-1, keepdims=True)
         flex_world = R.apply(g_rot[:, 0], np.array(config.knee_flexion))
         fallback = flex_world - np.sum(flex_world * u, axis=-1, keepdims=True) * u
         perp = np.where(pn > 1e-6, perp / np.maximum(pn, 1e-12), fallback / np.maximum(np.linalg.norm(fallback, axis=-1, keepdims=True), 1e-12))
-        cos_a = np.clip((l1 * l1 + D_c * D_c - l2 * l2) / (2 * l1 * D_c), -1.0, 1.0)
-        knee_t = hip + l1 * (cos_a[:, None] * u + np.sqrt(1 - cos_a**2)[:, None] * perp)
+        if KNEE_MOVE_M > 0:
+            D_own = np.clip(np.linalg.norm(X[:, foot] - hip, axis=-1), lo_reach, hi_reach)
+            # a foot the floor lifts is lifted in full (a foot in the floor is worse than a knee that bends for it)
+            D_c = np.where(deep[:, a_k] | deep[:, t_k], D_c, _capped_reach(hip, knee, u, perp, D_own, D_c, l1, l2, KNEE_MOVE_M))
+        knee_t = _knee_at(hip, u, perp, D_c, l1, l2)
         ankle_c = hip + D_c[:, None] * u
         L1, L2, _, X2, _, _ = _hinge(Gh, g.soa(hip), g.soa(knee_t), g.soa(ankle_c), o[leg], o[foot],
                                      config.knee_flexion, straight_rad, config.hinge_tolerance_m, config.eps_m)

@@ -54,7 +54,9 @@ class IKConfig:
             (Spine1's rotation) so the rigid neck and clavicle bones reach Neck1 and both arms: a damped
             linear solve for the thorax point (``thorax_linear_damping * noise^2``) and Gauss-Newton steps
             (damping ``thorax_damping + thorax_noise_damping * noise^2``, m^2 per rad^2) that keep it near
-            the best fit where the targets leave it free.
+            the best fit where the targets leave it free. Where Spine1 lies in the plane of Neck1 and both
+            arms the linear solve cannot tell the thorax point's forward lean, and the steps start far off: six
+            reach the exact fit there (two left the neck and shoulders up to 0.2 m off in such a frame).
         eps_m: joints closer than this are coincident (no direction): see :func:`solve`.
         nan_policy: "raise" (IKError naming frames and joints) or "interpolate" (linear in time per joint;
             a joint with no finite frame at all still raises).
@@ -77,7 +79,7 @@ class IKConfig:
     hinge_smooth_frames: int = 3
     knee_flexion: tuple[float, float, float] = (0.0, 0.0, -1.0)
     elbow_flexion: tuple[float, float, float] = (0.0, 0.5, 0.8660254037844386)
-    thorax_iterations: int = 2
+    thorax_iterations: int = 6   # 2 left a frame whose Spine1 lies in the plane of Neck1 and the arms 0.2 m off (issue 23)
     thorax_damping: float = 1e-7
     thorax_noise_damping: float = 10.0
     thorax_linear_damping: float = 100.0

@@ -236,9 +236,19 @@ def test_floor_lifts_a_foot_that_dips_under_it():
     cfg = IKConfig(clean_feet=True, ground=False)
     res = solve(P, m.skeleton, 30.0, cfg, contacts=np.zeros((P.shape[0], 4), dtype=bool))
     X = positions(res.motion)
-    assert X[:, _J["LeftToeBase"], 1].min() >= cfg.floor_min_m[1] - 1e-3
-    assert X[:, _J["LeftFoot"], 1].min() >= cfg.floor_min_m[0] - 1e-3
+    dip = slice(10, 20)     # 6 cm down: into the floor, lifted in full however far the knee must swing
+    assert X[dip, _J["LeftToeBase"], 1].min() >= cfg.floor_min_m[1] - 1e-3
+    assert X[dip, _J["LeftFoot"], 1].min() >= cfg.floor_min_m[0] - 1e-3
     assert res.stats["floored_frames"] >= 10
+    # the other frames' ankle (3.5 cm, 2.5 under the floor minimum) is lifted as far as a knee move of
+    # KNEE_MOVE_M allows (the straight standing leg would swing its knee ~9 cm forward for all of it; issue 23)
+    from motiongen.ik.feet import KNEE_MOVE_M
+
+    plain = positions(solve(P, m.skeleton, 30.0, IKConfig(ground=False)).motion)
+    rest = np.r_[0:10, 20:len(P)]
+    knee = np.linalg.norm(X[rest, _J["LeftLeg"]] - plain[rest, _J["LeftLeg"]], axis=-1)
+    assert knee.max() <= KNEE_MOVE_M + 1e-3
+    assert np.all(X[rest, _J["LeftFoot"], 1] > plain[rest, _J["LeftFoot"], 1] + 0.003)
 
 
 def test_the_three_forward_kinematics_agree():
