@@ -134,9 +134,13 @@ class Level:
 
 def build_level(trials: list[np.ndarray], factor: float, patch: int) -> Level:
     lengths = np.array([max(1, int(round(len(t) * factor))) for t in trials], dtype=np.int64)
-    # float32: the exact distances are memory-bound, and matching needs no more precision
-    frames = np.concatenate([resample_linear(t, int(n)) for t, n in zip(trials, lengths)]).astype(np.float32)
     offsets = np.concatenate([[0], np.cumsum(lengths)])
+    # float32: the exact distances are memory-bound, and matching needs no more precision. Each trial is resampled
+    # in float64 and cast straight into its rows (the numbers of concatenating, then casting; a 16x bank's start
+    # spent 1.5 s on that copy)
+    frames = np.empty((int(offsets[-1]), trials[0].shape[1]), dtype=np.float32)
+    for t, a, b in zip(trials, offsets[:-1], offsets[1:]):
+        frames[a:b] = t if b - a == len(t) else resample_linear(t, int(b - a))
     npatch = np.maximum(lengths - patch + 1, 0)
     return Level(factor, frames, offsets, lengths, np.concatenate([[0], np.cumsum(npatch)]), patch)
 
@@ -245,6 +249,42 @@ def build_lists(augmented: np.ndarray, patch_trial: np.ndarray, n_lists: int | N
     starts = np.searchsorted(a[members], np.arange(C + 1))
     return CodeLists(_augment(cent), members.astype(np.int64), starts.astype(np.int64),
                      np.ascontiguousarray(augmented[members], dtype=np.float32), np.asarray(patch_trial)[members])
+
+
+def index_arrays(index: CodeIndex) -> dict[str, np.ndarray]:
+    """The built parts of a coarse index as plain integer arrays (the stored index, genmm/stored_index.py):
+    ``codes`` (B, D) int16 (|code| <= CODE_LIMIT), ``scale`` () float64; a clustered bank's ``centroids`` (C, D)
+    int16, ``members`` (B,) and ``starts`` (C+1,) int64. :func:`index_from_arrays` rebuilds the same index."""
+    out = {"codes": index.augmented[:, :-1].astype(np.int16), "scale": np.array(index.scale, dtype=np.float64)}
+    if index.lists is not None:
+        L = index.lists
+        out.update(centroids=L.centroids[:, :-1].astype(np.int16), members=L.members, starts=L.starts)
+    return out
+
+
+def index_from_arrays(arrays: dict[str, np.ndarray], mean: np.ndarray, basis: np.ndarray, patch_trial: np.ndarray,
+                      listed: bool) -> CodeIndex:
+    """The :class:`CodeIndex` of :func:`index_arrays`' output for the level whose patches' trials are ``patch_trial``
+    (B,); ``listed``: whether this bank is searched by lists (over EXHAUSTIVE_MAX patches). The same float32
+    arrays as :func:`build_codes` and :func:`build_lists` give (integers, exact); ValidationError where the arrays do
+    not fit the level (the caller builds the index instead)."""
+    codes = np.asarray(arrays.get("codes"))
+    B, D = len(patch_trial), basis.shape[1]
+    if codes.shape != (B, D) or codes.dtype != np.int16 or np.abs(codes.astype(np.int32)).max(initial=0) > CODE_LIMIT:
+        raise ValidationError(f"stored coarse codes {codes.shape} {codes.dtype} do not fit the bank's ({B}, {D}) patches")
+    index = CodeIndex(mean, basis, float(arrays["scale"]), _augment(codes))
+    if listed != ("members" in arrays):
+        raise ValidationError("the stored index and the bank disagree on searching by lists")
+    if listed:
+        cent, members, starts = (np.asarray(arrays[k]) for k in ("centroids", "members", "starts"))
+        if (cent.ndim != 2 or cent.shape[1] != D or members.shape != (B,) or starts.shape != (cent.shape[0] + 1,)
+                or starts[0] != 0 or starts[-1] != B or np.any(np.diff(starts) < 0)
+                or not np.array_equal(np.sort(members), np.arange(B))):
+            raise ValidationError("the stored index's lists do not fit the bank's patches")
+        members = members.astype(np.int64)
+        index.lists = CodeLists(_augment(cent), members, starts.astype(np.int64),
+                                np.ascontiguousarray(index.augmented[members]), np.asarray(patch_trial)[members])
+    return index
 
 
 def _listed_search(qa: np.ndarray, index: CodeIndex, B: int, k: int, kk: int, trials, excl, barred) -> np.ndarray:
@@ -474,7 +514,9 @@ class Synthesizer:
                  coarse_basis: np.ndarray, rerank: int, radius: int, jitter: int, steps: int,
                  segment_frames: float, transition_candidates: int, max_run: float = 1.0,
                  attempts: int = 1, guide_weight: float = 1.0, guide_choices: int = 1,
-                 openable: list[np.ndarray] | None = None):
+                 openable: list[np.ndarray] | None = None, stored_index: dict[str, np.ndarray] | None = None):
+        """``stored_index``: :func:`index_arrays` of this bank's coarse index from a previous build (used where it
+        fits, else the index is built; ``index_stored`` says which)."""
         if not trials:
             raise ValidationError("the exemplar bank is empty")
         self.patch = int(patch)
@@ -482,10 +524,20 @@ class Synthesizer:
         self.levels = [build_level(trials, f, self.patch) for f in self.factors]
         if self.levels[0].num_patches == 0:
             raise ValidationError(f"no exemplar trial is long enough for a {patch}-frame patch at the coarsest level")
-        self.index = build_codes(self.levels[0], coarse_mean, coarse_basis)
-        if self.levels[0].num_patches > EXHAUSTIVE_MAX:   # a large bank: searched by lists (the shipped one stays exhaustive)
-            lev = self.levels[0]
-            self.index.lists = build_lists(self.index.augmented, lev.patch_trial(np.arange(lev.num_patches)))
+        lev = self.levels[0]
+        listed = lev.num_patches > EXHAUSTIVE_MAX     # a large bank: searched by lists (the shipped one stays exhaustive)
+        patch_trial = lev.patch_trial(np.arange(lev.num_patches))
+        self.index = None
+        if stored_index is not None:     # the arrays a previous build stored (genmm/stored_index.py): the same index
+            try:
+                self.index = index_from_arrays(stored_index, coarse_mean, coarse_basis, patch_trial, listed)
+            except (ValidationError, KeyError, ValueError, TypeError):
+                self.index = None
+        self.index_stored = self.index is not None
+        if self.index is None:
+            self.index = build_codes(lev, coarse_mean, coarse_basis)
+            if listed:
+                self.index.lists = build_lists(self.index.augmented, patch_trial)
         self.rerank, self.radius, self.jitter, self.steps = int(rerank), int(radius), int(jitter), int(steps)
         self.segment_frames = float(segment_frames)
         self.transition_candidates = int(transition_candidates)
