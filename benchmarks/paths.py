@@ -15,6 +15,11 @@ path=))`` + ``make_clips``: IK, foot cleanup, 30 fps), per clip the figures the 
 * classified kind: the share of 4-s pieces that :class:`motiongen.eval.kinds.KindClassifier` (trained on
   the dataset's training takes, ~1 min) labels as the kind asked for (``--no-classify`` skips it).
 
+``--skate-seeds N`` (0 to skip) measures foot skating again over seeds 0..N-1 of each shape and kind, with and
+without the path: the share of low foot frames that move is a count of a few frames per run clip (1/32 steps), so 20
+seeds of 3-s runs put the ratio anywhere from 0.7 to 1.8 between two settings that differ in nothing that matters;
+60 seeds read it firmer.
+
 Then ``--seconds 8`` on the straight path (walk): the clip's length and end distance; and clips/s end to
 end (``motiongen export --format glb --workers 2``, process start included) for the 8-m straight walk.
 
@@ -23,7 +28,7 @@ median <= 20 deg, pace within the real range, --seconds 8 ends at 8 s within 0.5
 jitter <= 1.3x; still classified as the kind; >= 10 clips/s on 2 cores.
 
     .venv/bin/python benchmarks/paths.py [--count 20] [--kinds walk,run] [--shapes straight,l_turn,s_curve]
-        [--no-classify] [--no-throughput] [--data data/cmu30.npz]
+        [--no-classify] [--no-throughput] [--skate-seeds 60] [--data data/cmu30.npz]
 """
 
 from __future__ import annotations
@@ -82,6 +87,7 @@ def main(argv=None):
     ap.add_argument("--data", type=Path, default=ROOT / "data" / "cmu30.npz", help="prepared dataset (the kind classifier)")
     ap.add_argument("--no-classify", action="store_true")
     ap.add_argument("--no-throughput", action="store_true")
+    ap.add_argument("--skate-seeds", type=int, default=0, help="foot skating again over this many seeds (0: skip)")
     ap.add_argument("--throughput-only", action="store_true", help="only the end-to-end rate (with and without the path)")
     ap.add_argument("--throughput-clips", type=int, default=48, help="clips per end-to-end run (more: less of the start)")
     args = ap.parse_args(argv)
@@ -137,6 +143,14 @@ def main(argv=None):
                       "skating <= 1.5x": skate <= 1.5 * skate0, "jitter <= 1.3x": jitter <= 1.3 * jitter0}
             failures += [f"{shape}/{kind}: {name}" for name, ok in checks.items() if not ok]
     print("\n(distances: the hips over the floor against the path with corners rounded by 0.5 m; 'worst' is the worst clip)")
+    if args.skate_seeds:
+        print(f"\nfoot skating over {args.skate_seeds} seeds, path / no path (ratio):")
+        for kind in kinds:
+            for shape in shapes:
+                request, clips = make(kind, args.skate_seeds, path=ROOT / "examples" / "paths" / f"{shape}.json")
+                _, plain = make(kind, args.skate_seeds, seconds=request.seconds)
+                skate, skate0 = body_figures(feature_positions(clips))[0], body_figures(feature_positions(plain))[0]
+                print(f"  {shape} {kind}: {skate:.4f} / {skate0:.4f} ({skate / max(skate0, 1e-9):.2f}x)")
 
     if "walk" in kinds:
         request, clips = make("walk", args.count, path=ROOT / "examples" / "paths" / "straight.json", seconds=8.0)

@@ -13,6 +13,7 @@ from motiongen.clips.paths import PathFileError, load_path, resolve_reference, s
 from motiongen.core.path import CORNER_ROUNDING_M, PathCurve, PathPlan, RootPath, path_figures
 
 REPO = Path(__file__).resolve().parents[2]
+EXAMPLES = REPO / "examples" / "paths"
 
 
 def _write(tmp_path, text, name="p.json"):
@@ -228,6 +229,53 @@ def test_a_prompt_follows_a_path_with_its_parts_sharing_the_length():
     assert request.plan is not None and request.seconds == pytest.approx(request.path.arrive_s, abs=1 / 30)
     figs = clips[0].metadata["path"]["figures"]
     assert figs["mean_distance_m"] <= 0.15 and figs["end_distance_m"] <= 0.5, figs
+
+
+def test_runs_on_the_s_curve_stay_on_it_and_come_from_plain_run_takes():
+    """Seeds 12 and 19 once opened with a take facing 53 deg off its travel (0.6 m off the S-curve); a run path
+    clip once ducked under a bar and rolled (run-and-duck, dive-over-roll takes). Neither may come back."""
+    from motiongen.clips.request import generator_for
+    from motiongen.mocap.kinds import kinds_of
+
+    request, clips = _clips(str(EXAMPLES / "s_curve.json"), count=1, seed=12, kind=["run"])
+    _, more = _clips(str(EXAMPLES / "s_curve.json"), count=1, seed=19, kind=["run"])
+    gen = generator_for("genmm")
+    tags = dict(zip(gen.meta["trial_ids"], gen.meta["trial_tags"]))
+    for clip in clips + more:
+        figs = clip.metadata["path"]["figures"]
+        assert figs["mean_distance_m"] <= 0.15 and figs["max_distance_m"] <= 0.5, figs
+        assert all(kinds_of(tags[s["trial"]]) == {"run"} for s in clip.provenance["sources"]), clip.provenance["sources"]
+    # the plain-run takes are a subset of the run kind's, and the request's pace comes from them
+    plain, every = gen.path_trials(("run",)), gen.kind_trials(("run",))
+    assert plain.sum() < every.sum() and not (plain & ~every).any()
+    assert request.path.pace == pytest.approx(gen.path_pace(plain)[0])
+
+
+def test_the_steered_shortlist_is_the_nearest_by_code_and_steered_distance_and_batch_independent():
+    from motiongen.clips.request import generator_for
+    from motiongen.models.genmm.path import steered_shortlist
+
+    gen = generator_for("genmm")
+    syn = gen.synthesizer
+    level, index = syn.levels[0], syn.index
+    rng = np.random.default_rng(0)
+    starts = rng.integers(0, level.num_patches, 40)
+    queries = level.gather(starts) + rng.normal(0, 0.05, (40, level.patch, level.frames.shape[1])).astype(np.float32)
+    candidates = rng.integers(-1, level.num_patches, (40, 30))
+    candidates[:, 3] = candidates[:, 2]                      # duplicates count once
+    cols, weight = np.array([0, 1, 2]), np.array([1.0, 6.0, 2.0])
+    short = steered_shortlist(level, index, queries, candidates, cols, weight, 8)
+    # the same in float64 by brute force
+    for m in range(40):
+        cand = np.unique(candidates[m][candidates[m] >= 0])
+        q = index.encode(queries[m].reshape(1, -1).astype(np.float64))[0]
+        code = index.augmented[cand][:, :-1].astype(np.float64)
+        d = ((code - q) ** 2).sum(axis=1) / index.scale ** 2
+        patches = level.gather(cand).astype(np.float64)
+        d += (((patches[..., cols] - queries[m][:, cols].astype(np.float64)) ** 2).sum(axis=1) * weight).sum(axis=1)
+        want = cand[np.argsort(d, kind="stable")[:8]]
+        assert set(short[m][short[m] >= 0]) == set(want)
+    assert np.array_equal(steered_shortlist(level, index, queries[:7], candidates[:7], cols, weight, 8), short[:7])
 
 
 # ---- jobs: determinism and the manifest --------------------------------------------------------------
