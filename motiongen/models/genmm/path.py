@@ -52,6 +52,9 @@ YAW_WEIGHT = 1.0
 LATERAL_WEIGHT = 6.0
 #: candidates fetched by the coarse code search per query while steering (plain matching re-ranks 16)
 STEER_POOL = 64
+#: the passes at the coarsest level that search the whole bank; the others refine their sources (the full
+#: steered search is the larger part of a path clip's extra time)
+STEER_FULL_PASSES = 2
 #: of those, the ones the exact steered choice compares: the nearest by the integer code distance plus the
 #: exact steered-column term (:func:`steered_shortlist`; the exact distances over every channel of 72 patches
 #: were a third of a path clip's time)
@@ -158,6 +161,11 @@ class Steering:
         out = np.array(X, copy=True)
         out[..., self.cols] = (self.targets(covered) - self.offset) / self.scale
         return out
+
+    def full_search(self, step: int) -> bool:
+        """Whether pass ``step`` at the coarsest level searches the whole bank (else it refines the sources the
+        previous pass chose, as the finer levels do)."""
+        return step < STEER_FULL_PASSES
 
     def pool(self, rerank: int) -> int:
         """Candidates the coarse code search fetches per query while steering."""

@@ -913,10 +913,10 @@ class Synthesizer:
                 Q = n if cyclic else n - self.patch + 1
                 trial, local = self._map_sources(level - 1, level, trial, local, Q, lengths[level - 1], n, cyclic)
             steered = steer if (steer is not None and steer.active(level)) else None
-            for _ in range(self.steps):
+            for step in range(self.steps):
                 if steered is not None:   # root-path control: the path's root targets in the queries
                     X = steered.apply(X)
-                if level == 0:
+                if level == 0 and (steered is None or steered.full_search(step)):
                     X, choice = self._full_step(X, schedule, allowed, cyclic, steered)
                 else:
                     X, choice = self._propagate_step(level, X, trial, local, cyclic,
