@@ -4,14 +4,18 @@ Three steps, each kept apart from the rest of the synthesis:
 
 1. **Steering** (:class:`Steering`, the coarse levels of :meth:`Synthesizer.run`). A matching patch is
    ``p`` frames, at the coarsest level about a second of the clip, and its root channels (yaw rate and
-   forward speed, in the body's own heading frame) describe the trajectory of the frames ahead relative
-   to the patch's first frame, as motion matching's trajectory features do. Before every match at a
-   steered level those channels of the clip are set to what the path asks where the clip has got to
-   (closed loop on its own progress: the plan's pace, slowing to zero at the end of the path, and the
-   yaw rate ``curvature x speed`` there), the candidate pool is widened (:data:`STEER_POOL`) and the
-   exact choice weighs them more (:data:`STEER_WEIGHT`, :data:`YAW_WEIGHT`; :func:`steered_choice`):
-   patches that move and turn as the path does win. Finer levels keep the chosen structure and refine
-   the detail as without a path.
+   forward and sideways speed, in the body's own heading frame) describe the trajectory of the frames ahead
+   relative to the patch's first frame, as motion matching's trajectory features do. Before every match at
+   a steered level those channels of the clip are set to what the path asks where the clip has got to
+   (closed loop on its own progress: the plan's pace, slowing to zero at the end of the path, the yaw rate
+   ``curvature x speed`` there, and no sideways travel: the body goes the way it faces), and the exact
+   choice weighs them more (:data:`STEER_WEIGHT`, :data:`YAW_WEIGHT`, :data:`LATERAL_WEIGHT`;
+   :func:`steered_choice`): patches that move and turn as the path does win. At the coarsest level the
+   first :data:`STEER_FULL_PASSES` passes search the whole bank with a wider pool (:data:`STEER_POOL`,
+   narrowed to :data:`STEER_SHORTLIST` by code distance plus the steered term, :func:`steered_shortlist`),
+   the last refines the sources they chose; finer levels keep the chosen structure and refine the detail
+   as without a path. A path clip is made of its kinds' takes that name no other kind
+   (:meth:`GenMMGenerator.path_trials`: no run-and-duck or dive-roll takes in a run along a path).
 2. **Pace** (:func:`warp_raw`). Clips are synthesised :data:`WARP_LIMIT` longer than asked; each is
    then played at one constant rate in ``[1 - WARP_LIMIT, 1 + WARP_LIMIT]``, the one that ends it at the
    end of the path, so it arrives when planned. A time warp moves no planted foot.
