@@ -427,7 +427,9 @@ def retarget_many(items, rig: Rig, mapping: JointMap, *, blend_s: float = PIN_BL
 
     # planted feet: two-bone IK of the rig's legs onto the scaled source ankles
     _plant_feet(anim, Qw, scales, jm, contacts_all, pin_blend_frames(blend_s, motion.fps), bounds, toe_heights, ankle_heights,
-                scale * feet_src[:, [1, 3]])
+                scale * feet_src[:, [1, 3]],
+                np.stack([np.stack([X[:, si[s + "Leg"]] - X[:, si[s + "UpLeg"]], X[:, si[s + "Foot"]] - X[:, si[s + "Leg"]]], axis=1)
+                          for s in ("Left", "Right")], axis=1))
     meta = {"scale": float(scale), "lift_m": float(lift), "mapping": mapping.names(rig)}
     return [RigAnimation(rig, anim.rotations[a:b], anim.translations[a:b], m.fps, tuple(moving), m.name, dict(meta))
             for (m, _), a, b in zip(items, bounds[:-1], bounds[1:])]
@@ -530,15 +532,19 @@ def _affine_vector(M: np.ndarray, v: np.ndarray) -> np.ndarray:
 
 
 def _plant_feet(anim: RigAnimation, Qw: np.ndarray, scales: np.ndarray, jm, contacts: np.ndarray, blend: int,
-                bounds: np.ndarray, toe_heights: np.ndarray, ankle_heights: np.ndarray, src_ball: np.ndarray) -> None:
+                bounds: np.ndarray, toe_heights: np.ndarray, ankle_heights: np.ndarray, src_ball: np.ndarray,
+                source_legs: np.ndarray) -> None:
     """Pin each planted ankle at its mean floor position (x, z) over the contact (two-bone IK of thigh and shin, the
     knee in the transferred bend plane; the foot keeps its world turn), ramped in and out over ``blend``
     frames inside the contact: the legs' directions change only as much as stopping the slide needs.
     Where the source's heel is down (``ankle_heights`` (T, 2) m, NaN elsewhere), the ankle is put at that
     height on every such frame (:func:`floor_ramp`); where a leg cannot reach its target the body comes
     down as far as needed (:func:`_reach_drop`). Both legs at once, every frame (weight 0 leaves a frame
-    as it is). ``Qw`` (T, J, 4): world rotations;
-    ``bounds``: the clips' first frames and the end (contacts and signs never run across clips)."""
+    as it is). ``Qw`` (T, J, 4): world rotations; ``src_ball`` (T, 2, 3) m: the source's balls (toe joints), scaled
+    to the rig; ``source_legs`` (T, 2, 2, 3): the source's thigh and shin directions (left, right; world);
+    ``bounds``: the clips' first frames and the end (contacts and signs never run across clips).
+    Where the heel is up and the ball down (push-off), the foot keeps the source's pitch about its held ball and the
+    ankle follows from the rig's own foot, as far as :data:`PUSH_OFF_BEND_DEG` lets the leg go."""
     rig = anim.rig
     P_rest = rig.rest_positions()
     ups = np.array([jm["LeftUpLeg"], jm["RightUpLeg"]])
@@ -563,6 +569,8 @@ def _plant_feet(anim: RigAnimation, Qw: np.ndarray, scales: np.ndarray, jm, cont
     target[..., 1], wh = floor_ramp(ankle_heights, ankle[..., 1], blend, bounds)
     w = np.where(wh > 0, 1.0, w)   # the fade is in the target already: solve those frames fully (a linear fade)
     toes = np.array([jm["LeftToeBase"], jm["RightToeBase"]]) if ("LeftToeBase" in jm and "RightToeBase" in jm) else None
+    l1 = np.linalg.norm(P_rest[legs] - P_rest[ups], axis=-1)                   # (2,) thigh and shin lengths, m
+    l2 = np.linalg.norm(P_rest[feet] - P_rest[legs], axis=-1)
     if toes is not None:
         # The ball of the foot: the foot's rest ankle->ball vector carried by the foot's world turn (the foot keeps
         # the source's turn, measured from each skeleton's own flat foot). While the heel is up and the ball down
@@ -574,18 +582,17 @@ def _plant_feet(anim: RigAnimation, Qw: np.ndarray, scales: np.ndarray, jm, cont
         ball_t, ball_w = _ball_targets(target + foot_vec, ankle + foot_vec, w, np.isfinite(ankle_heights), contacts[:, [1, 3]],
                                        toe_heights, blend, bounds, src_ball)
         held = ball_w > 0
-        # Push-off: the foot pivots on the held ball — it is aimed from the ankle at the ball (after the leg IK) — and
-        # the ankle is pulled only by what the foot's length cannot bridge, and at most BALL_PULL_LIMIT of the leg:
-        # a near-straight leg bends fast as its ankle is pulled towards the hip, so the foot's pitch gives, not the leg.
-        foot_len = np.linalg.norm(P_rest[toes] - P_rest[feet], axis=-1)[None, :, None]
-        to_ball = ball_t - ankle
-        dist = np.linalg.norm(to_ball, axis=-1, keepdims=True)
-        limit = BALL_PULL_LIMIT * np.linalg.norm(P_rest[feet] - P_rest[ups], axis=-1)[None, :, None]
-        pull = to_ball / np.maximum(dist, 1e-12) * np.clip(dist - foot_len, -limit, limit)
+        # Push-off: the foot keeps the source's pitch, measured from each skeleton's own flat foot (set by _level_feet,
+        # kept by the leg IK), and pivots on the held ball: the ankle goes where the rig's own foot puts it from the
+        # ball (ball - foot vector), not where the source's heel height does. A rig foot shorter, longer or steeper at
+        # rest than the scaled source's would otherwise pitch by whatever angle bridges the heel height (Rigify's run:
+        # -55 degrees against the source's -26). The leg takes that move only while its thigh and shin stay within
+        # PUSH_OFF_BEND_DEG of the source's directions (or as far off as they are already); what it cannot take, the
+        # foot's pitch gives (the foot is aimed at the ball from wherever the ankle got, after the leg IK).
+        pull = (ball_t - foot_vec) - ankle
+        pull = pull * _pull_within_bend(hip, knee, ankle, pull, l1, l2, source_legs, np.radians(PUSH_OFF_BEND_DEG))[..., None]
         target = np.where(held[..., None], ankle + pull, target)
         w = np.where(held, ball_w, w)
-    l1 = np.linalg.norm(P_rest[legs] - P_rest[ups], axis=-1)                   # (2,)
-    l2 = np.linalg.norm(P_rest[feet] - P_rest[legs], axis=-1)
     drop = _reach_drop(target - hip, (l1 + l2) * (1 - 1e-4), w > 0, blend, bounds)
     if drop.any():
         # a leg too short for its planted foot (a heel strike on a straight leg, other proportions): the body
@@ -743,11 +750,10 @@ def _aim_feet(anim: RigAnimation, Qw: np.ndarray, scales, ups, legs, feet, toes,
     Qw[:, feet] = np.where(on, now, Qw[:, feet])
 
 
-def _leg_ik(anim: RigAnimation, Qw: np.ndarray, ups, legs, feet, hip, knee, ankle, target, w, l1, l2) -> None:
-    """Two-bone IK of both legs (in place): thigh and shin turned so the ankle reaches ``target`` (T, 2, 3) by weight
-    ``w`` (T, 2), the knee kept in the transferred leg's bend plane (no knee flips); the foot keeps its world turn.
-    ``hip``, ``knee``, ``ankle`` (T, 2, 3): the joints as they are; ``l1``, ``l2`` (2,): thigh and shin lengths."""
-    rig = anim.rig
+def _two_bone(hip: np.ndarray, knee: np.ndarray, target: np.ndarray, l1: np.ndarray, l2: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Where two-bone IK puts the knee and the ankle (both (T, 2, 3) m, world) for legs from ``hip`` with the knee
+    now at ``knee`` (T, 2, 3) reaching for ``target`` (T, 2, 3): the knee stays in the plane of the leg's current
+    bend (no flips), the ankle on the hip->target line within the legs' reach (``l1``, ``l2`` (2,): thigh and shin)."""
     reach = target - hip
     dist = np.linalg.norm(reach, axis=-1)
     D = np.clip(dist, np.abs(l1 - l2) + 1e-6, (l1 + l2) * (1 - 1e-6))
@@ -757,7 +763,42 @@ def _leg_ik(anim: RigAnimation, Qw: np.ndarray, ups, legs, feet, hip, knee, ankl
     perp = perp / np.maximum(np.linalg.norm(perp, axis=-1, keepdims=True), 1e-12)
     cos_a = np.clip((l1 * l1 + D * D - l2 * l2) / np.maximum(2 * l1 * D, 1e-12), -1.0, 1.0)
     knee_t = hip + l1[None, :, None] * (cos_a[..., None] * u + np.sqrt(1 - cos_a ** 2)[..., None] * perp)
-    ankle_t = hip + D[..., None] * u
+    return knee_t, hip + D[..., None] * u
+
+
+def _angle(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Angles (radians) between vectors a and b (..., 3)."""
+    cos = np.sum(a * b, -1) / np.maximum(np.linalg.norm(a, axis=-1) * np.linalg.norm(b, axis=-1), 1e-12)
+    return np.arccos(np.clip(cos, -1.0, 1.0))
+
+
+def _pull_within_bend(hip: np.ndarray, knee: np.ndarray, ankle: np.ndarray, pull: np.ndarray, l1: np.ndarray,
+                      l2: np.ndarray, source_legs: np.ndarray, budget: float) -> np.ndarray:
+    """(T, 2) the largest share s in [0, 1] of ``pull`` (T, 2, 3) m by which each ankle may move from ``ankle`` with
+    the thigh and the shin, put by two-bone IK (:func:`_two_bone`), both within ``budget`` radians of the source's
+    (``source_legs`` (T, 2, 2, 3): the source's thigh and shin directions), or no further off than they are now
+    (``hip``, ``knee``, ``ankle`` (T, 2, 3)). How much a centimetre of the ankle costs depends on the knee's bend —
+    a straight leg turns fast — which a fixed share of the leg's length cannot say; a bisection on s finds it."""
+    def off(s):
+        k, a = _two_bone(hip, knee, ankle + s[..., None] * pull, l1, l2)
+        return np.maximum(_angle(k - hip, source_legs[:, :, 0]), _angle(a - k, source_legs[:, :, 1]))
+
+    zero, full = np.zeros(pull.shape[:-1]), np.ones(pull.shape[:-1])
+    allowed = np.maximum(off(zero), budget)
+    lo, hi = zero, full
+    for _ in range(12):                       # 2^-12 of the pull: well under a millimetre
+        mid = 0.5 * (lo + hi)
+        good = off(mid) <= allowed
+        lo, hi = np.where(good, mid, lo), np.where(good, hi, mid)
+    return np.where(off(full) <= allowed, 1.0, lo)
+
+
+def _leg_ik(anim: RigAnimation, Qw: np.ndarray, ups, legs, feet, hip, knee, ankle, target, w, l1, l2) -> None:
+    """Two-bone IK of both legs (in place): thigh and shin turned so the ankle reaches ``target`` (T, 2, 3) by weight
+    ``w`` (T, 2), the knee kept in the transferred leg's bend plane (no knee flips); the foot keeps its world turn.
+    ``hip``, ``knee``, ``ankle`` (T, 2, 3): the joints as they are; ``l1``, ``l2`` (2,): thigh and shin lengths."""
+    rig = anim.rig
+    knee_t, ankle_t = _two_bone(hip, knee, target, l1, l2)
     # world rotations: swing the thigh onto hip->knee_t, the shin onto knee_t->ankle_t; the foot keeps its world turn
     Qw_up, Qw_leg, Qw_foot = Qw[:, ups], Qw[:, legs], Qw[:, feet]
     new_up = R.multiply(R.between_vectors(knee - hip, knee_t - hip), Qw_up)
@@ -775,9 +816,10 @@ def _leg_ik(anim: RigAnimation, Qw: np.ndarray, ups, legs, feet, hip, knee, ankl
     Qw[:, feet] = R.multiply(Qw[:, legs], anim.rotations[:, feet])
 
 
-#: the farthest a held ball of the foot may pull the ankle from its transferred place, as a share of the leg's length
-#: (hip to ankle): a near-straight leg bends fast as its ankle is pulled towards the hip, so 2 %
-BALL_PULL_LIMIT = 0.02
+#: how far (degrees) the thigh or shin may turn off the source's direction so that the ankle goes where the source's
+#: foot pitch and the held ball put it at push-off (see _plant_feet; a foot raised by _keep_soles_up may bend its leg
+#: LIFT_BEND_DEG more, and the issue's bound on limbs is 10 degrees)
+PUSH_OFF_BEND_DEG = 4.0
 #: how far under the floor (m) the rig's skinned sole may go before its foot is raised (the mesh's own rest
 #: pose has its lowest vertex on the floor; a foot turning on its ball dips its sole a little)
 SOLE_TOLERANCE_M = 0.005
