@@ -352,7 +352,11 @@ def retarget_many(items, rig: Rig, mapping: JointMap, *, blend_s: float = PIN_BL
     # flat: heel and toe both on the floor (in contact and at their planted heights: a heel still "in contact"
     # but rising is a foot rolling onto its ball, not a flat one)
     flat = on_floor_frames(feet_src, contacts_all, 0) & on_floor_frames(feet_src, contacts_all, 1)
-    _level_feet(rig, jm, Qw, level_w, pitch, flat, pin_blend_frames(blend_s, motion.fps), bounds)
+    # heel and toe both in contact (heights aside): the foot does not turn about the vertical. (A generated clip's
+    # planted foot may yaw 35 degrees about a point of its own while its ankle slides; the rig's ankle is pinned, so
+    # following that yaw swept its ball 5 cm over the floor: 0.5 m/s against the source's 0.08.)
+    both = contacts_all[:, [0, 2]] & contacts_all[:, [1, 3]]
+    _level_feet(rig, jm, Qw, level_w, pitch, flat, pin_blend_frames(blend_s, motion.fps), bounds, both)
 
     # local rotations; unmapped joints keep their rest rotation relative to their parent
     above_q = decompose(rig.above)[1]
@@ -684,13 +688,16 @@ def _flat_relative_pitch(foot: np.ndarray, contacts: np.ndarray, rest_pitch: flo
 
 
 def _level_feet(rig: Rig, jm: dict[str, int], Qw: np.ndarray, weight: np.ndarray, pitch: dict[str, np.ndarray],
-                flat: np.ndarray | None = None, blend: int = 2, bounds: np.ndarray | None = None) -> None:
+                flat: np.ndarray | None = None, blend: int = 2, bounds: np.ndarray | None = None,
+                planted: np.ndarray | None = None) -> None:
     """Level each foot that is down (``weight`` (T, 2): 1 while it is, faded around; ``Qw`` (T, J, 4) world
     rotations, in place): the foot keeps the heading of its turned rest direction, takes the pitch of its own
     rest plus the source foot's pitch change from the source's rest (``pitch[side]`` (T,) radians), and its
     lateral axis lies horizontal, as at rest — no roll about the foot's length, which IK cannot observe and
     which would dip a sole's edge into the floor. Measured from each skeleton's own flat foot, a flat
-    source foot is a flat rig foot whatever the two rests' pitches. The toe (at its rest bend) turns with it."""
+    source foot is a flat rig foot whatever the two rests' pitches. The toe (at its rest bend) turns with it.
+    ``flat`` (T, 2) bool: heel and toe on the floor — the foot's pitch is its rest pitch and its heading held;
+    ``planted`` (T, 2) bool: heel and toe in contact — the heading is held (the pitch may still roll onto the ball)."""
     P_rest = rig.rest_positions()
     Q_rest = _world_rotations(rig)
     up = np.array([0.0, 1.0, 0.0])
@@ -709,8 +716,10 @@ def _level_feet(rig: Rig, jm: dict[str, int], Qw: np.ndarray, weight: np.ndarray
         p = _pitch(u_rest) + pitch[side]
         if flat is not None:
             # flat on the floor (heel and toe down): the foot does not turn at all — its heading held at its mean
-            # over the contact, its pitch its rest pitch — so neither heel nor ball slides; faded in and out
-            hold = _contact_means(psi[:, None, None], flat[:, k:k + 1], bounds)[:, 0, 0]
+            # over the contact (over the whole stretch with heel and toe in contact, where ``planted`` is given), its
+            # pitch its rest pitch — so neither heel nor ball slides; faded in and out
+            still = flat[:, k] if planted is None else planted[:, k] | flat[:, k]
+            hold = _contact_means(psi[:, None, None], still[:, None], bounds)[:, 0, 0]
             psi, _ = floor_ramp(hold[:, None], psi[:, None], blend, bounds)
             psi = psi[:, 0]
             p, _ = floor_ramp(np.where(flat[:, k], _pitch(u_rest), np.nan)[:, None], p[:, None], blend, bounds)
