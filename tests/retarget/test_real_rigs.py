@@ -45,7 +45,9 @@ def test_real_characters_map_and_a_quadruped_is_refused(name):
 @pytest.fixture(scope="module")
 def clips():
     out = []
-    for kind, seed in (("walk", 3), ("run", 4), ("jump", 3), ("boxing", 4)):
+    # walk#4, run#1 and jump#4 push off hardest: Rigify's run pitched its shorter foot -55 degrees against the source's -26
+    # (30 off), jump#4 23 off, and walk#4's yawing planted foot swept the superhero's ball 1.6x the source's
+    for kind, seed in (("walk", 3), ("run", 4), ("jump", 3), ("boxing", 4), ("walk", 4), ("run", 1), ("jump", 4)):
         out += [(kind, c) for c in make_clips(build_request(AssetGroup(kind=[kind], seconds=3)), [seed])]
     return out
 
@@ -69,9 +71,36 @@ def test_feet_on_a_real_characters_mesh(name, clips):
         assert q["angle_median_deg"] <= 2.0 and q["angle_max_deg"] <= 10.0, (kind, q)
         assert q["foot_pitch_median_deg"] <= 5.0 and q["foot_pitch_max_deg"] <= 20.0, (kind, q)
         assert q["skating_rig_mps"] <= 1.1 * q["skating_source_mps"] + 0.01, (kind, q)
+        assert q["ball_skating_rig_mps"] <= 1.1 * q["ball_skating_source_mps"] + 0.01, (kind, q)
         bends.append(np.degrees(2 * np.arccos(np.clip(np.abs(np.sum(anim.rotations[:, toe] * rig.rest_q[toe], -1)), 0, 1))))
     bends = np.concatenate(bends)
     assert bends.max() > 15.0 and np.median(bends) < 1.0   # bent at push-off, at rest otherwise
+
+
+def test_push_off_moves_the_ankle_only_as_far_as_the_leg_keeps_its_direction():
+    """The ankle's move at push-off (to where the source's foot pitch puts it from the held ball) is cut where the thigh
+    or shin would turn more than the budget off the source's: a straight leg, which turns fast, takes less of the same
+    centimetre than a bent one, and a move that keeps the legs within budget is taken whole. (A move beyond the leg's
+    reach straightens it and leaves the rest to the body: _reach_drop.)"""
+    from motiongen.retarget.solve import _angle, _pull_within_bend, _two_bone
+
+    l1 = l2 = np.array([0.45, 0.45])
+    hip = np.zeros((1, 2, 3))
+    def leg(bend_deg):   # a leg hanging down, bent at the knee by bend_deg (the knee forward, +Z)
+        h = np.radians(bend_deg) / 2
+        knee = np.array([0.0, -0.45 * np.cos(h), 0.45 * np.sin(h)])
+        return knee, knee + np.array([0.0, -0.45 * np.cos(h), -0.45 * np.sin(h)])
+    knee, ankle = (np.stack([np.stack([leg(b)[i] for b in (5.0, 40.0)])]) for i in (0, 1))   # (1, 2, 3)
+    source = np.stack([knee - hip, ankle - knee], axis=2)                  # the legs are the source's now
+    up = np.broadcast_to(np.array([0.0, 0.03, 0.01]), (1, 2, 3))          # 3 cm up, 1 cm forward (a longer rig foot)
+    budget = np.radians(4.0)
+    share = _pull_within_bend(hip, knee, ankle, up, l1, l2, source, budget)
+    assert share[0, 0] < share[0, 1] and share[0, 0] < 1.0                 # the straighter leg takes less
+    k, a = _two_bone(hip, knee, ankle + share[..., None] * up, l1, l2)
+    off = np.maximum(_angle(k - hip, source[:, :, 0]), _angle(a - k, source[:, :, 1]))
+    assert np.all(off <= budget + 1e-3)
+    small = np.broadcast_to(np.array([0.0, -0.001, 0.0]), (1, 2, 3))
+    assert np.all(_pull_within_bend(hip, knee, ankle, small, l1, l2, source, budget) == 1.0)
 
 
 def test_a_rig_written_mid_animation_rests_in_its_bind_pose():
