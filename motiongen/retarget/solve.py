@@ -431,7 +431,7 @@ def retarget_many(items, rig: Rig, mapping: JointMap, *, blend_s: float = PIN_BL
 
     # planted feet: two-bone IK of the rig's legs onto the scaled source ankles
     _plant_feet(anim, Qw, scales, jm, contacts_all, pin_blend_frames(blend_s, motion.fps), bounds, toe_heights, ankle_heights,
-                scale * feet_src[:, [1, 3]],
+                scale * feet_src[:, [1, 3]], scale * feet_src[:, [0, 2]],
                 np.stack([np.stack([X[:, si[s + "Leg"]] - X[:, si[s + "UpLeg"]], X[:, si[s + "Foot"]] - X[:, si[s + "Leg"]]], axis=1)
                           for s in ("Left", "Right")], axis=1))
     meta = {"scale": float(scale), "lift_m": float(lift), "mapping": mapping.names(rig)}
@@ -537,7 +537,7 @@ def _affine_vector(M: np.ndarray, v: np.ndarray) -> np.ndarray:
 
 def _plant_feet(anim: RigAnimation, Qw: np.ndarray, scales: np.ndarray, jm, contacts: np.ndarray, blend: int,
                 bounds: np.ndarray, toe_heights: np.ndarray, ankle_heights: np.ndarray, src_ball: np.ndarray,
-                source_legs: np.ndarray) -> None:
+                src_ankle: np.ndarray, source_legs: np.ndarray) -> None:
     """Pin each planted ankle at its mean floor position (x, z) over the contact (two-bone IK of thigh and shin, the
     knee in the transferred bend plane; the foot keeps its world turn), ramped in and out over ``blend``
     frames inside the contact: the legs' directions change only as much as stopping the slide needs.
@@ -545,7 +545,7 @@ def _plant_feet(anim: RigAnimation, Qw: np.ndarray, scales: np.ndarray, jm, cont
     height on every such frame (:func:`floor_ramp`); where a leg cannot reach its target the body comes
     down as far as needed (:func:`_reach_drop`). Both legs at once, every frame (weight 0 leaves a frame
     as it is). ``Qw`` (T, J, 4): world rotations; ``src_ball`` (T, 2, 3) m: the source's balls (toe joints), scaled
-    to the rig; ``source_legs`` (T, 2, 2, 3): the source's thigh and shin directions (left, right; world);
+    to the rig; ``src_ankle`` (T, 2, 3) m: the source's ankles, scaled; ``source_legs`` (T, 2, 2, 3): the source's thigh and shin directions (left, right; world);
     ``bounds``: the clips' first frames and the end (contacts and signs never run across clips).
     Where the heel is up and the ball down (push-off), the foot keeps the source's pitch about its held ball and the
     ankle follows from the rig's own foot, as far as :data:`PUSH_OFF_BEND_DEG` lets the leg go."""
@@ -593,9 +593,26 @@ def _plant_feet(anim: RigAnimation, Qw: np.ndarray, scales: np.ndarray, jm, cont
         # -55 degrees against the source's -26). The leg takes that move only while its thigh and shin stay within
         # PUSH_OFF_BEND_DEG of the source's directions (or as far off as they are already); what it cannot take, the
         # foot's pitch gives (the foot is aimed at the ball from wherever the ankle got, after the leg IK).
-        pull = (ball_t - foot_vec) - ankle
-        pull = pull * _pull_within_bend(hip, knee, ankle, pull, l1, l2, source_legs, np.radians(PUSH_OFF_BEND_DEG))[..., None]
-        target = np.where(held[..., None], ankle + pull, target)
+        # (The move starts from the ankle's target as the pins and floor heights set it, not from the transferred ankle:
+        # a share of the move then leaves the ankle where the pin has it, and the heel coming down mid-contact does not
+        # step from one to the other — 3 cm in a frame on a synthetic rig's jump.)
+        pull = (ball_t - foot_vec) - target
+        pull = pull * _pull_within_bend(hip, knee, target, pull, l1, l2, source_legs, np.radians(PUSH_OFF_BEND_DEG))[..., None]
+        # While the source's heel is still in contact (rising), the rig's ankle leaves its pin along the floor no
+        # further than the source's ankle leaves its own mean place over the contact: the ankle skates no more than
+        # the source's. (A jump's shuffling ball drifts the held ball 6 cm; the pinned ankle stepped back 3 cm in a
+        # frame when the heel came down again: 1.31x the source's ankle speed on a synthetic rig.)
+        # What the rig's own foot needs (the ankle over the ball as the heel rises, the ball held without drift) is
+        # allowed on top: a foot steeper or longer at rest than the source's must move its ankle further.
+        still_ball, _ = _ball_targets(target + foot_vec, ankle + foot_vec, w, np.isfinite(ankle_heights), contacts[:, [1, 3]],
+                                      toe_heights, blend, bounds, np.zeros_like(src_ball))
+        own = np.linalg.norm(((still_ball - foot_vec) - target)[..., [0, 2]], axis=-1)
+        src_off = src_ankle - _contact_means(src_ankle, ankle_contact, bounds)
+        room = own + np.linalg.norm(np.nan_to_num(src_off[..., [0, 2]]), axis=-1)
+        along = np.linalg.norm(pull[..., [0, 2]], axis=-1)
+        cut = np.where(ankle_contact, np.minimum(1.0, room / np.maximum(along, 1e-12)), 1.0)
+        pull = pull * np.stack([cut, np.ones_like(cut), cut], axis=-1)
+        target = np.where(held[..., None], target + pull, target)
         w = np.where(held, ball_w, w)
     drop = _reach_drop(target - hip, (l1 + l2) * (1 - 1e-4), w > 0, blend, bounds)
     if drop.any():
