@@ -66,6 +66,21 @@ def test_each_convention_maps_by_name(name, rig_files):
     assert not any(w in n.lower() for n in names.values() for w in ("twist_01", "index", "ik_", "end"))
 
 
+def test_a_heel_rising_in_contact_does_not_skate_the_ankle(rig_files):
+    """A jump whose source heel rises and comes down again within one contact while its ball drifts (4 s, seed 9): the
+    rig's ankle, moved at push-off to where the source's foot pitch puts it from the held ball, leaves its pin no
+    further than its own foot and the source's ankle need (it stepped back 3 cm in a frame: 1.31x the source's)."""
+    from motiongen.clips import build_request, make_clips
+    from motiongen.schemas.job import AssetGroup
+
+    (clip,) = make_clips(build_request(AssetGroup(kind=["jump"], seconds=4.0)), [9])
+    rig = load_rig(rig_files["mixamo"])
+    mapping = map_joints(rig)
+    fig = fidelity(clip.motion, retarget(clip.motion, rig, mapping, contacts=clip.contacts), mapping, clip.contacts)
+    assert fig["skating_rig_mps"] <= 1.1 * fig["skating_source_mps"] + 1e-3, fig
+    assert fig["angle_max_deg"] <= 10.0, fig
+
+
 @pytest.mark.parametrize("name", list(CONVENTIONS))
 def test_retargeted_asset_has_the_rigs_skeleton_and_follows_the_motion(name, rig_files, clips, tmp_path):
     rig = load_rig(rig_files[name])
