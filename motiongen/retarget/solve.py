@@ -24,9 +24,11 @@ has every joint frame aligned with the world, facing +Z):
    the bend plane of step 2 (no knee flips), ramped in and out inside the contact over ``blend_s``
    (:data:`PIN_BLEND_S`, 2 frames):
    legs of other proportions than the source's (a hip width that does not scale with them) would
-   otherwise slide a little, and the pin changes their directions only that much. Where the source's
-   toe is on the floor, the rig's foot is tipped about the ankle so its toe is on the floor too (a rest
-   foot tilts its toe differently from a planted one).
+   otherwise slide a little, and the pin changes their directions only that much. A foot that is down
+   takes the source's pitch measured from each skeleton's own flat foot, level and, with heel and toe in
+   contact, at a held heading. At push-off (heel up, ball down) the ball is held and the ankle goes where
+   the rig's own foot, at the source's pitch, puts it from the ball, as far as the leg keeps within
+   :data:`PUSH_OFF_BEND_DEG` of the source's directions; the foot is then aimed at the ball.
 
 Scales of the rig's joints are kept (uniform scales assumed in rotations' composition).
 """
