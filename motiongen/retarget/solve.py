@@ -599,7 +599,11 @@ def _plant_feet(anim: RigAnimation, Qw: np.ndarray, scales: np.ndarray, jm, cont
         # a share of the move then leaves the ankle where the pin has it, and the heel coming down mid-contact does not
         # step from one to the other — 3 cm in a frame on a synthetic rig's jump.)
         pull = (ball_t - foot_vec) - target
-        pull = pull * _pull_within_bend(hip, knee, target, pull, l1, l2, source_legs, np.radians(PUSH_OFF_BEND_DEG))[..., None]
+        rows = np.nonzero(held.any(axis=1))[0]          # the bisection only where a ball is held (elementwise: the
+        share = np.ones(held.shape)                     # frames' bits do not depend on which others are solved)
+        share[rows] = _pull_within_bend(hip[rows], knee[rows], target[rows], pull[rows], l1, l2, source_legs[rows],
+                                        np.radians(PUSH_OFF_BEND_DEG))
+        pull = pull * share[..., None]
         # While the source's heel is still in contact (rising), the rig's ankle leaves its pin along the floor no
         # further than the source's ankle leaves its own mean place over the contact: the ankle skates no more than
         # the source's. (A jump's shuffling ball drifts the held ball 6 cm; the pinned ankle stepped back 3 cm in a
