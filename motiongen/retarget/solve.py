@@ -634,7 +634,10 @@ def _plant_feet(anim: RigAnimation, Qw: np.ndarray, scales: np.ndarray, jm, cont
         _aim_feet(anim, Qw, scales, ups, legs, feet, toes, ball_t, ball_w)
     if toes is not None:
         _bend_toes(anim, Qw, scales, feet, toes)
-    _keep_soles_up(anim, Qw, scales, jm, ups, legs, feet, toes, l1, l2, bounds)
+    # heel strike and the frames before it: the source's toe not in contact (by contact alone: a generated heel
+    # strike's ankle may sit more than FLOOR_TOLERANCE_M under its planted height)
+    strike = ~contacts[:, [1, 3]]
+    _keep_soles_up(anim, Qw, scales, jm, ups, legs, feet, toes, l1, l2, bounds, strike)
     rot = R.normalize(anim.rotations)
     for a, b in zip(bounds[:-1], bounds[1:]):
         rot[a:b] = R.make_continuous(rot[a:b], axis=0)
@@ -857,7 +860,62 @@ PUSH_OFF_BEND_DEG = 4.0
 SOLE_TOLERANCE_M = 0.005
 
 
-def _keep_soles_up(anim: RigAnimation, Qw: np.ndarray, scales, jm, ups, legs, feet, toes, l1, l2, bounds) -> None:
+#: how much of a toe-up pitch (degrees) a foot at heel strike whose heel would dip under the floor gives up before its
+#: ankle is raised (the issue's bound on the foot's pitch against the source's is 20 degrees)
+PITCH_GIVE_DEG = 15.0
+
+
+def _give_toe_up_pitch(anim: RigAnimation, Qw: np.ndarray, P: np.ndarray, legs, feet, toes, chains, depth: np.ndarray,
+                       strike: np.ndarray, sole_depths) -> None:
+    """Heel strike (in place): a foot pitched toe-up from its rest (the source's pitch) turns about its ankle, and a
+    rig whose heel lies well below and behind its ankle (CesiumMan's: 8.6 cm under it) dips its heel mesh into the
+    floor; raising the ankle instead bends a straight leg fast (5 mm took ~15 degrees at CesiumMan's knee) while the
+    other foot, planted, keeps the body down. So on the frames of ``strike`` (T, 2) bool (the source's toe not in
+    contact: heel strike and the swing just before it; the foot's pitch off the floor is not the acceptance's) the foot first gives back up to :data:`PITCH_GIVE_DEG` of its toe-up pitch, about the ankle (the toes
+    turning with it): half of that give where that brings its sole (``sole_depths(P, Qw)`` (T', 2) m) out of the
+    floor, else all of it; the ankle's rise takes what is left. ``depth`` (T, 2) m: the dip now, updated on the
+    frames turned; ``P``, ``Qw`` (T, J, 3 / 4): world positions and rotations (the foot turns about its ankle, so
+    hips, knees and ankles stay put); ``chains``: each foot's joints (foot, toe, the toe's children)."""
+    rig = anim.rig
+    P_rest = rig.rest_positions()
+    up = np.array([0.0, 1.0, 0.0])
+    u = P[:, toes] - P[:, feet]                                                     # (T, 2, 3)
+    toe_up = _pitch(u) - _pitch(P_rest[toes] - P_rest[feet])[None]                  # radians above the rest pitch
+    most = np.where(strike & (depth > 0) & (toe_up > 0), np.minimum(np.radians(PITCH_GIVE_DEG), toe_up), 0.0)
+    rows = np.nonzero(most.any(axis=1))[0]
+    if not len(rows):
+        return
+    P, Q, most = P[rows], Qw[rows], most[rows]
+    fwd = u[rows] * np.array([1.0, 0.0, 1.0])
+    axis = np.cross(np.broadcast_to(up, fwd.shape), fwd)                            # turning about it: toe down
+    axis = axis / np.maximum(np.linalg.norm(axis, axis=-1, keepdims=True), 1e-12)
+
+    def turned(angle):   # (P, Qw) of the rows with each foot's chain turned toe-down by angle (T', 2) about its ankle
+        P2, Q2 = P.copy(), Q.copy()
+        for k, chain in enumerate(chains):
+            rot = R.from_axis_angle(axis[:, k], angle[:, k])
+            for j in chain:
+                P2[:, j] = P[:, feet[k]] + R.apply(rot, P[:, j] - P[:, feet[k]])
+                Q2[:, j] = R.multiply(rot, Q[:, j])
+        return P2, Q2
+
+    half = sole_depths(*turned(0.5 * most))           # half of the give where that lifts the sole out (one try: the
+    ok = half <= 0                                     # skinning is the cost)
+    give = np.where(ok, 0.5 * most, most)
+    P2, Q2 = turned(give)
+    depth[rows] = np.where(ok, half, sole_depths(P2, Q2))
+    for k, chain in enumerate(chains):
+        moved = give[:, k] > 0
+        for j in chain:
+            Qw[rows[moved], j] = Q2[moved, j]
+    # the feet's local turns (the toes' stay: they turned with the feet)
+    local = R.multiply(R.inverse(Qw[rows][:, legs]), Qw[rows][:, feet])
+    moved = (give > 0)[..., None]
+    anim.rotations[rows[:, None], feet[None, :]] = np.where(moved, local, anim.rotations[rows[:, None], feet[None, :]])
+
+
+def _keep_soles_up(anim: RigAnimation, Qw: np.ndarray, scales, jm, ups, legs, feet, toes, l1, l2, bounds,
+                   strike: np.ndarray | None = None) -> None:
     """Raise each foot (by leg IK of its ankle) on the frames where the rig's own skinned body would put its sole
     or toes more than :data:`SOLE_TOLERANCE_M` under the floor (the floor: the rest pose's lowest vertex). A foot
     turning on its ball, with its toes bent flat, blends the two joints' turns in the crease and dips the mesh
@@ -872,22 +930,32 @@ def _keep_soles_up(anim: RigAnimation, Qw: np.ndarray, scales, jm, ups, legs, fe
     P = fk_positions(rig, Qw, anim.translations, scales)
     Q_rest = _world_rotations(rig)
     rest_w = rig.rest_world()
-    depth = np.zeros((len(P), 2))
-    for k in range(2):
-        chain = [int(feet[k])] + ([int(toes[k])] + rig.children(int(toes[k])) if toes is not None else [])
-        sel = np.isin(body.joint_indices, chain) & (body.joint_weights > 0)
-        idx = np.nonzero(sel.any(axis=1))[0]
-        if len(idx) == 0:
-            continue
-        v = body.vertices[idx].astype(np.float64)
-        ji, wts = body.joint_indices[idx], body.joint_weights[idx].astype(np.float64)
-        low = np.zeros((len(P), len(idx)))
-        for m in range(ji.shape[1]):
-            j = ji[:, m]
-            turn = R.multiply(Qw[:, j], R.inverse(Q_rest[j])[None])                      # (T, n, 4)
-            scale = (scales[j] / np.maximum(np.cbrt(np.abs(np.linalg.det(rest_w[j, :3, :3]))), 1e-12))[None, :, None]
-            low += wts[None, :, m] * (P[:, j, 1] + (R.apply(turn, np.broadcast_to(v - rest_w[j, :3, 3], turn.shape[:-1] + (3,))) * scale)[..., 1])
-        depth[:, k] = np.maximum(floor - SOLE_TOLERANCE_M - low.min(axis=1), 0.0)
+    chains = [[int(feet[k])] + ([int(toes[k])] + rig.children(int(toes[k])) if toes is not None else []) for k in range(2)]
+
+    def sole_depths(P: np.ndarray, Qw: np.ndarray) -> np.ndarray:
+        """(T', 2) m: how far each foot's skinned vertices (those its chain moves) go under the floor's tolerance,
+        for world positions and rotations P, Qw (T', J, 3 / 4)."""
+        depth = np.zeros((len(P), 2))
+        for k, chain in enumerate(chains):
+            sel = np.isin(body.joint_indices, chain) & (body.joint_weights > 0)
+            idx = np.nonzero(sel.any(axis=1))[0]
+            if len(idx) == 0:
+                continue
+            v = body.vertices[idx].astype(np.float64)
+            ji, wts = body.joint_indices[idx], body.joint_weights[idx].astype(np.float64)
+            low = np.zeros((len(P), len(idx)))
+            for m in range(ji.shape[1]):
+                j = ji[:, m]
+                turn = R.multiply(Qw[:, j], R.inverse(Q_rest[j])[None])                      # (T, n, 4)
+                scale = (scales[j] / np.maximum(np.cbrt(np.abs(np.linalg.det(rest_w[j, :3, :3]))), 1e-12))[None, :, None]
+                low += wts[None, :, m] * (P[:, j, 1] + (R.apply(turn, np.broadcast_to(v - rest_w[j, :3, 3], turn.shape[:-1] + (3,))) * scale)[..., 1])
+            depth[:, k] = np.maximum(floor - SOLE_TOLERANCE_M - low.min(axis=1), 0.0)
+        return depth
+
+    depth = sole_depths(P, Qw)
+    if toes is not None and strike is not None and (depth > 0).any():
+        # (in place: the feet's turns, Qw, and the dips of the frames it turned; the hips, knees and ankles stay put)
+        _give_toe_up_pitch(anim, Qw, P, legs, feet, toes, chains, depth, strike, sole_depths)
     for a, b in zip(bounds[:-1], bounds[1:]):   # a little spread in time: the foot rises and settles smoothly
         for k in range(2):
             d = depth[a:b, k]

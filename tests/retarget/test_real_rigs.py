@@ -77,6 +77,21 @@ def test_feet_on_a_real_characters_mesh(name, clips):
     assert bends.max() > 15.0 and np.median(bends) < 1.0   # bent at push-off, at rest otherwise
 
 
+def test_cesiummans_heel_strikes_keep_its_legs():
+    """CesiumMan's heel lies 8.6 cm under its ankle: a walk's toe-up heel strike, turned about the ankle, dipped the heel
+    mesh into the floor, and lifting the ankle off it bent the straight leg 11-12 degrees off the source's. The foot
+    gives back some of its toe-up pitch first (within the pitch bound), so the leg keeps the source's direction."""
+    from motiongen.retarget.body import rig_body_mesh
+
+    target = rig_target(RIGS / "cesiumman.glb", RIGS / "cesiumman.map.yaml")
+    body = rig_body_mesh(target.rig)
+    clips = make_clips(build_request(AssetGroup(kind=["walk"], seconds=3)), [2, 3])
+    for clip, anim in zip(clips, retarget_many([(c.motion, c.contacts) for c in clips], target.rig, target.mapping)):
+        q = rig_quality(clip.motion, anim, target.mapping, clip.contacts, body)
+        assert q["angle_median_deg"] <= 2.0 and q["angle_max_deg"] <= 10.0, (clip.seed, q)
+        assert q["mesh_below_1cm_share"] <= 0.02 and q["mesh_lowest_m"] >= -0.02, (clip.seed, q)
+
+
 def test_push_off_moves_the_ankle_only_as_far_as_the_leg_keeps_its_direction():
     """The ankle's move at push-off (to where the source's foot pitch puts it from the held ball) is cut where the thigh
     or shin would turn more than the budget off the source's: a straight leg, which turns fast, takes less of the same
