@@ -24,9 +24,11 @@ has every joint frame aligned with the world, facing +Z):
    the bend plane of step 2 (no knee flips), ramped in and out inside the contact over ``blend_s``
    (:data:`PIN_BLEND_S`, 2 frames):
    legs of other proportions than the source's (a hip width that does not scale with them) would
-   otherwise slide a little, and the pin changes their directions only that much. Where the source's
-   toe is on the floor, the rig's foot is tipped about the ankle so its toe is on the floor too (a rest
-   foot tilts its toe differently from a planted one).
+   otherwise slide a little, and the pin changes their directions only that much. A foot that is down
+   takes the source's pitch measured from each skeleton's own flat foot, level and, with heel and toe in
+   contact, at a held heading. At push-off (heel up, ball down) the ball is held and the ankle goes where
+   the rig's own foot, at the source's pitch, puts it from the ball, as far as the leg keeps within
+   :data:`PUSH_OFF_BEND_DEG` of the source's directions; the foot is then aimed at the ball.
 
 Scales of the rig's joints are kept (uniform scales assumed in rotations' composition).
 """
@@ -352,7 +354,11 @@ def retarget_many(items, rig: Rig, mapping: JointMap, *, blend_s: float = PIN_BL
     # flat: heel and toe both on the floor (in contact and at their planted heights: a heel still "in contact"
     # but rising is a foot rolling onto its ball, not a flat one)
     flat = on_floor_frames(feet_src, contacts_all, 0) & on_floor_frames(feet_src, contacts_all, 1)
-    _level_feet(rig, jm, Qw, level_w, pitch, flat, pin_blend_frames(blend_s, motion.fps), bounds)
+    # heel and toe both in contact (heights aside): the foot does not turn about the vertical. (A generated clip's
+    # planted foot may yaw 35 degrees about a point of its own while its ankle slides; the rig's ankle is pinned, so
+    # following that yaw swept its ball 5 cm over the floor: 0.5 m/s against the source's 0.08.)
+    both = contacts_all[:, [0, 2]] & contacts_all[:, [1, 3]]
+    _level_feet(rig, jm, Qw, level_w, pitch, flat, pin_blend_frames(blend_s, motion.fps), bounds, both)
 
     # local rotations; unmapped joints keep their rest rotation relative to their parent
     above_q = decompose(rig.above)[1]
@@ -427,7 +433,9 @@ def retarget_many(items, rig: Rig, mapping: JointMap, *, blend_s: float = PIN_BL
 
     # planted feet: two-bone IK of the rig's legs onto the scaled source ankles
     _plant_feet(anim, Qw, scales, jm, contacts_all, pin_blend_frames(blend_s, motion.fps), bounds, toe_heights, ankle_heights,
-                scale * feet_src[:, [1, 3]])
+                scale * feet_src[:, [1, 3]], scale * feet_src[:, [0, 2]],
+                np.stack([np.stack([X[:, si[s + "Leg"]] - X[:, si[s + "UpLeg"]], X[:, si[s + "Foot"]] - X[:, si[s + "Leg"]]], axis=1)
+                          for s in ("Left", "Right")], axis=1))
     meta = {"scale": float(scale), "lift_m": float(lift), "mapping": mapping.names(rig)}
     return [RigAnimation(rig, anim.rotations[a:b], anim.translations[a:b], m.fps, tuple(moving), m.name, dict(meta))
             for (m, _), a, b in zip(items, bounds[:-1], bounds[1:])]
@@ -530,15 +538,19 @@ def _affine_vector(M: np.ndarray, v: np.ndarray) -> np.ndarray:
 
 
 def _plant_feet(anim: RigAnimation, Qw: np.ndarray, scales: np.ndarray, jm, contacts: np.ndarray, blend: int,
-                bounds: np.ndarray, toe_heights: np.ndarray, ankle_heights: np.ndarray, src_ball: np.ndarray) -> None:
+                bounds: np.ndarray, toe_heights: np.ndarray, ankle_heights: np.ndarray, src_ball: np.ndarray,
+                src_ankle: np.ndarray, source_legs: np.ndarray) -> None:
     """Pin each planted ankle at its mean floor position (x, z) over the contact (two-bone IK of thigh and shin, the
     knee in the transferred bend plane; the foot keeps its world turn), ramped in and out over ``blend``
     frames inside the contact: the legs' directions change only as much as stopping the slide needs.
     Where the source's heel is down (``ankle_heights`` (T, 2) m, NaN elsewhere), the ankle is put at that
     height on every such frame (:func:`floor_ramp`); where a leg cannot reach its target the body comes
     down as far as needed (:func:`_reach_drop`). Both legs at once, every frame (weight 0 leaves a frame
-    as it is). ``Qw`` (T, J, 4): world rotations;
-    ``bounds``: the clips' first frames and the end (contacts and signs never run across clips)."""
+    as it is). ``Qw`` (T, J, 4): world rotations; ``src_ball`` (T, 2, 3) m: the source's balls (toe joints), scaled
+    to the rig; ``src_ankle`` (T, 2, 3) m: the source's ankles, scaled; ``source_legs`` (T, 2, 2, 3): the source's thigh and shin directions (left, right; world);
+    ``bounds``: the clips' first frames and the end (contacts and signs never run across clips).
+    Where the heel is up and the ball down (push-off), the foot keeps the source's pitch about its held ball and the
+    ankle follows from the rig's own foot, as far as :data:`PUSH_OFF_BEND_DEG` lets the leg go."""
     rig = anim.rig
     P_rest = rig.rest_positions()
     ups = np.array([jm["LeftUpLeg"], jm["RightUpLeg"]])
@@ -563,6 +575,8 @@ def _plant_feet(anim: RigAnimation, Qw: np.ndarray, scales: np.ndarray, jm, cont
     target[..., 1], wh = floor_ramp(ankle_heights, ankle[..., 1], blend, bounds)
     w = np.where(wh > 0, 1.0, w)   # the fade is in the target already: solve those frames fully (a linear fade)
     toes = np.array([jm["LeftToeBase"], jm["RightToeBase"]]) if ("LeftToeBase" in jm and "RightToeBase" in jm) else None
+    l1 = np.linalg.norm(P_rest[legs] - P_rest[ups], axis=-1)                   # (2,) thigh and shin lengths, m
+    l2 = np.linalg.norm(P_rest[feet] - P_rest[legs], axis=-1)
     if toes is not None:
         # The ball of the foot: the foot's rest ankle->ball vector carried by the foot's world turn (the foot keeps
         # the source's turn, measured from each skeleton's own flat foot). While the heel is up and the ball down
@@ -574,18 +588,38 @@ def _plant_feet(anim: RigAnimation, Qw: np.ndarray, scales: np.ndarray, jm, cont
         ball_t, ball_w = _ball_targets(target + foot_vec, ankle + foot_vec, w, np.isfinite(ankle_heights), contacts[:, [1, 3]],
                                        toe_heights, blend, bounds, src_ball)
         held = ball_w > 0
-        # Push-off: the foot pivots on the held ball — it is aimed from the ankle at the ball (after the leg IK) — and
-        # the ankle is pulled only by what the foot's length cannot bridge, and at most BALL_PULL_LIMIT of the leg:
-        # a near-straight leg bends fast as its ankle is pulled towards the hip, so the foot's pitch gives, not the leg.
-        foot_len = np.linalg.norm(P_rest[toes] - P_rest[feet], axis=-1)[None, :, None]
-        to_ball = ball_t - ankle
-        dist = np.linalg.norm(to_ball, axis=-1, keepdims=True)
-        limit = BALL_PULL_LIMIT * np.linalg.norm(P_rest[feet] - P_rest[ups], axis=-1)[None, :, None]
-        pull = to_ball / np.maximum(dist, 1e-12) * np.clip(dist - foot_len, -limit, limit)
-        target = np.where(held[..., None], ankle + pull, target)
+        # Push-off: the foot keeps the source's pitch, measured from each skeleton's own flat foot (set by _level_feet,
+        # kept by the leg IK), and pivots on the held ball: the ankle goes where the rig's own foot puts it from the
+        # ball (ball - foot vector), not where the source's heel height does. A rig foot shorter, longer or steeper at
+        # rest than the scaled source's would otherwise pitch by whatever angle bridges the heel height (Rigify's run:
+        # -55 degrees against the source's -26). The leg takes that move only while its thigh and shin stay within
+        # PUSH_OFF_BEND_DEG of the source's directions (or as far off as they are already); what it cannot take, the
+        # foot's pitch gives (the foot is aimed at the ball from wherever the ankle got, after the leg IK).
+        # (The move starts from the ankle's target as the pins and floor heights set it, not from the transferred ankle:
+        # a share of the move then leaves the ankle where the pin has it, and the heel coming down mid-contact does not
+        # step from one to the other — 3 cm in a frame on a synthetic rig's jump.)
+        pull = (ball_t - foot_vec) - target
+        rows = np.nonzero(held.any(axis=1))[0]          # the bisection only where a ball is held (elementwise: the
+        share = np.ones(held.shape)                     # frames' bits do not depend on which others are solved)
+        share[rows] = _pull_within_bend(hip[rows], knee[rows], target[rows], pull[rows], l1, l2, source_legs[rows],
+                                        np.radians(PUSH_OFF_BEND_DEG))
+        pull = pull * share[..., None]
+        # While the source's heel is still in contact (rising), the rig's ankle leaves its pin along the floor no
+        # further than the source's ankle leaves its own mean place over the contact: the ankle skates no more than
+        # the source's. (A jump's shuffling ball drifts the held ball 6 cm; the pinned ankle stepped back 3 cm in a
+        # frame when the heel came down again: 1.31x the source's ankle speed on a synthetic rig.)
+        # What the rig's own foot needs (the ankle over the ball as the heel rises, the ball held without drift) is
+        # allowed on top: a foot steeper or longer at rest than the source's must move its ankle further.
+        still_ball, _ = _ball_targets(target + foot_vec, ankle + foot_vec, w, np.isfinite(ankle_heights), contacts[:, [1, 3]],
+                                      toe_heights, blend, bounds, np.zeros_like(src_ball))
+        own = np.linalg.norm(((still_ball - foot_vec) - target)[..., [0, 2]], axis=-1)
+        src_off = src_ankle - _contact_means(src_ankle, ankle_contact, bounds)
+        room = own + np.linalg.norm(np.nan_to_num(src_off[..., [0, 2]]), axis=-1)
+        along = np.linalg.norm(pull[..., [0, 2]], axis=-1)
+        cut = np.where(ankle_contact, np.minimum(1.0, room / np.maximum(along, 1e-12)), 1.0)
+        pull = pull * np.stack([cut, np.ones_like(cut), cut], axis=-1)
+        target = np.where(held[..., None], target + pull, target)
         w = np.where(held, ball_w, w)
-    l1 = np.linalg.norm(P_rest[legs] - P_rest[ups], axis=-1)                   # (2,)
-    l2 = np.linalg.norm(P_rest[feet] - P_rest[legs], axis=-1)
     drop = _reach_drop(target - hip, (l1 + l2) * (1 - 1e-4), w > 0, blend, bounds)
     if drop.any():
         # a leg too short for its planted foot (a heel strike on a straight leg, other proportions): the body
@@ -600,7 +634,10 @@ def _plant_feet(anim: RigAnimation, Qw: np.ndarray, scales: np.ndarray, jm, cont
         _aim_feet(anim, Qw, scales, ups, legs, feet, toes, ball_t, ball_w)
     if toes is not None:
         _bend_toes(anim, Qw, scales, feet, toes)
-    _keep_soles_up(anim, Qw, scales, jm, ups, legs, feet, toes, l1, l2, bounds)
+    # heel strike and the frames before it: the source's toe not in contact (by contact alone: a generated heel
+    # strike's ankle may sit more than FLOOR_TOLERANCE_M under its planted height)
+    strike = ~contacts[:, [1, 3]]
+    _keep_soles_up(anim, Qw, scales, jm, ups, legs, feet, toes, l1, l2, bounds, strike)
     rot = R.normalize(anim.rotations)
     for a, b in zip(bounds[:-1], bounds[1:]):
         rot[a:b] = R.make_continuous(rot[a:b], axis=0)
@@ -677,13 +714,16 @@ def _flat_relative_pitch(foot: np.ndarray, contacts: np.ndarray, rest_pitch: flo
 
 
 def _level_feet(rig: Rig, jm: dict[str, int], Qw: np.ndarray, weight: np.ndarray, pitch: dict[str, np.ndarray],
-                flat: np.ndarray | None = None, blend: int = 2, bounds: np.ndarray | None = None) -> None:
+                flat: np.ndarray | None = None, blend: int = 2, bounds: np.ndarray | None = None,
+                planted: np.ndarray | None = None) -> None:
     """Level each foot that is down (``weight`` (T, 2): 1 while it is, faded around; ``Qw`` (T, J, 4) world
     rotations, in place): the foot keeps the heading of its turned rest direction, takes the pitch of its own
     rest plus the source foot's pitch change from the source's rest (``pitch[side]`` (T,) radians), and its
     lateral axis lies horizontal, as at rest — no roll about the foot's length, which IK cannot observe and
     which would dip a sole's edge into the floor. Measured from each skeleton's own flat foot, a flat
-    source foot is a flat rig foot whatever the two rests' pitches. The toe (at its rest bend) turns with it."""
+    source foot is a flat rig foot whatever the two rests' pitches. The toe (at its rest bend) turns with it.
+    ``flat`` (T, 2) bool: heel and toe on the floor — the foot's pitch is its rest pitch and its heading held;
+    ``planted`` (T, 2) bool: heel and toe in contact — the heading is held (the pitch may still roll onto the ball)."""
     P_rest = rig.rest_positions()
     Q_rest = _world_rotations(rig)
     up = np.array([0.0, 1.0, 0.0])
@@ -702,8 +742,10 @@ def _level_feet(rig: Rig, jm: dict[str, int], Qw: np.ndarray, weight: np.ndarray
         p = _pitch(u_rest) + pitch[side]
         if flat is not None:
             # flat on the floor (heel and toe down): the foot does not turn at all — its heading held at its mean
-            # over the contact, its pitch its rest pitch — so neither heel nor ball slides; faded in and out
-            hold = _contact_means(psi[:, None, None], flat[:, k:k + 1], bounds)[:, 0, 0]
+            # over the contact (over the whole stretch with heel and toe in contact, where ``planted`` is given), its
+            # pitch its rest pitch — so neither heel nor ball slides; faded in and out
+            still = flat[:, k] if planted is None else planted[:, k] | flat[:, k]
+            hold = _contact_means(psi[:, None, None], still[:, None], bounds)[:, 0, 0]
             psi, _ = floor_ramp(hold[:, None], psi[:, None], blend, bounds)
             psi = psi[:, 0]
             p, _ = floor_ramp(np.where(flat[:, k], _pitch(u_rest), np.nan)[:, None], p[:, None], blend, bounds)
@@ -743,11 +785,10 @@ def _aim_feet(anim: RigAnimation, Qw: np.ndarray, scales, ups, legs, feet, toes,
     Qw[:, feet] = np.where(on, now, Qw[:, feet])
 
 
-def _leg_ik(anim: RigAnimation, Qw: np.ndarray, ups, legs, feet, hip, knee, ankle, target, w, l1, l2) -> None:
-    """Two-bone IK of both legs (in place): thigh and shin turned so the ankle reaches ``target`` (T, 2, 3) by weight
-    ``w`` (T, 2), the knee kept in the transferred leg's bend plane (no knee flips); the foot keeps its world turn.
-    ``hip``, ``knee``, ``ankle`` (T, 2, 3): the joints as they are; ``l1``, ``l2`` (2,): thigh and shin lengths."""
-    rig = anim.rig
+def _two_bone(hip: np.ndarray, knee: np.ndarray, target: np.ndarray, l1: np.ndarray, l2: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Where two-bone IK puts the knee and the ankle (both (T, 2, 3) m, world) for legs from ``hip`` with the knee
+    now at ``knee`` (T, 2, 3) reaching for ``target`` (T, 2, 3): the knee stays in the plane of the leg's current
+    bend (no flips), the ankle on the hip->target line within the legs' reach (``l1``, ``l2`` (2,): thigh and shin)."""
     reach = target - hip
     dist = np.linalg.norm(reach, axis=-1)
     D = np.clip(dist, np.abs(l1 - l2) + 1e-6, (l1 + l2) * (1 - 1e-6))
@@ -757,7 +798,42 @@ def _leg_ik(anim: RigAnimation, Qw: np.ndarray, ups, legs, feet, hip, knee, ankl
     perp = perp / np.maximum(np.linalg.norm(perp, axis=-1, keepdims=True), 1e-12)
     cos_a = np.clip((l1 * l1 + D * D - l2 * l2) / np.maximum(2 * l1 * D, 1e-12), -1.0, 1.0)
     knee_t = hip + l1[None, :, None] * (cos_a[..., None] * u + np.sqrt(1 - cos_a ** 2)[..., None] * perp)
-    ankle_t = hip + D[..., None] * u
+    return knee_t, hip + D[..., None] * u
+
+
+def _angle(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Angles (radians) between vectors a and b (..., 3)."""
+    cos = np.sum(a * b, -1) / np.maximum(np.linalg.norm(a, axis=-1) * np.linalg.norm(b, axis=-1), 1e-12)
+    return np.arccos(np.clip(cos, -1.0, 1.0))
+
+
+def _pull_within_bend(hip: np.ndarray, knee: np.ndarray, ankle: np.ndarray, pull: np.ndarray, l1: np.ndarray,
+                      l2: np.ndarray, source_legs: np.ndarray, budget: float) -> np.ndarray:
+    """(T, 2) the largest share s in [0, 1] of ``pull`` (T, 2, 3) m by which each ankle may move from ``ankle`` with
+    the thigh and the shin, put by two-bone IK (:func:`_two_bone`), both within ``budget`` radians of the source's
+    (``source_legs`` (T, 2, 2, 3): the source's thigh and shin directions), or no further off than they are now
+    (``hip``, ``knee``, ``ankle`` (T, 2, 3)). How much a centimetre of the ankle costs depends on the knee's bend —
+    a straight leg turns fast — which a fixed share of the leg's length cannot say; a bisection on s finds it."""
+    def off(s):
+        k, a = _two_bone(hip, knee, ankle + s[..., None] * pull, l1, l2)
+        return np.maximum(_angle(k - hip, source_legs[:, :, 0]), _angle(a - k, source_legs[:, :, 1]))
+
+    zero, full = np.zeros(pull.shape[:-1]), np.ones(pull.shape[:-1])
+    allowed = np.maximum(off(zero), budget)
+    lo, hi = zero, full
+    for _ in range(12):                       # 2^-12 of the pull: well under a millimetre
+        mid = 0.5 * (lo + hi)
+        good = off(mid) <= allowed
+        lo, hi = np.where(good, mid, lo), np.where(good, hi, mid)
+    return np.where(off(full) <= allowed, 1.0, lo)
+
+
+def _leg_ik(anim: RigAnimation, Qw: np.ndarray, ups, legs, feet, hip, knee, ankle, target, w, l1, l2) -> None:
+    """Two-bone IK of both legs (in place): thigh and shin turned so the ankle reaches ``target`` (T, 2, 3) by weight
+    ``w`` (T, 2), the knee kept in the transferred leg's bend plane (no knee flips); the foot keeps its world turn.
+    ``hip``, ``knee``, ``ankle`` (T, 2, 3): the joints as they are; ``l1``, ``l2`` (2,): thigh and shin lengths."""
+    rig = anim.rig
+    knee_t, ankle_t = _two_bone(hip, knee, target, l1, l2)
     # world rotations: swing the thigh onto hip->knee_t, the shin onto knee_t->ankle_t; the foot keeps its world turn
     Qw_up, Qw_leg, Qw_foot = Qw[:, ups], Qw[:, legs], Qw[:, feet]
     new_up = R.multiply(R.between_vectors(knee - hip, knee_t - hip), Qw_up)
@@ -775,15 +851,71 @@ def _leg_ik(anim: RigAnimation, Qw: np.ndarray, ups, legs, feet, hip, knee, ankl
     Qw[:, feet] = R.multiply(Qw[:, legs], anim.rotations[:, feet])
 
 
-#: the farthest a held ball of the foot may pull the ankle from its transferred place, as a share of the leg's length
-#: (hip to ankle): a near-straight leg bends fast as its ankle is pulled towards the hip, so 2 %
-BALL_PULL_LIMIT = 0.02
+#: how far (degrees) the thigh or shin may turn off the source's direction so that the ankle goes where the source's
+#: foot pitch and the held ball put it at push-off (see _plant_feet; a foot raised by _keep_soles_up may bend its leg
+#: LIFT_BEND_DEG more, and the issue's bound on limbs is 10 degrees)
+PUSH_OFF_BEND_DEG = 4.0
 #: how far under the floor (m) the rig's skinned sole may go before its foot is raised (the mesh's own rest
 #: pose has its lowest vertex on the floor; a foot turning on its ball dips its sole a little)
 SOLE_TOLERANCE_M = 0.005
 
 
-def _keep_soles_up(anim: RigAnimation, Qw: np.ndarray, scales, jm, ups, legs, feet, toes, l1, l2, bounds) -> None:
+#: how much of a toe-up pitch (degrees) a foot at heel strike whose heel would dip under the floor gives up before its
+#: ankle is raised (the issue's bound on the foot's pitch against the source's is 20 degrees)
+PITCH_GIVE_DEG = 15.0
+
+
+def _give_toe_up_pitch(anim: RigAnimation, Qw: np.ndarray, P: np.ndarray, legs, feet, toes, chains, depth: np.ndarray,
+                       strike: np.ndarray, sole_depths) -> None:
+    """Heel strike (in place): a foot pitched toe-up from its rest (the source's pitch) turns about its ankle, and a
+    rig whose heel lies well below and behind its ankle (CesiumMan's: 8.6 cm under it) dips its heel mesh into the
+    floor; raising the ankle instead bends a straight leg fast (5 mm took ~15 degrees at CesiumMan's knee) while the
+    other foot, planted, keeps the body down. So on the frames of ``strike`` (T, 2) bool (the source's toe not in
+    contact: heel strike and the swing just before it; the foot's pitch off the floor is not the acceptance's) the foot first gives back up to :data:`PITCH_GIVE_DEG` of its toe-up pitch, about the ankle (the toes
+    turning with it): half of that give where that brings its sole (``sole_depths(P, Qw)`` (T', 2) m) out of the
+    floor, else all of it; the ankle's rise takes what is left. ``depth`` (T, 2) m: the dip now, updated on the
+    frames turned; ``P``, ``Qw`` (T, J, 3 / 4): world positions and rotations (the foot turns about its ankle, so
+    hips, knees and ankles stay put); ``chains``: each foot's joints (foot, toe, the toe's children)."""
+    rig = anim.rig
+    P_rest = rig.rest_positions()
+    up = np.array([0.0, 1.0, 0.0])
+    u = P[:, toes] - P[:, feet]                                                     # (T, 2, 3)
+    toe_up = _pitch(u) - _pitch(P_rest[toes] - P_rest[feet])[None]                  # radians above the rest pitch
+    most = np.where(strike & (depth > 0) & (toe_up > 0), np.minimum(np.radians(PITCH_GIVE_DEG), toe_up), 0.0)
+    rows = np.nonzero(most.any(axis=1))[0]
+    if not len(rows):
+        return
+    P, Q, most = P[rows], Qw[rows], most[rows]
+    fwd = u[rows] * np.array([1.0, 0.0, 1.0])
+    axis = np.cross(np.broadcast_to(up, fwd.shape), fwd)                            # turning about it: toe down
+    axis = axis / np.maximum(np.linalg.norm(axis, axis=-1, keepdims=True), 1e-12)
+
+    def turned(angle):   # (P, Qw) of the rows with each foot's chain turned toe-down by angle (T', 2) about its ankle
+        P2, Q2 = P.copy(), Q.copy()
+        for k, chain in enumerate(chains):
+            rot = R.from_axis_angle(axis[:, k], angle[:, k])
+            for j in chain:
+                P2[:, j] = P[:, feet[k]] + R.apply(rot, P[:, j] - P[:, feet[k]])
+                Q2[:, j] = R.multiply(rot, Q[:, j])
+        return P2, Q2
+
+    half = sole_depths(*turned(0.5 * most))           # half of the give where that lifts the sole out (one try: the
+    ok = half <= 0                                     # skinning is the cost)
+    give = np.where(ok, 0.5 * most, most)
+    P2, Q2 = turned(give)
+    depth[rows] = np.where(ok, half, sole_depths(P2, Q2))
+    for k, chain in enumerate(chains):
+        moved = give[:, k] > 0
+        for j in chain:
+            Qw[rows[moved], j] = Q2[moved, j]
+    # the feet's local turns (the toes' stay: they turned with the feet)
+    local = R.multiply(R.inverse(Qw[rows][:, legs]), Qw[rows][:, feet])
+    moved = (give > 0)[..., None]
+    anim.rotations[rows[:, None], feet[None, :]] = np.where(moved, local, anim.rotations[rows[:, None], feet[None, :]])
+
+
+def _keep_soles_up(anim: RigAnimation, Qw: np.ndarray, scales, jm, ups, legs, feet, toes, l1, l2, bounds,
+                   strike: np.ndarray | None = None) -> None:
     """Raise each foot (by leg IK of its ankle) on the frames where the rig's own skinned body would put its sole
     or toes more than :data:`SOLE_TOLERANCE_M` under the floor (the floor: the rest pose's lowest vertex). A foot
     turning on its ball, with its toes bent flat, blends the two joints' turns in the crease and dips the mesh
@@ -798,22 +930,32 @@ def _keep_soles_up(anim: RigAnimation, Qw: np.ndarray, scales, jm, ups, legs, fe
     P = fk_positions(rig, Qw, anim.translations, scales)
     Q_rest = _world_rotations(rig)
     rest_w = rig.rest_world()
-    depth = np.zeros((len(P), 2))
-    for k in range(2):
-        chain = [int(feet[k])] + ([int(toes[k])] + rig.children(int(toes[k])) if toes is not None else [])
-        sel = np.isin(body.joint_indices, chain) & (body.joint_weights > 0)
-        idx = np.nonzero(sel.any(axis=1))[0]
-        if len(idx) == 0:
-            continue
-        v = body.vertices[idx].astype(np.float64)
-        ji, wts = body.joint_indices[idx], body.joint_weights[idx].astype(np.float64)
-        low = np.zeros((len(P), len(idx)))
-        for m in range(ji.shape[1]):
-            j = ji[:, m]
-            turn = R.multiply(Qw[:, j], R.inverse(Q_rest[j])[None])                      # (T, n, 4)
-            scale = (scales[j] / np.maximum(np.cbrt(np.abs(np.linalg.det(rest_w[j, :3, :3]))), 1e-12))[None, :, None]
-            low += wts[None, :, m] * (P[:, j, 1] + (R.apply(turn, np.broadcast_to(v - rest_w[j, :3, 3], turn.shape[:-1] + (3,))) * scale)[..., 1])
-        depth[:, k] = np.maximum(floor - SOLE_TOLERANCE_M - low.min(axis=1), 0.0)
+    chains = [[int(feet[k])] + ([int(toes[k])] + rig.children(int(toes[k])) if toes is not None else []) for k in range(2)]
+
+    def sole_depths(P: np.ndarray, Qw: np.ndarray) -> np.ndarray:
+        """(T', 2) m: how far each foot's skinned vertices (those its chain moves) go under the floor's tolerance,
+        for world positions and rotations P, Qw (T', J, 3 / 4)."""
+        depth = np.zeros((len(P), 2))
+        for k, chain in enumerate(chains):
+            sel = np.isin(body.joint_indices, chain) & (body.joint_weights > 0)
+            idx = np.nonzero(sel.any(axis=1))[0]
+            if len(idx) == 0:
+                continue
+            v = body.vertices[idx].astype(np.float64)
+            ji, wts = body.joint_indices[idx], body.joint_weights[idx].astype(np.float64)
+            low = np.zeros((len(P), len(idx)))
+            for m in range(ji.shape[1]):
+                j = ji[:, m]
+                turn = R.multiply(Qw[:, j], R.inverse(Q_rest[j])[None])                      # (T, n, 4)
+                scale = (scales[j] / np.maximum(np.cbrt(np.abs(np.linalg.det(rest_w[j, :3, :3]))), 1e-12))[None, :, None]
+                low += wts[None, :, m] * (P[:, j, 1] + (R.apply(turn, np.broadcast_to(v - rest_w[j, :3, 3], turn.shape[:-1] + (3,))) * scale)[..., 1])
+            depth[:, k] = np.maximum(floor - SOLE_TOLERANCE_M - low.min(axis=1), 0.0)
+        return depth
+
+    depth = sole_depths(P, Qw)
+    if toes is not None and strike is not None and (depth > 0).any():
+        # (in place: the feet's turns, Qw, and the dips of the frames it turned; the hips, knees and ankles stay put)
+        _give_toe_up_pitch(anim, Qw, P, legs, feet, toes, chains, depth, strike, sole_depths)
     for a, b in zip(bounds[:-1], bounds[1:]):   # a little spread in time: the foot rises and settles smoothly
         for k in range(2):
             d = depth[a:b, k]
