@@ -35,6 +35,9 @@ class GenMMConfig(ConfigMixin):
     rerank: int = 16                    # candidates re-ranked exactly per query in the full search
     propagate_radius: int = 1           # finer levels: candidates from the sources of queries within +-radius
     propagate_jitter: int = 1           # ... each shifted by -jitter..+jitter frames
+    detail_sigma: float = 0.0           # > 0: the finest levels' blend keeps each frame's detail above a Gaussian of
+                                        # this many frames from the patch centred on it (synthesis.detail_fold)
+    detail_levels: int = 1              # ... at this many of the finest levels
     init_noise: float = 0.0             # retired (noise on the initial collage measured worse); must stay 0
     max_run: float = 0.6                # novelty guard: longest verbatim run from one trial, fraction of the clip ...
     attempts: int = 4                   # ... else the clip is made again from a new collage, at most this often

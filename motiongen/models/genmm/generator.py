@@ -193,10 +193,19 @@ class GenMMGenerator(Generator):
                 radius=cfg.propagate_radius, jitter=cfg.propagate_jitter, steps=cfg.steps_per_level,
                 segment_frames=cfg.segment_seconds * self.fps, transition_candidates=cfg.transition_candidates,
                 max_run=cfg.max_run, attempts=cfg.attempts, guide_weight=cfg.guide_weight,
-                guide_choices=cfg.guide_choices, openable=self._openable(raw, offs), stored_index=self._stored("synth."))
+                guide_choices=cfg.guide_choices, openable=self._openable(raw, offs), stored_index=self._stored("synth."),
+                detail_sigma=cfg.detail_sigma, detail_channels=self._detail_channels(), detail_levels=cfg.detail_levels)
             if self._synth.index.lists is not None and not self._synth.index_stored and self._index_store() is not None:
                 self.write_index()     # a large bank built here: the next process loads it in a second
         return self._synth
+
+    def _detail_channels(self) -> np.ndarray:
+        """(F,) bool: the matching-space channels whose detail the blend keeps (synthesis.detail_fold): the pose and
+        the root's motion; not the foot contacts (0/1 labels, voted by the mean) nor the hands' turns."""
+        keep = np.zeros(self.layout.width, dtype=bool)
+        for name in ("local_positions", "root_yaw_rate", "root_velocity_xz"):
+            keep[self.layout.slice(name)] = True
+        return keep
 
     def _openable(self, raw: np.ndarray, offs: np.ndarray) -> list[np.ndarray]:
         """Per bank trial, (T,) bool: the frames a clip may open at — a foot on the floor for four frames (the

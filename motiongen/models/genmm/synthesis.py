@@ -114,6 +114,7 @@ class Level:
     lengths: np.ndarray
     patch_offsets: np.ndarray
     patch: int
+    detail: np.ndarray | None = None    # (Nf, F) float32 high_pass of ``frames`` (the finest level, with detail_sigma)
 
     @property
     def num_patches(self) -> int:
@@ -130,6 +131,11 @@ class Level:
         """Patches (..., p, F) of patch indices b (...)."""
         start = self.patch_start_frame(b)
         return self.frames[start[..., None] + np.arange(self.patch)]
+
+    def gather_detail(self, b: np.ndarray) -> np.ndarray:
+        """The :attr:`detail` patches (..., p, F) of patch indices b (...)."""
+        start = self.patch_start_frame(b)
+        return self.detail[start[..., None] + np.arange(self.patch)]
 
 
 def build_level(trials: list[np.ndarray], factor: float, patch: int) -> Level:
@@ -455,6 +461,45 @@ def fold(patches: np.ndarray, length: int) -> np.ndarray:
     return out / count
 
 
+def high_pass(trials_frames: np.ndarray, offsets: np.ndarray, sigma: float, channels: np.ndarray) -> np.ndarray:
+    """(Nf, F) float32 detail of a level's frames: each trial (frames ``offsets[k]:offsets[k+1]``) minus its
+    Gaussian-smoothed self (``sigma`` frames, mirrored at the trial's ends), in the ``channels`` (F,) bool only
+    (0 elsewhere). What a frame moves beyond its trial's slow course: the accelerations that averaging
+    overlapping patches from different takes cancels."""
+    from scipy.ndimage import gaussian_filter1d
+
+    out = np.zeros(trials_frames.shape, dtype=np.float32)
+    cols = np.nonzero(np.asarray(channels, dtype=bool))[0]
+    for a, b in zip(offsets[:-1], offsets[1:]):
+        x = trials_frames[a:b][:, cols].astype(np.float64)
+        out[a:b, cols] = x - gaussian_filter1d(x, sigma, axis=0, mode="mirror")
+    return out
+
+
+def centre_frames(patches: np.ndarray, length: int, cyclic: bool = False) -> np.ndarray:
+    """(N, length, F): every clip frame read off the one patch (N, Q, p, F) centred on it (the first/last patch
+    for the frames within half a patch of a non-cyclic clip's ends; a cyclic clip's patch i starts at frame i)."""
+    N, Q, p, F = patches.shape
+    c = p // 2
+    t = np.arange(length)
+    if cyclic:
+        return patches[:, (t - c) % Q, c]
+    q = np.clip(t - c, 0, Q - 1)
+    return patches[:, q, t - q]
+
+
+def detail_fold(patches: np.ndarray, details: np.ndarray, length: int, cyclic: bool = False) -> np.ndarray:
+    """The mean blend of overlapping patches (N, Q, p, F) with the averaged-away detail put back (issue 23):
+    ``fold(patches) - fold(details) + centre(details)``, ``details`` the patches' :func:`high_pass` frames.
+
+    The mean of p patches from different takes keeps their slow course but cancels their accelerations
+    (jitter 0.74 of real on held-out people); the slow course stays the mean, and each frame's detail is
+    the one patch centred on it. Where the patches agree (a stretch of one take) it is the take itself,
+    exactly as the mean is."""
+    blend = fold_cyclic if cyclic else (lambda x: fold(x, length))
+    return blend(patches) - blend(details) + centre_frames(details, length, cyclic)
+
+
 def _tail(pieces: list[np.ndarray], p: int) -> np.ndarray:
     """The last ``p`` frames of a chain of pieces; a chain still shorter than a patch (a short first segment
     of a sequence) is padded at its start with its first frame."""
@@ -514,9 +559,12 @@ class Synthesizer:
                  coarse_basis: np.ndarray, rerank: int, radius: int, jitter: int, steps: int,
                  segment_frames: float, transition_candidates: int, max_run: float = 1.0,
                  attempts: int = 1, guide_weight: float = 1.0, guide_choices: int = 1,
-                 openable: list[np.ndarray] | None = None, stored_index: dict[str, np.ndarray] | None = None):
+                 openable: list[np.ndarray] | None = None, stored_index: dict[str, np.ndarray] | None = None,
+                 detail_sigma: float = 0.0, detail_channels: np.ndarray | None = None, detail_levels: int = 1):
         """``stored_index``: :func:`index_arrays` of this bank's coarse index from a previous build (used where it
-        fits, else the index is built; ``index_stored`` says which)."""
+        fits, else the index is built; ``index_stored`` says which). ``detail_sigma`` (frames, > 0): the finest
+        ``detail_levels`` levels blend with :func:`detail_fold`, the detail being the ``detail_channels`` (F,) bool
+        (all where None) above a Gaussian of that sigma; 0: the plain mean (:func:`fold`)."""
         if not trials:
             raise ValidationError("the exemplar bank is empty")
         self.patch = int(patch)
@@ -545,6 +593,10 @@ class Synthesizer:
         self.guide_weight = float(guide_weight)
         self.guide_choices = max(1, int(guide_choices))
         self.width = trials[0].shape[1]
+        if detail_sigma > 0:
+            chans = np.ones(self.width, dtype=bool) if detail_channels is None else np.asarray(detail_channels, dtype=bool)
+            for lev in self.levels[-max(1, int(detail_levels)):]:
+                lev.detail = high_pass(lev.frames, lev.offsets, float(detail_sigma), chans)
         # the coarsest level's patches a clip may open with (``openable``: per trial, (T,) bool at the bank's rate:
         # feet on the floor, not crouched, a travelling take already moving); all where not given
         lev = self.levels[0]
@@ -745,6 +797,14 @@ class Synthesizer:
         return out
 
     # ---- step 3: match and blend -----------------------------------------------------------------
+    def _blend(self, lev: Level, choice: np.ndarray, length: int, cyclic: bool) -> np.ndarray:
+        """The chosen patches (N, Q) of ``lev`` blended into clips (N, length, F): the mean, or at a level
+        with detail the detail-preserving blend (:func:`detail_fold`)."""
+        patches = lev.gather(choice)
+        if lev.detail is not None:
+            return detail_fold(patches, lev.gather_detail(choice), length, cyclic)
+        return fold_cyclic(patches) if cyclic else fold(patches, length)
+
     def _full_step(self, X: np.ndarray, schedule: Schedule, allowed: list, cyclic: bool, steer=None) -> tuple[np.ndarray, np.ndarray]:
         """One pass at the coarsest level, every query searched in the whole bank (its segment's trials).
         ``steer``: a path's :class:`~motiongen.models.genmm.path.Steering` (its targets are in X already):
@@ -767,8 +827,7 @@ class Synthesizer:
                 cand = code_search(lev, self.index, flat[rows], steer.pool(self.rerank), allowed=allowed[s])
                 choice[rows] = steer.choice(lev, flat[rows], cand, index=self.index)
         choice = choice.reshape(N, Q)
-        patches = lev.gather(choice)
-        return (fold_cyclic(patches) if cyclic else fold(patches, X.shape[1])), choice
+        return self._blend(lev, choice, X.shape[1], cyclic), choice
 
     def _propagate_step(self, level: int, X: np.ndarray, trial: np.ndarray, local: np.ndarray,
                         cyclic: bool = False, schedule: Schedule | None = None, steer=None) -> tuple[np.ndarray, np.ndarray]:
@@ -805,8 +864,7 @@ class Synthesizer:
         cand = cand.reshape(N * Q, -1)
         choose = exact_choice if steer is None else steer.choice
         choice = choose(lev, q.reshape(N * Q, p, -1), cand).reshape(N, Q)
-        patches = lev.gather(choice)
-        return (fold_cyclic(patches) if cyclic else fold(patches, X.shape[1])), choice
+        return self._blend(lev, choice, X.shape[1], cyclic), choice
 
     def _sources(self, level: int, choice: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         lev = self.levels[level]
