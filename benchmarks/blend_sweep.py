@@ -44,8 +44,9 @@ def type_of(value: str):
 
 def references(data: Path, work: Path, n: int, seed: int) -> dict:
     """Cached arrays: held-out windows' z-scored kinetic features, the z-scoring, the real jitter (held-out
-    windows) and skating (training windows, as the eval's Real row), the floor, the near-copy reference."""
-    cache = work / f"refs2-{data.stem}-{n}.npz"
+    windows) and skating (training windows, as the eval's Real row), the floor, the near-copy reference, the training windows' z-scored kinetic features (FID->train: how far the clips are
+    from what the bank was built from)."""
+    cache = work / f"refs3-{data.stem}-{n}.npz"
     if cache.is_file():
         return dict(np.load(cache))
     from motiongen.eval import metrics as M
@@ -60,7 +61,7 @@ def references(data: Path, work: Path, n: int, seed: int) -> dict:
         skates.append(M.foot_skating_ratio(real, FPS))
     out = dict(test_kin=sc.test_kin, k_mean=sc.k_mean, k_std=sc.k_std, accel_real=sc.accel_real,
                skate_real=np.mean(skates), floor=np.mean(floors), floor_sd=np.std(floors),
-               window_vectors=sc.ref.window_vectors, threshold=sc.ref.threshold_m)
+               window_vectors=sc.ref.window_vectors, threshold=sc.ref.threshold_m, train_kin=sc.kinetic_of(sc.train_pos))
     np.savez(cache, **out)
     return out
 
@@ -82,7 +83,7 @@ def main(argv=None):
     ref = references(args.data, args.work, args.n, args.seed)
     gen, _ = generator_for_split("genmm", args.data, held_out_of(Dataset(args.data)), args.work / args.data.stem, log=print)
     print(f"references and bank: {time.perf_counter() - t0:.0f} s; floor {float(ref['floor']):.2f} +- {float(ref['floor_sd']):.2f}")
-    print(f"{'setting':40s} {'kinFID/floor':>12s} {'jitter':>6s} {'skate/real':>10s} {'raw skate':>9s} {'near copy':>9s} {'s':>5s}")
+    print(f"{'setting':40s} {'kinFID/floor':>12s} {'jitter':>6s} {'skate/real':>10s} {'raw skate':>9s} {'near copy':>9s} {'FID->train':>10s} {'s':>5s}")
     shipped = gen.config
     for text in args.set or [""]:
         gen.config = dataclasses.replace(shipped, **parse_set(text))
@@ -97,7 +98,7 @@ def main(argv=None):
         rsk = M.foot_skating_ratio(b.positions, FPS) / float(ref["skate_real"])
         d = M.nearest_distances(M.pose_sequence_vectors(pos), ref["window_vectors"])
         near = float(np.mean(d < float(ref["threshold"])))
-        print(f"{text or 'as shipped':40s} {f:12.2f} {jit:6.2f} {sk:10.2f} {rsk:9.2f} {near:9.1%} {time.perf_counter() - t1:5.0f}", flush=True)
+        print(f"{text or 'as shipped':40s} {f:12.2f} {jit:6.2f} {sk:10.2f} {rsk:9.2f} {near:9.1%} {M.fid(kin, ref['train_kin']):10.2f} {time.perf_counter() - t1:5.0f}", flush=True)
     return 0
 
 

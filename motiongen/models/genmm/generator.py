@@ -51,6 +51,10 @@ def remove_net_turn(raw: np.ndarray, layout, fps: float) -> np.ndarray:
     return out
 
 
+#: a bank take whose median root speed is over this (m/s) is a run: clips open in it only where it is running already
+#: (CMU's walks have medians of 1.0-1.6 m/s, its runs 3.2-3.5, jogs over 2)
+RUN_PACE_MPS = 2.0
+
 #: a loop is not cut within this many frames of a foot landing or lifting (the foot cleanup's pin blends in there
 #: and the leg re-solve moves the knee: those frames are the least ordinary of a walk after IK)
 CUT_CONTACT_CLEARANCE = 5
@@ -210,9 +214,12 @@ class GenMMGenerator(Generator):
     def _openable(self, raw: np.ndarray, offs: np.ndarray) -> list[np.ndarray]:
         """Per bank trial, (T,) bool: the frames a clip may open at — a foot on the floor for four frames (the
         contact labels, and an ankle within 8.5 cm or a toe within 5 cm of the floor), the hips over the next half second no lower than 0.9 of the bank's median height (a sprint
-        start or a crouch is not an opening), and in a take that travels (median root speed over 0.5 m/s) already
-        moving at 0.8 of its median speed. A take with no such frame may open at any frame with a foot down (or any).
-        Clips opened mid-air, crouched and standing still before (issue 23's openings count)."""
+        start or a crouch is not an opening), and in a run (a take whose median root speed is over
+        :data:`RUN_PACE_MPS`) already moving at 0.8 of its median speed. A take with no such frame may open at any
+        frame with a foot down (or any). Clips opened mid-air, crouched and standing still before (issue 23's
+        openings count). Walks may open standing, as real walks start: asking every take over 0.5 m/s to be moving
+        already kept clips from the walks' starts and stops, and cost kinetic FID on held-out people (1.41 -> 1.43,
+        benchmarks/blend_sweep.py); a run's sprint start is what the issue's "a run runs" rules out."""
         window = int(round(0.5 * self.fps))
         hips = raw[:, self.layout.slice("local_positions")][:, 0]
         down = raw[:, self.layout.slice(CONTACT_BLOCK)] > 0.5
@@ -238,7 +245,7 @@ class GenMMGenerator(Generator):
                 grounded[:-k] &= foot[k:]
             ok = grounded & (ahead(hips[a:b]) >= stand)
             typical = float(np.median(speed[a:b]))
-            if typical > 0.5:
+            if typical > RUN_PACE_MPS:
                 ok &= ahead(speed[a:b]) >= 0.8 * typical
             out.append(ok if ok.any() else (grounded if grounded.any() else np.ones(b - a, dtype=bool)))
         return out
