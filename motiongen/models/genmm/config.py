@@ -30,13 +30,15 @@ class GenMMConfig(ConfigMixin):
     pyramid_factor: float = 0.75        # level length ratio between consecutive levels
     steps_per_level: int = 3            # match-and-blend passes per level
     segment_seconds: float = 1.33       # initial collage: real segments of about this length ...
-    transition_candidates: int = 8      # ... each next one drawn among the best-matching transitions from other trials
+    transition_candidates: int = 4      # ... each next one drawn among the best-matching transitions from other trials
+                                        # (8 -> 4: kinetic FID / floor on held-out people 1.36 -> 1.31, blend_sweep.py)
     code_dims: int = 32                 # PCA dimensions of the coarse full search (then exact re-ranking)
     rerank: int = 16                    # candidates re-ranked exactly per query in the full search
     propagate_radius: int = 1           # finer levels: candidates from the sources of queries within +-radius
     propagate_jitter: int = 1           # ... each shifted by -jitter..+jitter frames
-    detail_sigma: float = 0.0           # > 0: the finest levels' blend keeps each frame's detail above a Gaussian of
-                                        # this many frames from the patch centred on it (synthesis.detail_fold)
+    detail_sigma: float = 6.0           # > 0: the finest levels' blend keeps each frame's detail above a Gaussian of
+                                        # this many frames from the patch centred on it (synthesis.detail_fold); 0: the
+                                        # plain mean (held-out people: jitter 0.78 -> 0.96, skating 0.59 -> 0.81 of real)
     detail_levels: int = 1              # ... at this many of the finest levels
     init_noise: float = 0.0             # retired (noise on the initial collage measured worse); must stay 0
     max_run: float = 0.6                # novelty guard: longest verbatim run from one trial, fraction of the clip ...
