@@ -391,3 +391,61 @@ def test_kind_field_rejects_what_is_not_a_kind_name():
     for bad in (False, 3, [1], {"a": 1}, "swim"):
         with pytest.raises(PydanticError, match="kind"):
             Job.model_validate({"assets": [{"kind": bad}]})
+
+
+# ---- issue 23: the detail-preserving blend and the openings ------------------------------------
+
+def test_detail_fold_keeps_the_detail_the_mean_cancels_and_is_exact_on_one_take():
+    """Patches of one take, shifted one frame a step, blend back into the take exactly (mean and detail blend
+    alike). Patches that alternate between two takes whose fast wobble is out of phase: the mean cancels the
+    wobble (its accelerations fall towards 0), the detail blend keeps each frame's own from the patch centred
+    on it, and the slow course stays the mean's."""
+    p, L = 11, 90
+    t = np.arange(200, dtype=np.float64)
+    slow = np.sin(2 * np.pi * t / 120.0)
+    a = (slow + 0.05 * np.sin(2 * np.pi * t / 6.0))[:, None]            # a take: slow course + a 5-Hz wobble
+    b = (slow - 0.05 * np.sin(2 * np.pi * t / 6.0))[:, None]            # another: the wobble out of phase
+    offsets = np.array([0, 200, 400])
+    frames = np.concatenate([a, b]).astype(np.float32)
+    detail = S.high_pass(frames, offsets, 3.0, np.array([True]))
+    Q = L - p + 1
+    idx = np.arange(Q)[:, None] + np.arange(p)[None, :]                  # patch i starts at frame i of its take
+    one = frames[idx][None].astype(np.float64)
+    assert np.allclose(S.fold(one, L)[0], a[:L], atol=1e-6)
+    assert np.allclose(S.detail_fold(one, detail[idx][None], L)[0], a[:L], atol=1e-5)
+    take = np.where(np.arange(Q) % 2 == 0, 0, 200)[:, None]              # alternate takes, same clip time
+    mixed, mixed_d = frames[take + idx][None].astype(np.float64), detail[take + idx][None].astype(np.float64)
+    mean, kept = S.fold(mixed, L)[0, :, 0], S.detail_fold(mixed, mixed_d, L)[0, :, 0]
+    inner = slice(p, L - p)
+    real_acc = np.abs(np.diff(a[:L, 0], 2))[inner].mean()
+    assert np.abs(np.diff(mean, 2))[inner].mean() < 0.3 * real_acc      # the mean cancels the wobble ...
+    assert np.abs(np.diff(kept, 2))[inner].mean() > 0.8 * real_acc      # ... the detail blend keeps it
+    assert np.abs(S.centre_frames(mixed, L)[0, :, 0] - kept)[inner].max() < 0.05   # near a real frame
+    assert np.abs(slow[:L] - kept)[inner].max() < 0.06                  # the slow course stays
+
+
+def test_runs_open_running_and_walks_may_open_standing():
+    """The openings filter (issue 23): a take faster than a walk (a run) opens only where it runs already; a walk
+    may open standing, as real walks start; a crouch opens in neither (the hips over the next half second)."""
+    from types import SimpleNamespace
+
+    from motiongen.models.genmm.bank import BANK_LAYOUT, CONTACT_BLOCK
+    from motiongen.models.genmm.generator import RUN_PACE_MPS, GenMMGenerator
+
+    T = 120
+    def take(speed_mps, crouch=()):
+        raw = np.zeros((T, BANK_LAYOUT.width))
+        lp = raw[:, BANK_LAYOUT.slice("local_positions")]
+        lp[:, 0] = 0.95                                                  # hips height (m)
+        lp[:, [3 * j - 1 for j in (3, 4, 7, 8)]] = 0.04                  # ankles and toes on the floor
+        lp[list(crouch), 0] = 0.5
+        raw[:, BANK_LAYOUT.slice("local_positions")] = lp
+        raw[:, BANK_LAYOUT.slice(CONTACT_BLOCK)] = 1.0
+        raw[40:, BANK_LAYOUT.slice("root_velocity_xz").start] = speed_mps   # stands for 40 frames, then goes
+        return raw
+    raw = np.concatenate([take(1.3), take(RUN_PACE_MPS + 1.3), take(1.3, crouch=range(60, 90))])
+    fake = SimpleNamespace(fps=30.0, layout=BANK_LAYOUT)
+    walk, run, crouched = GenMMGenerator._openable(fake, raw, np.array([0, T, 2 * T, 3 * T]))
+    assert walk[0] and walk[:40].all()                                   # a walk opens standing
+    assert not run[:30].any() and run[40:].all()                         # a run opens only running
+    assert not crouched[50:85].any() and crouched[0]                     # not in (or just before) a crouch
