@@ -451,7 +451,7 @@ def _exact_topk_rows(qa: np.ndarray, index: CodeIndex, k: int, exclude, block: i
 def fold(patches: np.ndarray, length: int) -> np.ndarray:
     """Average overlapping patches (N, Q, p, F) into sequences (N, length, F), Q = length - p + 1: each
     frame is the mean of the patch frames that cover it (GenMM's blending; sharper, centre-weighted
-    blends measured worse for foot skating)."""
+    blends measured worse for foot skating). The finest level keeps the detail this cancels: :func:`detail_fold`."""
     N, Q, p, F = patches.shape
     out = np.zeros((N, length, F))
     count = np.zeros((length, 1))
