@@ -309,11 +309,21 @@ def test_hands_turn_as_the_real_takes_did(genmm):
     boxing = genmm.sample(6, 4.0, seed=5, kinds=["boxing"]).hands
     walk = genmm.sample(6, 4.0, seed=5, kinds=["walk"]).hands
     assert np.allclose(np.linalg.norm(boxing, axis=-1), 1.0)
-    for hands in (boxing, walk):
+    feats, offs, tags = genmm.net.features.numpy(), genmm.net.offsets.numpy(), genmm.meta["trial_tags"]
+
+    def real_step_p99(kind):   # the kind's own takes: a boxer's wrists turn over 20 degrees a frame at times (p99 24)
+        steps = []
+        for k, (a, b) in enumerate(zip(offs[:-1], offs[1:])):
+            if kind in str(tags[k]) and b - a > 1:
+                h = R.from_6d(feats[a:b, genmm.layout.slice("hand_turns")].astype(np.float64).reshape(-1, 2, 6))
+                steps.append(_turn_deg(R.multiply(R.inverse(h[:-1]), h[1:])).ravel())
+        return float(np.percentile(np.concatenate(steps), 99))
+    for kind, hands in (("boxing", boxing), ("walk", walk)):
         turn = _turn_deg(hands)
         assert 0.3 * real_median < np.median(turn) < 2.0 * real_median   # neither frozen at rest nor wild
         step = _turn_deg(R.multiply(R.inverse(hands[:, :-1]), hands[:, 1:]))
-        assert np.percentile(step, 99) < 20.0                               # no flips between frames (at 30 fps)
+        # no flips between frames (at 30 fps): within 20 degrees, or a fifth over the kind's own takes
+        assert np.percentile(step, 99) < max(20.0, 1.2 * real_step_p99(kind))
     # a boxer's wrists work more than a walker's
     assert np.median(np.ptp(_turn_deg(boxing), axis=1)) > np.median(np.ptp(_turn_deg(walk), axis=1))
 
