@@ -239,6 +239,20 @@ def test_listed_search_matches_the_exhaustive_search_and_is_batch_independent(mo
         assert set(alone[alone >= 0]) == set(part[m][part[m] >= 0])
 
 
+def test_a_level_resamples_every_trial_as_resample_linear_does():
+    """build_level resamples all trials at once: the frames must be resample_linear's, bit for bit, for
+    trials of one frame, trials kept at their length, shrunk and stretched ones."""
+    from motiongen.models.genmm.synthesis import build_level, resample_linear
+
+    rng = np.random.default_rng(0)
+    trials = [rng.normal(size=(int(n), 5)) for n in [1, 2, 3, 40, 97, 250, *rng.integers(1, 300, 60)]]
+    for factor in (0.35, 0.47, 0.75, 1.0, 1.6):
+        level = build_level(trials, factor, 11)
+        want = np.concatenate([resample_linear(t, max(1, int(round(len(t) * factor)))) for t in trials]).astype(np.float32)
+        assert np.array_equal(level.frames, want), factor
+        assert np.array_equal(np.diff(level.offsets), [max(1, int(round(len(t) * factor))) for t in trials])
+
+
 def test_exact_choice_prefers_the_nearest_then_the_lowest_index():
     rng = np.random.default_rng(1)
     lev, _ = _toy_level(rng, duplicate=True)
