@@ -251,6 +251,21 @@ def test_runs_on_the_s_curve_stay_on_it_and_come_from_plain_run_takes():
     assert request.path.pace == pytest.approx(gen.path_pace(plain)[0])
 
 
+def test_a_path_walk_is_made_of_takes_that_travel_near_its_pace():
+    """A 1.1 m/s walk once blended slow, stealthy walks (0.4-0.6 m/s): 2 m in its first 3 s, 0.7 m short of the end."""
+    from motiongen.clips.request import generator_for
+    from motiongen.models.genmm.generator import PATH_PACE_SPREAD
+
+    request, clips = _clips(str(EXAMPLES / "straight.json"), count=1, seed=4)
+    gen = generator_for("genmm")
+    pace = request.path.pace
+    speed = dict(zip(gen.meta["trial_ids"], gen.trial_travel_speeds()))
+    assert all(pace / PATH_PACE_SPREAD <= speed[s["trial"]] <= pace * PATH_PACE_SPREAD for s in clips[0].provenance["sources"])
+    assert clips[0].metadata["path"]["figures"]["end_distance_m"] <= 0.5
+    near = gen.path_trials(("walk",), pace)
+    assert 0 < near.sum() < gen.path_trials(("walk",)).sum()
+
+
 def test_the_steered_shortlist_is_the_nearest_by_code_and_steered_distance_and_batch_independent():
     from motiongen.clips.request import generator_for
     from motiongen.models.genmm.path import steered_shortlist

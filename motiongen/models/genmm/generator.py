@@ -55,6 +55,10 @@ def remove_net_turn(raw: np.ndarray, layout, fps: float) -> np.ndarray:
 #: (CMU's walks have medians of 1.0-1.6 m/s, its runs 3.2-3.5, jogs over 2)
 RUN_PACE_MPS = 2.0
 
+#: a path clip is made of the takes travelling within this factor of its pace (median root speed), where they hold
+#: enough motion (GenMMGenerator.path_trials): the pace warp plays a clip within +-20 %
+PATH_PACE_SPREAD = 1.5
+
 #: a loop is not cut within this many frames of a foot landing or lifting (the foot cleanup's pin blends in there
 #: and the leg re-solve moves the knee: those frames are the least ordinary of a walk after IK)
 CUT_CONTACT_CLEARANCE = 5
@@ -325,19 +329,39 @@ class GenMMGenerator(Generator):
                                   "see `motiongen kinds`")
         return mask
 
-    def path_trials(self, kinds) -> np.ndarray:
+    def path_trials(self, kinds, pace: float | None = None) -> np.ndarray:
         """(K,) bool: the bank trials a path clip of ``kinds`` is made of: those of the kinds whose tags name no
-        other kind, where they hold enough motion (:data:`~motiongen.mocap.kinds.MIN_KIND_SECONDS`), else all
-        of the kinds (:meth:`kind_trials`). A "run, duck underneath" or "run, dive over roll" take crouches and
-        rolls on the floor between its strides: steered to the path's pace, 2 of 60 runs along a straight path
-        ducked, lost 2.8 m and ended 0.8 m off the line."""
+        other kind, and with ``pace`` (m/s, the plan's) of them those travelling within :data:`PATH_PACE_SPREAD` of
+        it (median root speed), each where they hold enough motion (:data:`~motiongen.mocap.kinds.MIN_KIND_SECONDS`),
+        else the set before (:meth:`kind_trials` at first). A "run, duck underneath" or "run, dive over roll" take
+        crouches and rolls on the floor between its strides: steered to the path's pace, 2 of 60 runs along a
+        straight path ducked, lost 2.8 m and ended 0.8 m off the line; a 1.1 m/s walk blended from slow, stealthy
+        walks (0.4-0.6 m/s) covered 2 m in its first 3 s and ended 0.7 m short."""
         from motiongen.mocap.kinds import MIN_KIND_SECONDS, kinds_of
+
+        offs = self.net.offsets.cpu().numpy()
+
+        def enough(m):
+            return float(np.diff(offs)[m].sum() / self.fps) >= MIN_KIND_SECONDS
 
         mask = self.kind_trials(kinds)
         tags = self.meta.get("trial_tags") or []
         pure = mask & np.array([kinds_of(t) <= set(kinds) for t in tags], dtype=bool)
-        offs = self.net.offsets.cpu().numpy()
-        return pure if float(np.diff(offs)[pure].sum() / self.fps) >= MIN_KIND_SECONDS else mask
+        mask = pure if enough(pure) else mask
+        if pace is not None:
+            speed = self.trial_travel_speeds()
+            near = mask & (speed >= pace / PATH_PACE_SPREAD) & (speed <= pace * PATH_PACE_SPREAD)
+            mask = near if enough(near) else mask
+        return mask
+
+    def trial_travel_speeds(self) -> np.ndarray:
+        """(K,) median root speed over the floor (m/s) of each bank trial (0 for an empty one)."""
+        if getattr(self, "_travel_speeds", None) is None:
+            raw = self.net.features.detach().cpu().numpy()
+            offs = self.net.offsets.cpu().numpy()
+            speed = np.linalg.norm(raw[:, self.layout.slice("root_velocity_xz")].astype(np.float64), axis=1)
+            self._travel_speeds = np.array([float(np.median(speed[a:b])) if b > a else 0.0 for a, b in zip(offs[:-1], offs[1:])])
+        return self._travel_speeds
 
     def trial_speeds(self) -> np.ndarray:
         """(K,) mean joint speed (m/s, world) of each bank trial: what "slow" and "fast" sort by."""
@@ -375,11 +399,9 @@ class GenMMGenerator(Generator):
         at more than 0.3 m/s at the median; a set with none travels at none."""
         from motiongen.models.genmm.path import pace_range
 
-        raw = self.net.features.detach().cpu().numpy()
         offs = self.net.offsets.cpu().numpy()
-        speed = np.linalg.norm(raw[:, self.layout.slice("root_velocity_xz")].astype(np.float64), axis=1)
         mask = np.ones(len(offs) - 1, dtype=bool) if trials is None else np.asarray(trials, dtype=bool)
-        medians = np.array([float(np.median(speed[a:b])) for k, (a, b) in enumerate(zip(offs[:-1], offs[1:])) if mask[k] and b > a])
+        medians = self.trial_travel_speeds()[mask & (np.diff(offs) > 0)]
         moving = medians[medians > 0.3]
         if moving.size == 0:
             raise ValidationError("none of these takes travels (median root speed over 0.3 m/s), so no clip of them can follow a path")
@@ -410,7 +432,7 @@ class GenMMGenerator(Generator):
             asked, frames = int(frames), synthesis_frames(int(frames))
             steer = Steering.for_plan(path, frames, self.fps, self.layout, self.normalizer, self.weights, travel_of=self._travel)
         if segments is None:
-            trials = (self.path_trials(kinds) if path is not None else self.kind_trials(kinds)) if kinds else None
+            trials = (self.path_trials(kinds, path.pace) if path is not None else self.kind_trials(kinds)) if kinds else None
             schedule = Schedule((1.0,), (trials,))
         else:
             schedule = self.schedule_for(segments)
