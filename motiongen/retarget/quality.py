@@ -3,9 +3,12 @@
 :func:`rig_quality` gives the acceptance figures of retargeting on a real character:
 
 * ``angle_*``: limb and spine directions against the source's (:func:`~motiongen.retarget.solve.fidelity`);
-* ``foot_pitch_*``: the foot->toe direction's pitch against the source's, each measured from its own
-  skeleton's flat foot (the rig's rest pitch; the source's median pitch while heel and toe are down),
-  over the frames the source's foot is down;
+* ``foot_pitch_*``: the foot's pitch against the source's, each measured from its own skeleton's flat foot
+  (the rig's rest; the source's median pitch while heel and toe are down), over the frames the source's foot is
+  down. A foot's pitch is its turn about its own lateral axis from its rest (``solve.foot_pitch``: the
+  elevation of its rest heading, turned with it; signed, toe up positive), not the elevation of its ankle->toe
+  line: that line's angle folds where it passes the vertical, so a rig whose toe joint lies far below its ankle
+  (CesiumMan: 64 degrees down at rest) could not read a heel raised more than 26 degrees;
 * ``ball_skating_*``: the horizontal speed of the ball of the foot (the toe joint) while the source's toe
   is planted, the rig's divided by the scale (m/s, as the source's);
 * ``mesh_*``: the lowest vertex of the rig's skinned body per frame, against the rig's floor (its rest
@@ -19,7 +22,7 @@ import numpy as np
 
 from motiongen.core.motion import Motion
 from motiongen.retarget.mapping import JointMap
-from motiongen.retarget.solve import RigAnimation, fidelity
+from motiongen.retarget.solve import RigAnimation, fidelity, foot_pitch
 
 
 def skinned_points(anim: RigAnimation, body) -> np.ndarray:
@@ -37,13 +40,11 @@ def skinned_points(anim: RigAnimation, body) -> np.ndarray:
     return out
 
 
-def _pitch(v: np.ndarray) -> np.ndarray:
-    return np.degrees(np.arctan2(v[..., 1], np.linalg.norm(v[..., [0, 2]], axis=-1)))
-
-
 def rig_quality(motion: Motion, anim: RigAnimation, mapping: JointMap, contacts: np.ndarray | None = None, body=None) -> dict:
     """The figures of the module doc for one clip (``body``: the rig's skinned body, or None for joints only)."""
-    from motiongen.core.kinematics import forward_skeleton, positions
+    from motiongen.core.kinematics import forward_skeleton, global_transforms
+    from motiongen.retarget.rig import decompose
+    from motiongen.retarget.solve import _world_rotations
     from motiongen.core import rotations as R
     from motiongen.ik import IKConfig
     from motiongen.ik.feet import given_contacts
@@ -51,13 +52,15 @@ def rig_quality(motion: Motion, anim: RigAnimation, mapping: JointMap, contacts:
     from motiongen.retarget.solve import _detect_contacts
 
     out = fidelity(motion, anim, mapping, contacts)
-    X = positions(motion)
+    G, X = global_transforms(motion)          # the source's world rotations are its turns from rest (world-aligned rest)
     si = {n: i for i, n in enumerate(motion.skeleton.names)}
     feet_src = X[:, [si[n] for n in FOOT_JOINTS]]
     c = _detect_contacts(feet_src, motion.fps) if contacts is None else np.asarray(contacts, dtype=bool)
     c = given_contacts(c, feet_src, IKConfig())
     _, src_rest = forward_skeleton(motion.skeleton, R.identity((motion.skeleton.num_joints,)), np.zeros(3))
-    P = anim.positions()
+    W = anim.world()
+    P = W[..., :3, 3]
+    rig_turn = R.multiply(decompose(W)[1], R.inverse(_world_rotations(anim.rig))[None])    # (T, J, 4) from the rig's rest
     P_rest = anim.rig.rest_positions()
     jm = mapping.joints
     pitch_err, ball_src, ball_rig = [], [], []
@@ -67,12 +70,12 @@ def rig_quality(motion: Motion, anim: RigAnimation, mapping: JointMap, contacts:
             continue
         down = c[:, 2 * k] | c[:, 2 * k + 1]
         flat = c[:, 2 * k] & c[:, 2 * k + 1]
-        src_pitch = _pitch(X[:, si[toe]] - X[:, si[foot]])
+        src_pitch = np.degrees(foot_pitch(G[:, si[foot]], src_rest[si[toe]] - src_rest[si[foot]]))
         # each skeleton's own flat foot: the rig's rest; the source's as it lies on the floor (its median pitch with
         # heel and toe down: CMU's planted feet sit a few degrees off the mean skeleton's rest pitch)
-        src_flat = float(np.median(src_pitch[flat])) if flat.any() else _pitch(src_rest[si[toe]] - src_rest[si[foot]])
+        src_flat = float(np.median(src_pitch[flat])) if flat.any() else 0.0
         src_p = src_pitch - src_flat
-        rig_p = _pitch(P[:, jm[toe]] - P[:, jm[foot]]) - _pitch(P_rest[jm[toe]] - P_rest[jm[foot]])
+        rig_p = np.degrees(foot_pitch(rig_turn[:, jm[foot]], P_rest[jm[toe]] - P_rest[jm[foot]]))
         pitch_err.append(np.abs(rig_p - src_p)[down])
         held = c[:-1, 2 * k + 1] & c[1:, 2 * k + 1]
         ball_src.append(np.linalg.norm(np.diff(X[:, si[toe]][:, [0, 2]], axis=0), axis=-1)[held] * motion.fps)

@@ -348,8 +348,10 @@ def retarget_many(items, rig: Rig, mapping: JointMap, *, blend_s: float = PIN_BL
     # into the floor (faded in and out around the contacts)
     down = np.where(contacts_all[:, [0, 2]] | contacts_all[:, [1, 3]], 0.0, np.nan)
     _, level_w = floor_ramp(down, np.zeros_like(down), pin_blend_frames(blend_s, motion.fps), bounds)
-    pitch = {side: _flat_relative_pitch(X[:, si[side + "ToeBase"]] - X[:, si[side + "Foot"]], contacts_all[:, [2 * k, 2 * k + 1]],
-                                        _pitch(src_rest[si[side + "ToeBase"]] - src_rest[si[side + "Foot"]]), bounds)
+    # the source foot's pitch: its turn about its own lateral axis (the export skeleton's rest frames are the world's,
+    # so its world rotation is its turn from rest), from its flat foot on the floor
+    pitch = {side: _flat_relative_pitch(foot_pitch(G[:, si[side + "Foot"]], src_rest[si[side + "ToeBase"]] - src_rest[si[side + "Foot"]]),
+                                        contacts_all[:, [2 * k, 2 * k + 1]], bounds)
              for k, side in enumerate(("Left", "Right"))}
     # flat: heel and toe both on the floor (in contact and at their planted heights: a heel still "in contact"
     # but rising is a foot rolling onto its ball, not a flat one)
@@ -649,6 +651,20 @@ def _pitch(v: np.ndarray) -> np.ndarray:
     return np.arctan2(v[..., 1], np.linalg.norm(v[..., [0, 2]], axis=-1))
 
 
+def foot_pitch(turn: np.ndarray, rest_foot: np.ndarray) -> np.ndarray:
+    """(...,) radians, toe up positive: how far a foot is turned about its own lateral axis from its rest — the
+    elevation of its rest heading (the horizontal part of ``rest_foot`` (3,), its rest ankle->toe vector) carried by
+    ``turn`` (..., 4) xyzw, the foot's world rotation from its rest. Yaw and roll about the foot's length leave it
+    unchanged. The elevation of the ankle->toe line itself is not this: it folds where that line passes the
+    vertical, so on a rig whose toe joint lies far below its ankle (CesiumMan's, at -64 degrees) a heel raised by
+    more than 26 degrees read as less, and pointed back the other way."""
+    h = np.array([rest_foot[0], 0.0, rest_foot[2]], dtype=np.float64)
+    n = float(np.linalg.norm(h))
+    if n < 1e-9:
+        raise ValidationError("a foot whose toe joint lies straight below its ankle has no heading to pitch")
+    return _pitch(R.apply(turn, np.broadcast_to(h / n, turn.shape[:-1] + (3,))))
+
+
 #: how far (m) the source's foot may wander over one contact before it counts as two (see retarget_many)
 RIG_CONTACT_DRIFT_M = 0.05
 
@@ -700,16 +716,15 @@ def _contact_means(x: np.ndarray, contact: np.ndarray, bounds: np.ndarray) -> np
     return out
 
 
-def _flat_relative_pitch(foot: np.ndarray, contacts: np.ndarray, rest_pitch: float, bounds: np.ndarray) -> np.ndarray:
-    """(T,) radians: the source foot's pitch (ankle->toe, ``foot`` (T, 3)) against the pitch it has lying flat —
-    per clip, its median over the frames with heel and toe both down (``contacts`` (T, 2)), else its rest pitch.
-    The source's rest foot is not exactly its flat foot (CMU's planted feet sit a few degrees more toe-down than
-    the mean skeleton's rest), and a flat source foot must give a flat rig foot."""
-    p = _pitch(foot)
+def _flat_relative_pitch(p: np.ndarray, contacts: np.ndarray, bounds: np.ndarray) -> np.ndarray:
+    """(T,) radians: the source foot's pitch from its rest (``p`` (T,), :func:`foot_pitch`) against the pitch it has
+    lying flat — per clip, its median over the frames with heel and toe both down (``contacts`` (T, 2)), else its
+    rest (0). The source's rest foot is not exactly its flat foot (CMU's planted feet sit a few degrees more
+    toe-down than the mean skeleton's rest), and a flat source foot must give a flat rig foot."""
     out = np.empty_like(p)
     for a, b in zip(bounds[:-1], bounds[1:]):
         flat = contacts[a:b, 0] & contacts[a:b, 1]
-        out[a:b] = p[a:b] - (float(np.median(p[a:b][flat])) if flat.any() else rest_pitch)
+        out[a:b] = p[a:b] - (float(np.median(p[a:b][flat])) if flat.any() else 0.0)
     return out
 
 
@@ -717,29 +732,40 @@ def _level_feet(rig: Rig, jm: dict[str, int], Qw: np.ndarray, weight: np.ndarray
                 flat: np.ndarray | None = None, blend: int = 2, bounds: np.ndarray | None = None,
                 planted: np.ndarray | None = None) -> None:
     """Level each foot that is down (``weight`` (T, 2): 1 while it is, faded around; ``Qw`` (T, J, 4) world
-    rotations, in place): the foot keeps the heading of its turned rest direction, takes the pitch of its own
-    rest plus the source foot's pitch change from the source's rest (``pitch[side]`` (T,) radians), and its
-    lateral axis lies horizontal, as at rest — no roll about the foot's length, which IK cannot observe and
-    which would dip a sole's edge into the floor. Measured from each skeleton's own flat foot, a flat
-    source foot is a flat rig foot whatever the two rests' pitches. The toe (at its rest bend) turns with it.
+    rotations, in place): the foot's turn from its rest becomes a turn about the vertical (the heading of its
+    turned rest heading) and then a turn about its own lateral axis by the source foot's pitch from its flat foot
+    (``pitch[side]`` (T,) radians, :func:`foot_pitch`), its lateral axis horizontal, as at rest — no roll about
+    the foot's length, which IK cannot observe and which would dip a sole's edge into the floor. Measured from
+    each skeleton's own flat foot, a flat source foot is a flat rig foot whatever the two rests' pitches. (Built
+    from the rest heading, not the ankle->toe line: that line passes the vertical on a rig whose toe joint lies
+    far below its ankle — CesiumMan's, 64 degrees down — and a level frame built on it turned the foot round.)
+    The toe (at its rest bend) turns with it.
     ``flat`` (T, 2) bool: heel and toe on the floor — the foot's pitch is its rest pitch and its heading held;
     ``planted`` (T, 2) bool: heel and toe in contact — the heading is held (the pitch may still roll onto the ball)."""
     P_rest = rig.rest_positions()
     Q_rest = _world_rotations(rig)
     up = np.array([0.0, 1.0, 0.0])
+
+    def frame(h, p):   # (..., 3, 3) columns: forward, lateral (horizontal), up of a foot of heading h, pitch p
+        lat = np.cross(np.broadcast_to(up, h.shape), h)
+        lat = lat / np.maximum(np.linalg.norm(lat, axis=-1, keepdims=True), 1e-12)
+        f = h * np.cos(p)[..., None] + np.sin(p)[..., None] * up
+        return np.stack([f, lat, np.cross(f, lat)], axis=-1)
+
     for k, side in enumerate(("Left", "Right")):
         foot, toe = jm[side + "Foot"], jm.get(side + "ToeBase")
         if toe is None or not (weight[:, k] > 0).any():
             continue
         u_rest = P_rest[toe] - P_rest[foot]
+        h_rest = np.array([u_rest[0], 0.0, u_rest[2]]) / max(float(np.hypot(u_rest[0], u_rest[2])), 1e-12)
         turn = R.multiply(Qw[:, foot], R.inverse(Q_rest[foot])[None])                   # (T, 4) the foot's turn from rest
-        u = R.apply(turn, np.broadcast_to(u_rest, (len(turn), 3)))
-        psi = np.arctan2(u[:, 0], u[:, 2])                                              # heading about +Y
+        h = R.apply(turn, np.broadcast_to(h_rest, (len(turn), 3)))
+        psi = np.arctan2(h[:, 0], h[:, 2])                                              # heading about +Y
         # unwrapped clip by clip: across a batch the turns of the clips before would add 2*pi*k to this clip's
         # headings, and its bits would depend on the clips it is solved with
         for a, b in zip(*(((0,), (len(psi),)) if bounds is None else (bounds[:-1], bounds[1:]))):
             psi[a:b] = np.unwrap(psi[a:b])
-        p = _pitch(u_rest) + pitch[side]
+        p = np.array(pitch[side], dtype=np.float64, copy=True)                         # from the rest (flat) foot
         if flat is not None:
             # flat on the floor (heel and toe down): the foot does not turn at all — its heading held at its mean
             # over the contact (over the whole stretch with heel and toe in contact, where ``planted`` is given), its
@@ -748,18 +774,10 @@ def _level_feet(rig: Rig, jm: dict[str, int], Qw: np.ndarray, weight: np.ndarray
             hold = _contact_means(psi[:, None, None], still[:, None], bounds)[:, 0, 0]
             psi, _ = floor_ramp(hold[:, None], psi[:, None], blend, bounds)
             psi = psi[:, 0]
-            p, _ = floor_ramp(np.where(flat[:, k], _pitch(u_rest), np.nan)[:, None], p[:, None], blend, bounds)
+            p, _ = floor_ramp(np.where(flat[:, k], 0.0, np.nan)[:, None], p[:, None], blend, bounds)
             p = p[:, 0]
         heading = np.stack([np.sin(psi), np.zeros_like(psi), np.cos(psi)], axis=-1)
-        u = heading * np.cos(p)[:, None] + np.sin(p)[:, None] * up
-
-        def frame(v):   # (..., 3, 3) columns: forward (v), lateral (horizontal), up of a level foot
-            f = v / np.maximum(np.linalg.norm(v, axis=-1, keepdims=True), 1e-12)
-            lat = np.cross(np.broadcast_to(up, f.shape), f)
-            lat = lat / np.maximum(np.linalg.norm(lat, axis=-1, keepdims=True), 1e-12)
-            return np.stack([f, lat, np.cross(f, lat)], axis=-1)
-
-        level = R.from_matrix(frame(u) @ np.swapaxes(frame(u_rest), -1, -2))            # the level turn
+        level = R.from_matrix(frame(heading, p) @ np.swapaxes(frame(h_rest, np.zeros(())), -1, -2))   # the level turn
         level = R.multiply(level, Q_rest[foot][None])
         w = weight[:, k]
         new = np.where((w > 0)[:, None], R.slerp(Qw[:, foot], level, w), Qw[:, foot])
