@@ -5,10 +5,12 @@
 * ``angle_*``: limb and spine directions against the source's (:func:`~motiongen.retarget.solve.fidelity`);
 * ``foot_pitch_*``: the foot's pitch against the source's, each measured from its own skeleton's flat foot
   (the rig's rest; the source's median pitch while heel and toe are down), over the frames the source's foot is
-  down. A foot's pitch is its turn about its own lateral axis from its rest (``solve.foot_pitch``: the
+  down. The rig foot's pitch is its turn about its own lateral axis from its rest (``solve.foot_pitch``: the
   elevation of its rest heading, turned with it; signed, toe up positive), not the elevation of its ankle->toe
   line: that line's angle folds where it passes the vertical, so a rig whose toe joint lies far below its ankle
-  (CesiumMan: 64 degrees down at rest) could not read a heel raised more than 26 degrees;
+  (CesiumMan: 64 degrees down at rest) could not read a heel raised more than 26 degrees. The source's is its
+  ankle->toe line's (``solve.source_foot_pitch``: the export skeleton's foot is that line, 20 degrees down at
+  rest, which IK aims without observing roll);
 * ``ball_skating_*``: the horizontal speed of the ball of the foot (the toe joint) while the source's toe
   is planted, the rig's divided by the scale (m/s, as the source's);
 * ``mesh_*``: the lowest vertex of the rig's skinned body per frame, against the rig's floor (its rest
@@ -22,7 +24,7 @@ import numpy as np
 
 from motiongen.core.motion import Motion
 from motiongen.retarget.mapping import JointMap
-from motiongen.retarget.solve import RigAnimation, fidelity, foot_pitch
+from motiongen.retarget.solve import RigAnimation, fidelity, foot_pitch, source_foot_pitch
 
 
 def skinned_points(anim: RigAnimation, body) -> np.ndarray:
@@ -42,7 +44,7 @@ def skinned_points(anim: RigAnimation, body) -> np.ndarray:
 
 def rig_quality(motion: Motion, anim: RigAnimation, mapping: JointMap, contacts: np.ndarray | None = None, body=None) -> dict:
     """The figures of the module doc for one clip (``body``: the rig's skinned body, or None for joints only)."""
-    from motiongen.core.kinematics import forward_skeleton, global_transforms
+    from motiongen.core.kinematics import forward_skeleton, positions
     from motiongen.retarget.rig import decompose
     from motiongen.retarget.solve import _world_rotations
     from motiongen.core import rotations as R
@@ -52,7 +54,7 @@ def rig_quality(motion: Motion, anim: RigAnimation, mapping: JointMap, contacts:
     from motiongen.retarget.solve import _detect_contacts
 
     out = fidelity(motion, anim, mapping, contacts)
-    G, X = global_transforms(motion)          # the source's world rotations are its turns from rest (world-aligned rest)
+    X = positions(motion)
     si = {n: i for i, n in enumerate(motion.skeleton.names)}
     feet_src = X[:, [si[n] for n in FOOT_JOINTS]]
     c = _detect_contacts(feet_src, motion.fps) if contacts is None else np.asarray(contacts, dtype=bool)
@@ -70,7 +72,7 @@ def rig_quality(motion: Motion, anim: RigAnimation, mapping: JointMap, contacts:
             continue
         down = c[:, 2 * k] | c[:, 2 * k + 1]
         flat = c[:, 2 * k] & c[:, 2 * k + 1]
-        src_pitch = np.degrees(foot_pitch(G[:, si[foot]], src_rest[si[toe]] - src_rest[si[foot]]))
+        src_pitch = np.degrees(source_foot_pitch(X[:, si[toe]] - X[:, si[foot]], src_rest[si[toe]] - src_rest[si[foot]]))
         # each skeleton's own flat foot: the rig's rest; the source's as it lies on the floor (its median pitch with
         # heel and toe down: CMU's planted feet sit a few degrees off the mean skeleton's rest pitch)
         src_flat = float(np.median(src_pitch[flat])) if flat.any() else 0.0

@@ -348,9 +348,10 @@ def retarget_many(items, rig: Rig, mapping: JointMap, *, blend_s: float = PIN_BL
     # into the floor (faded in and out around the contacts)
     down = np.where(contacts_all[:, [0, 2]] | contacts_all[:, [1, 3]], 0.0, np.nan)
     _, level_w = floor_ramp(down, np.zeros_like(down), pin_blend_frames(blend_s, motion.fps), bounds)
-    # the source foot's pitch: its turn about its own lateral axis (the export skeleton's rest frames are the world's,
-    # so its world rotation is its turn from rest), from its flat foot on the floor
-    pitch = {side: _flat_relative_pitch(foot_pitch(G[:, si[side + "Foot"]], src_rest[si[side + "ToeBase"]] - src_rest[si[side + "Foot"]]),
+    # the source foot's pitch from its flat foot on the floor: that of its ankle->toe line, the foot as IK sees it
+    # (source_foot_pitch)
+    pitch = {side: _flat_relative_pitch(source_foot_pitch(X[:, si[side + "ToeBase"]] - X[:, si[side + "Foot"]],
+                                                          src_rest[si[side + "ToeBase"]] - src_rest[si[side + "Foot"]]),
                                         contacts_all[:, [2 * k, 2 * k + 1]], bounds)
              for k, side in enumerate(("Left", "Right"))}
     # flat: heel and toe both on the floor (in contact and at their planted heights: a heel still "in contact"
@@ -716,6 +717,15 @@ def _contact_means(x: np.ndarray, contact: np.ndarray, bounds: np.ndarray) -> np
     return out
 
 
+def source_foot_pitch(foot: np.ndarray, rest_foot: np.ndarray) -> np.ndarray:
+    """(T,) radians, toe up positive: the source foot's pitch from its rest — the elevation of its ankle->toe line
+    ``foot`` (T, 3) less that of its rest line ``rest_foot`` (3,). On the export skeleton the foot is that line
+    (IK aims the foot at the toe; its roll is not observed), and it rests 20 degrees down, so the line's angle
+    does not fold at the vertical within any pitch a foot takes (it would past 70 degrees toe-down); the
+    rotation-based :func:`foot_pitch` is for rigs, whose feet the solver turns without roll."""
+    return _pitch(foot) - _pitch(rest_foot)
+
+
 def _flat_relative_pitch(p: np.ndarray, contacts: np.ndarray, bounds: np.ndarray) -> np.ndarray:
     """(T,) radians: the source foot's pitch from its rest (``p`` (T,), :func:`foot_pitch`) against the pitch it has
     lying flat — per clip, its median over the frames with heel and toe both down (``contacts`` (T, 2)), else its
@@ -759,8 +769,13 @@ def _level_feet(rig: Rig, jm: dict[str, int], Qw: np.ndarray, weight: np.ndarray
         u_rest = P_rest[toe] - P_rest[foot]
         h_rest = np.array([u_rest[0], 0.0, u_rest[2]]) / max(float(np.hypot(u_rest[0], u_rest[2])), 1e-12)
         turn = R.multiply(Qw[:, foot], R.inverse(Q_rest[foot])[None])                   # (T, 4) the foot's turn from rest
+        # the heading: that of the turned ankle->toe line (the foot as the source's turn carries it), pointed the way
+        # the turned rest heading faces — a steep rest line (CesiumMan's) turned past the vertical points backwards
+        u = R.apply(turn, np.broadcast_to(u_rest, (len(turn), 3)))
         h = R.apply(turn, np.broadcast_to(h_rest, (len(turn), 3)))
-        psi = np.arctan2(h[:, 0], h[:, 2])                                              # heading about +Y
+        back = (u[:, 0] * h[:, 0] + u[:, 2] * h[:, 2]) < 0
+        u[back] = -u[back]
+        psi = np.arctan2(u[:, 0], u[:, 2])                                              # heading about +Y
         # unwrapped clip by clip: across a batch the turns of the clips before would add 2*pi*k to this clip's
         # headings, and its bits would depend on the clips it is solved with
         for a, b in zip(*(((0,), (len(psi),)) if bounds is None else (bounds[:-1], bounds[1:]))):
