@@ -2,7 +2,10 @@
 
 1. Generated clips (walk, run, jump, boxing; ``--seeds`` each, 3 s) onto each real character, measured with
    the character's own skinning (``motiongen.retarget.quality.rig_quality``): limb directions against the clip
-   without ``--rig`` (median, max), the foot's pitch from each skeleton's own flat foot (median, max), the
+   without ``--rig`` (median, max), the foot's pitch from each skeleton's own flat foot (median, max; the rig
+   foot's pitch is its turn about its own lateral axis from rest, ``solve.foot_pitch``, the source's that of its
+   ankle->toe line: the elevation of a rig's ankle->toe line folds where the line passes the vertical, and
+   CesiumMan's rests 64 degrees down, so a heel raised more than 26 degrees read as less), the
    skinned mesh's lowest vertex and the share of frames more than 1 cm under the floor, ball-of-foot skating
    against the source's; worst clip per column, and the clips over the issue's bounds named.
 2. Wrist turns (the hand relative to its forearm, from the rig's own rest wrist) on the characters, against
