@@ -220,15 +220,32 @@ def estimate_noise(P: np.ndarray, skeleton: Skeleton) -> float:
 
 
 def _thorax(G_init, X_s1, offsets, targets, lengths, iterations, damping):
-    """Spine1's global rotation: damped Gauss-Newton on the rigid in-between bones, near ``G_init``.
+    """Spine1's global rotation (3, 3, T): damped Gauss-Newton on the rigid in-between bones, near ``G_init``,
+    each step kept only where it lowers the frame's cost (Levenberg-Marquardt).
 
-    Residuals ``|X_s1 + G o_i - c_i| - r_i`` for the in-between joints (Neck, clavicles) and their
-    children's targets; the damping prior ``damping * |log(G G_init^T)|^2`` holds what the residuals do
-    not see (twist about the neck, the second-order forward lean).
+    The cost of a frame is ``sum_i (|X_s1 + G o_i - c_i| - r_i)^2 + damping * |omega|^2`` (m^2): the in-between
+    joints (Neck, clavicles; offsets ``o_i``, m) at their bone lengths ``r_i`` (m) from their children's targets
+    ``c_i`` (3, T) m world, and the prior on ``omega`` (3, T) rad, the summed steps from ``G_init`` (holds what
+    the residuals do not see: twist about the neck, the second-order forward lean). ``damping`` in m^2 per rad^2.
+
+    Why the step control: where the targets disagree with the rigid bones (real takes on the mean skeleton)
+    the residuals stay large and the plain Gauss-Newton step, which neglects them, overshoots: it swung the
+    thorax 20-50 degrees every step, a different way every frame, and the more steps the more of the arms and
+    head that jitter reached (real CMU windows as exported, 6 steps: acceleration of Neck1 2.15x, Head 1.8x
+    the takes' own). A rejected step raises the frame's extra damping ``mu`` (shorter, steeper steps); an
+    accepted one lowers it, so consistent targets still converge in a few steps.
     """
+    def cost(G, omega):
+        c = damping * g.dot(omega, omega)
+        for o, t, r in zip(offsets, targets, lengths):
+            c = c + (g.norm(X_s1 + g.matvec(G, o) - t) - r) ** 2
+        return c
+
     G = G_init
     T = X_s1.shape[1]
     omega = np.zeros((3, T))
+    mu = np.zeros(T)              # extra damping per frame (m^2 per rad^2), raised where a step was rejected
+    current = cost(G, omega)
     for _ in range(iterations):
         A = g.eye(T) * damping
         b = -damping * omega
@@ -239,10 +256,16 @@ def _thorax(G_init, X_s1, offsets, targets, lengths, iterations, damping):
             Jr = g.cross(y, e / np.maximum(dist, 1e-12))
             A = A + Jr[:, None] * Jr[None, :]
             b = b - Jr * (dist - r)
-        delta = g.solve3(A, b)
+        delta = g.solve3(A + g.eye(T) * mu, b)
         ang = g.norm(delta)
-        G = g.matmul(g.axis_angle(delta / np.maximum(ang, 1e-300), ang), G)
-        omega = omega + delta
+        G_new = g.matmul(g.axis_angle(delta / np.maximum(ang, 1e-300), ang), G)
+        trial = cost(G_new, omega + delta)
+        ok = trial <= current
+        G = np.where(ok, G_new, G)
+        omega = np.where(ok, omega + delta, omega)
+        current = np.where(ok, trial, current)
+        # on a rejected step: at least a tenth of the Gauss-Newton curvature (the trace / 3 of A), then 4x
+        mu = np.where(ok, 0.25 * mu, np.maximum(4.0 * mu, 0.1 * (A[0, 0] + A[1, 1] + A[2, 2]) / 3.0))
     return G
 
 
