@@ -100,6 +100,63 @@ def test_mean_skeleton_on_real_targets_reports_residuals():
     assert res.stats["max_position_error_m"] == pytest.approx(res.position_error_m.max())
 
 
+
+
+def _shoulders_wider(P: np.ndarray, spread_m: float, noise_m: float, rng) -> np.ndarray:
+    """Feature targets (T, 19, 3) with both arms moved ``spread_m`` outwards along the shoulder line and
+    Gaussian noise of ``noise_m`` added: a thorax the rigid clavicles cannot meet, as a real take's on the
+    mean skeleton (real CMU windows: the arm targets up to 2-3 cm wider apart than the mean skeleton's)."""
+    across = P[:, 13] - P[:, 16]                                     # RightArm -> LeftArm
+    across = across / np.linalg.norm(across, axis=-1, keepdims=True)
+    Q = P.copy()
+    Q[:, 13:16] += spread_m * across[:, None]                       # LeftArm, LeftForeArm, LeftHand
+    Q[:, 16:19] -= spread_m * across[:, None]                       # RightArm, RightForeArm, RightHand
+    return Q + rng.normal(0.0, noise_m, Q.shape)
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+def test_thorax_fit_adds_no_jitter_where_the_clavicles_cannot_meet_the_arms(seed):
+    """Shoulders 2 cm wider than the skeleton's and 2 mm of noise: the solved Neck1, Head and arms accelerate as
+    their targets do (within 5 %). The thorax fit's plain Gauss-Newton steps overshot there, 20-50 degrees a step a
+    different way each frame: Neck1 2.1-2.5x, Head 1.8-2.3x its targets' acceleration (the eval's "Real, as
+    exported" row: kinetic FID 2.2x the real floor, jitter 1.18)."""
+    skel = default_export_skeleton()
+    rng = np.random.default_rng(seed)
+    Q = _shoulders_wider(features(random_motion(skel, 120, rng)), 0.02, 0.002, rng)
+    X = features(solve(Q, skel, 30.0, IKConfig()).motion)
+
+    def accel(P):   # (19,) mean |second difference| per joint, m per frame^2
+        return np.linalg.norm(np.diff(P, n=2, axis=0), axis=-1).mean(axis=0)
+
+    upper = [FEATURE_JOINTS.index(n) for n in ("Neck1", "Head", "LeftArm", "RightArm")]
+    assert (accel(X)[upper] / accel(Q)[upper]).max() < 1.05
+
+
+def test_thorax_steps_never_raise_a_frames_cost():
+    """The thorax fit (Levenberg-Marquardt) ends no worse than it starts on every frame, and meets consistent
+    targets exactly: per frame, the in-between bones' length residuals plus the prior."""
+    from motiongen.ik import _geometry as g
+    from motiongen.ik.solver import _thorax
+
+    rng = np.random.default_rng(3)
+    T = 200
+    X_s1 = rng.normal(0.0, 0.01, (3, T))
+    offsets = [np.array([0.0, 0.05, 0.0])] * 3                       # one thorax point, as the export skeleton's
+    lengths = [0.14, 0.17, 0.17]                                       # Neck1, LeftArm, RightArm from it (m)
+    truth = g.axis_angle(g.unit(rng.normal(size=(3, T)))[0], rng.uniform(0.0, 0.6, T))
+    y = g.matvec(truth, offsets[0])
+    dirs = [np.array([0.0, 1.0, 0.0]), np.array([1.0, 0.0, 0.0]), np.array([-1.0, 0.0, 0.0])]
+    consistent = [X_s1 + y + r * g.matvec(truth, d[:, None] * np.ones((1, T))) for r, d in zip(lengths, dirs)]
+    start = g.eye(T)
+
+    def cost(G, targets):
+        return sum((g.norm(X_s1 + g.matvec(G, o) - c) - r) ** 2 for o, c, r in zip(offsets, targets, lengths))
+
+    for targets in (consistent, [c + rng.normal(0.0, 0.03, c.shape) for c in consistent]):
+        G = _thorax(start, X_s1, offsets, targets, lengths, 6, 1e-9)
+        assert np.all(cost(G, targets) <= cost(start, targets) + 1e-15)
+    G = _thorax(start, X_s1, offsets, consistent, lengths, 30, 1e-12)
+    assert np.sqrt(cost(G, consistent)).max() < 1e-4
 # ---------------------------------------------------------------------------------------- heading
 
 
