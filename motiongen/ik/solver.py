@@ -56,7 +56,10 @@ class IKConfig:
             (damping ``thorax_damping + thorax_noise_damping * noise^2``, m^2 per rad^2) that keep it near
             the best fit where the targets leave it free. Where Spine1 lies in the plane of Neck1 and both
             arms the linear solve cannot tell the thorax point's forward lean, and the steps start far off: six
-            reach the exact fit there (two left the neck and shoulders up to 0.2 m off in such a frame).
+            reach the exact fit there (two left the neck and shoulders up to 0.2 m off in such a frame). Each
+            step is kept only where it lowers the frame's cost (Levenberg-Marquardt, :func:`_thorax`): where the
+            arms' targets are wider apart than the clavicles reach (real takes on the mean skeleton) plain
+            steps overshot and the head and arms jittered, more with every step.
         eps_m: joints closer than this are coincident (no direction): see :func:`solve`.
         nan_policy: "raise" (IKError naming frames and joints) or "interpolate" (linear in time per joint;
             a joint with no finite frame at all still raises).
@@ -320,7 +323,7 @@ def solve(targets, skeleton: Skeleton, fps: float, config: IKConfig | None = Non
     * Spine1 (thorax): best-fit rotation of the shoulder line and the neck direction (closed form); then
       the thorax point where Neck and both clavicles start is placed at the rigid distances from Spine1,
       Neck1 and both arm targets (four spheres, a damped linear solve: exact for consistent targets) and
-      Spine1 turned minimally to point at it, polished by two damped Gauss-Newton steps; Neck and the
+      Spine1 turned minimally to point at it, polished by damped Gauss-Newton steps that never raise a frame's cost; Neck and the
       clavicles then aim at Neck1 / the arms (minimal twist): that is where neck bends and shrugs go.
     * Legs and arms: the upper joint aims at the knee / elbow; its twist is fixed by the bend plane, and the
       knee / elbow is a hinge about one rest axis (upper bone x flexion direction), bent by the signed
