@@ -240,7 +240,7 @@ def test_listed_search_matches_the_exhaustive_search_and_is_batch_independent(mo
 
 
 def test_a_level_resamples_every_trial_as_resample_linear_does():
-    """build_level resamples all trials at once: the frames must be resample_linear's, bit for bit, for
+    """build_level's frames are resample_linear's, bit for bit, for
     trials of one frame, trials kept at their length, shrunk and stretched ones."""
     from motiongen.models.genmm.synthesis import build_level, resample_linear
 

@@ -145,32 +145,8 @@ def build_level(trials: list[np.ndarray], factor: float, patch: int) -> Level:
     # in float64 and cast straight into its rows (the numbers of concatenating, then casting; a 16x bank's start
     # spent 1.5 s on that copy)
     frames = np.empty((int(offsets[-1]), trials[0].shape[1]), dtype=np.float32)
-    src_len = np.array([len(t) for t in trials], dtype=np.int64)
-    src_off = np.concatenate([[0], np.cumsum(src_len)])
-    # every trial's resampling at once, with resample_linear's own arithmetic (t = i * (T-1)/(n-1), the last
-    # frame exactly T-1; frame i0 and i0+1 weighed 1-w and w), so the same numbers; trial by trial, a 16x bank's
-    # 12,800 small resamples were a second of each worker's start
-    resampled = (lengths != src_len) & (src_len > 1) & (lengths > 1)
     for t, a, b in zip(trials, offsets[:-1], offsets[1:]):
-        if b - a == len(t):
-            frames[a:b] = t
-        elif len(t) == 1 or b - a == 1:
-            frames[a:b] = resample_linear(t, int(b - a))
-    if resampled.any():
-        src = np.concatenate([t for t, r in zip(trials, resampled) if r])
-        T, n = src_len[resampled], lengths[resampled]
-        first = np.concatenate([[0], np.cumsum(T)])[:-1]
-        trial_of = np.repeat(np.arange(len(n)), n)
-        i = (np.arange(int(n.sum())) - np.repeat(np.concatenate([[0], np.cumsum(n)])[:-1], n)).astype(np.float64)
-        step = (T - 1.0) / (n - 1.0)
-        t = i * step[trial_of]
-        last = np.concatenate([[0], np.cumsum(n)])[1:] - 1
-        t[last] = (T - 1.0)                                   # np.linspace's endpoint
-        i0 = np.minimum(np.floor(t).astype(np.int64), (T - 2)[trial_of])
-        w = (t - i0)[:, None]
-        g = first[trial_of] + i0
-        rows = np.repeat(offsets[:-1][resampled], n) + i.astype(np.int64)
-        frames[rows] = (1.0 - w) * src[g] + w * src[g + 1]
+        frames[a:b] = t if b - a == len(t) else resample_linear(t, int(b - a))
     npatch = np.maximum(lengths - patch + 1, 0)
     return Level(factor, frames, offsets, lengths, np.concatenate([[0], np.cumsum(npatch)]), patch)
 
