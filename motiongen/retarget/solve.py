@@ -590,6 +590,7 @@ def _plant_feet(anim: RigAnimation, Qw: np.ndarray, scales: np.ndarray, jm, cont
         # the heel is "down" where the source's ankle is on the floor (finite height target), not merely in contact
         ball_t, ball_w = _ball_targets(target + foot_vec, ankle + foot_vec, w, np.isfinite(ankle_heights), contacts[:, [1, 3]],
                                        toe_heights, blend, bounds, src_ball)
+        ball_t, ball_w = _fill_short_gaps(ball_t, ball_w, bounds, BALL_GAP_FRAMES)
         held = ball_w > 0
         # Push-off: the foot keeps the source's pitch, measured from each skeleton's own flat foot (set by _level_feet,
         # kept by the leg IK), and pivots on the held ball: the ankle goes where the rig's own foot puts it from the
@@ -799,6 +800,29 @@ def _level_feet(rig: Rig, jm: dict[str, int], Qw: np.ndarray, weight: np.ndarray
         toe_turn = R.multiply(new, R.inverse(Qw[:, foot]))
         Qw[:, toe] = np.where((w > 0)[:, None], R.multiply(toe_turn, Qw[:, toe]), Qw[:, toe])
         Qw[:, foot] = new
+
+
+#: a held ball let go for at most this many frames between two holds is held through them (:func:`_fill_short_gaps`;
+#: 2 filled a boxer's shuffles too, and their balls skated 1.2x the source's)
+BALL_GAP_FRAMES = 1
+
+
+def _fill_short_gaps(targets: np.ndarray, weights: np.ndarray, bounds: np.ndarray, max_gap: int) -> tuple[np.ndarray, np.ndarray]:
+    """Targets (T, K, 3) and weights (T, K) of holds with every gap of at most ``max_gap`` frames between two held
+    frames (weight > 0) of one clip filled: the weight the lower of its two sides', the target linear between them.
+    A heel hovering at its floor tolerance (8.8-9.1 cm against 8.9) flips "heel down" every frame, and the foot
+    aimed at its held ball on one frame and not the next popped the ball 4 cm out and back (a jump on the superhero)."""
+    t_out, w_out = np.array(targets, copy=True), np.array(weights, copy=True)
+    for a, b in zip(bounds[:-1], bounds[1:]):
+        for k in range(weights.shape[1]):
+            on = np.nonzero(weights[a:b, k] > 0)[0]
+            for i0, i1 in zip(on[:-1], on[1:]):
+                if 1 < i1 - i0 <= max_gap + 1:
+                    f0, f1 = a + i0, a + i1
+                    u = (np.arange(f0 + 1, f1) - f0)[:, None] / float(f1 - f0)
+                    t_out[f0 + 1:f1, k] = (1.0 - u) * targets[f0, k] + u * targets[f1, k]
+                    w_out[f0 + 1:f1, k] = min(weights[f0, k], weights[f1, k])
+    return t_out, w_out
 
 
 def _aim_feet(anim: RigAnimation, Qw: np.ndarray, scales, ups, legs, feet, toes, ball: np.ndarray, weight: np.ndarray) -> None:

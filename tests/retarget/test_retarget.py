@@ -433,3 +433,25 @@ def test_a_usd_rigs_body_keeps_its_own_joint_order_across_formats(rig_files, cli
     other = export(anim, tmp_path / "other.glb")
     for k in range(0, motion.num_frames, 13):
         np.testing.assert_allclose(gltf_skinned_points(other, k), usd_skinned_points(native, float(k)), atol=1e-4)
+
+
+def test_a_held_ball_is_held_through_a_one_frame_gap():
+    """A heel hovering at its floor tolerance flipped "heel down" every frame: the foot aimed at its held ball on one
+    frame and not the next popped the superhero's ball 4 cm out and back on a jump. One-frame gaps between holds of
+    one clip are filled (weight the lower side's, target linear); longer gaps (a boxer's shuffle lets go for two
+    frames and more) and gaps across clips are not."""
+    from motiongen.retarget.solve import BALL_GAP_FRAMES, _fill_short_gaps
+
+    assert BALL_GAP_FRAMES == 1
+    T = 14
+    w = np.zeros((T, 1))
+    w[[0, 1, 3, 4, 7, 8, 12, 13], 0] = [1.0, 1.0, 0.5, 1.0, 1.0, 1.0, 1.0, 1.0]   # gaps: frame 2 (1), 5-6 (2), 9-11 (3)
+    t = np.arange(T, dtype=float)[:, None, None] * np.array([1.0, 0.0, 2.0])
+    t[2] = 99.0                                                                     # what the gap frame held before
+    tf, wf = _fill_short_gaps(t, w, np.array([0, T]), BALL_GAP_FRAMES)
+    assert wf[2, 0] == 0.5 and np.allclose(tf[2, 0], [2.0, 0.0, 4.0])
+    assert (wf[5:7, 0] == 0.0).all() and (wf[9:12, 0] == 0.0).all()                  # 2 and 3 frames: let go
+    assert np.array_equal(np.delete(wf, 2, axis=0), np.delete(w, 2, axis=0))
+    # split into two clips at frame 2: the gap frame starts the second clip, so it is not filled
+    _, w2 = _fill_short_gaps(t, w, np.array([0, 2, T]), BALL_GAP_FRAMES)
+    assert w2[2, 0] == 0.0
