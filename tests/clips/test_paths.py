@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from motiongen.clips.paths import PathFileError, load_path, resolve_reference, split_reference
-from motiongen.core.path import CORNER_ROUNDING_M, PathCurve, PathPlan, RootPath, path_figures
+from motiongen.core.path import CORNER_ROUNDING_M, PathPlan, RootPath, path_figures
 
 REPO = Path(__file__).resolve().parents[2]
 EXAMPLES = REPO / "examples" / "paths"

@@ -14,7 +14,7 @@ from motiongen.core.kinematics import positions
 from motiongen.core.motion import Motion
 from motiongen.errors import IKError
 from motiongen.ik import IKConfig, solve
-from motiongen.ik.feet import FOOT_JOINTS, clean_feet, detect_contacts, foot_skating, pinned_targets
+from motiongen.ik.feet import FOOT_JOINTS, detect_contacts, foot_skating, pinned_targets
 from benchmarks.baselines.jacobian import solve_dls
 from motiongen.ik.reference import export_motion
 from motiongen.ik.limbs import JOINT as _J

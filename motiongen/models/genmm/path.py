@@ -37,9 +37,8 @@ import math
 
 import numpy as np
 
-from motiongen.core.path import PathPlan, heading_of, wrap_angle
-from motiongen.errors import ValidationError
-from motiongen.models.genmm.synthesis import nearest_per_query
+from motiongen.core.path import PathPlan
+from motiongen.models.genmm.synthesis import distinct_candidates, exact_choice
 
 #: the levels of the pyramid that are steered (0 = coarsest): the ones that set the clip's structure
 STEER_LEVELS = 3
@@ -192,10 +191,8 @@ def steered_shortlist(level, index, queries: np.ndarray, candidates: np.ndarray,
     matching-space units) plus the steered columns' exact extra term (``cols`` counted ``weight`` more, as
     :func:`steered_choice` counts them); ties to the lower patch index. Per-pair arithmetic (the codes' dot
     products are exact integers), so a query's shortlist never depends on the others solved with it."""
-    M, C = candidates.shape
-    order = np.sort(candidates, axis=1)
-    valid = order >= 0
-    valid[:, 1:] &= order[:, 1:] != order[:, :-1]
+    M = candidates.shape[0]
+    order, valid = distinct_candidates(candidates)
     safe = np.where(valid, order, 0)
     # code distance |q - b|^2 = |q|^2 - (2 q.b - |b|^2): the bank's augmented codes hold (b, -|b|^2), and every
     # partial sum is an integer below 2^24, exact in float32 in any order (as code_search's score)
@@ -216,22 +213,10 @@ def steered_shortlist(level, index, queries: np.ndarray, candidates: np.ndarray,
 
 def steered_choice(level, queries: np.ndarray, candidates: np.ndarray, cols: np.ndarray, weight) -> np.ndarray:
     """For queries (M, p, F) and candidate patch indices (M, C) (-1 = none), the candidate (M,) nearest by
-    squared distance with the columns ``cols`` counted ``1 + weight`` times (``weight`` one per column);
-    ties go to the lowest patch index. Per-pair elementwise sums, as :func:`~motiongen.models.genmm.synthesis.exact_choice`, so a
-    choice never depends on how many queries are solved together."""
-    M, C = candidates.shape
-    order = np.sort(candidates, axis=1)
-    keep = order >= 0
-    keep[:, 1:] &= order[:, 1:] != order[:, :-1]
-    rows, cand_cols = np.nonzero(keep)
-    if rows.size == 0:
-        raise ValidationError("no valid candidate patch for some query")
-    cand = order[rows, cand_cols]
-    diff = level.gather(cand)
-    diff -= queries.astype(np.float32)[rows]
-    np.square(diff, out=diff)
-    d = diff.sum(axis=(-2, -1)) + (diff[..., cols].sum(axis=-2) * np.asarray(weight, dtype=np.float32)).sum(axis=-1)
-    return nearest_per_query(M, rows, cand, d)
+    squared distance with the columns ``cols`` counted ``1 + weight`` times (``weight`` one per column):
+    :func:`~motiongen.models.genmm.synthesis.exact_choice` with those columns weighed (ties to the lowest patch
+    index, per-pair sums: a choice never depends on how many queries are solved together)."""
+    return exact_choice(level, queries, candidates, cols, weight)
 
 
 def _root_frames(level, cols: np.ndarray) -> np.ndarray:

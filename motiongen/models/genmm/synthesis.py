@@ -333,25 +333,37 @@ def _listed_search(qa: np.ndarray, index: CodeIndex, B: int, k: int, kk: int, tr
     return out
 
 
-def exact_choice(level: Level, queries: np.ndarray, candidates: np.ndarray) -> np.ndarray:
-    """For queries (M, p, F) and candidate patch indices (M, C) (-1 = none), the nearest candidate (M,).
-
-    Candidates are de-duplicated per query first (neighbouring queries propose the same sources);
-    squared distances are per-pair elementwise sums, and among equal distances the lowest patch
-    index wins, so the choice never depends on how many queries are solved together.
-    """
-    M, C = candidates.shape
+def distinct_candidates(candidates: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Candidate patch indices (M, C) (-1 = none) -> (sorted (M, C), keep (M, C) bool): each query's candidates in
+    ascending order and which of them count — valid and the first of equal ones (neighbouring queries propose the
+    same sources)."""
     order = np.sort(candidates, axis=1)
     keep = order >= 0
     keep[:, 1:] &= order[:, 1:] != order[:, :-1]
-    rows, cols = np.nonzero(keep)
+    return order, keep
+
+
+def exact_choice(level: Level, queries: np.ndarray, candidates: np.ndarray, cols: np.ndarray | None = None,
+                 weight=None) -> np.ndarray:
+    """For queries (M, p, F) and candidate patch indices (M, C) (-1 = none), the nearest candidate (M,).
+
+    Candidates are de-duplicated per query first (:func:`distinct_candidates`); squared distances are per-pair
+    elementwise sums, and among equal distances the lowest patch index wins, so the choice never depends on how
+    many queries are solved together. ``cols`` and ``weight`` (one per column): those columns count ``1 + weight``
+    times (a path's steered choice, genmm/path.py).
+    """
+    M = candidates.shape[0]
+    order, keep = distinct_candidates(candidates)
+    rows, at = np.nonzero(keep)
     if rows.size == 0:
         raise ValidationError("no valid candidate patch for some query")
-    cand = order[rows, cols]
+    cand = order[rows, at]
     diff = level.gather(cand)
     diff -= queries.astype(np.float32)[rows]
     np.square(diff, out=diff)
     d = diff.sum(axis=(-2, -1))
+    if cols is not None:
+        d = d + (diff[..., cols].sum(axis=-2) * np.asarray(weight, dtype=np.float32)).sum(axis=-1)
     return nearest_per_query(M, rows, cand, d)
 
 
